@@ -1,0 +1,87 @@
+//! Agents (§3.1, SPEC §2 and §5): identity, pose, LED, steps, battery and randomness as
+//! components; sensing of the 8-cell window; one-cell moves with conflicts resolved.
+
+mod motion;
+mod sensing;
+
+use bevy::prelude::*;
+
+pub use sensing::{Seen, Window};
+
+use crate::brownian::BoxMuller;
+use crate::field::Pos;
+use crate::rng::SimRng;
+use crate::sim::{ResetSet, SimReset};
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_plugins((sensing::plugin, motion::plugin));
+    app.add_systems(SimReset, despawn_agents.in_set(ResetSet::Clear));
+}
+
+/// A search agent: a millibot-sized robot with a unique id (§3.1), given in release order.
+#[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
+#[require(Window, Intent, StepsTaken, Led, AgentState, Arrived)]
+pub struct Agent {
+    pub id: u16,
+}
+
+/// Where the agent really is.
+#[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Pose(pub Pos);
+
+/// Where the agent believes it is, by dead reckoning (SPEC §5); equal to [`Pose`] unless an
+/// error model acts.
+#[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BelievedPose(pub Pos);
+
+/// The colour an agent signals to its neighbours with its LEDs (§3.1, Table 6.1).
+#[derive(Component, Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Led {
+    #[default]
+    Off,
+    Red,
+    Green,
+    Yellow,
+    Blue,
+    Purple,
+    White,
+}
+
+/// Time steps the agent has spent in the field since its release (d_i of eq 4.2).
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct StepsTaken(pub u32);
+
+/// An optional step budget (ENERGY-LIM): steps left before the agent stops.
+#[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Battery(pub u32);
+
+/// Whether the agent still acts.
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum AgentState {
+    #[default]
+    Active,
+    /// Battery spent or strategy done: it stands where it is.
+    Finished,
+}
+
+/// The cell the agent's strategy wants next; `None` waits.
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Intent(pub Option<Pos>);
+
+/// Set when the agent entered a cell this step (release or move), for the Record systems.
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Arrived(pub bool);
+
+/// The agent's own random stream, derived from the run seed and its id, with its
+/// Box–Muller state: results never depend on the order agents are processed in.
+#[derive(Component, Debug, Clone)]
+pub struct AgentRng {
+    pub rng: SimRng,
+    pub normal: BoxMuller,
+}
+
+fn despawn_agents(mut commands: Commands, agents: Query<Entity, With<Agent>>) {
+    for e in &agents {
+        commands.entity(e).despawn();
+    }
+}

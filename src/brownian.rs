@@ -1,0 +1,77 @@
+//! The Brownian segment lengths shared by the field generator (Alg 1) and the BRW explorer
+//! (Alg 4): ω = |GRN × Δt| / Δt steps, eq 3.1, with the Gaussian random number drawn by the
+//! Box–Muller method [BM58] as §3.1.3 prescribes.
+
+use rand::RngExt;
+
+use crate::rng::SimRng;
+
+/// A Box–Muller source of standard normal numbers: each pair of uniforms gives two normals,
+/// the second kept for the next draw (§3.1.3 "a pair of Gaussian random numbers").
+#[derive(Debug, Clone)]
+pub struct BoxMuller {
+    spare: Option<f64>,
+}
+
+impl Default for BoxMuller {
+    fn default() -> Self {
+        Self { spare: None }
+    }
+}
+
+impl BoxMuller {
+    pub fn sample(&mut self, rng: &mut SimRng) -> f64 {
+        if let Some(z) = self.spare.take() {
+            return z;
+        }
+        // u1 in (0, 1] so that ln(u1) is finite.
+        let u1 = 1.0 - rng.random::<f64>();
+        let u2 = rng.random::<f64>();
+        let radius = (-2.0 * u1.ln()).sqrt();
+        let angle = std::f64::consts::TAU * u2;
+        self.spare = Some(radius * angle.sin());
+        radius * angle.cos()
+    }
+}
+
+/// eq 3.1: the number of steps of one straight segment, ω = max(1, round(|1/Z|)) capped at
+/// `cap` (the larger side of the field, SPEC §3): with Δt = 36 s the seconds cancel, and a
+/// segment always makes at least one step.
+pub fn segment_length(normal: &mut BoxMuller, rng: &mut SimRng, cap: u32) -> u32 {
+    let z = normal.sample(rng);
+    let omega = (1.0 / z).abs().round();
+    // |1/Z| is huge when Z is near 0; the cap keeps it finite before the cast.
+    (omega.min(cap as f64) as u32).clamp(1, cap.max(1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::rng_from;
+
+    #[test]
+    fn box_muller_is_standard_normal() {
+        let mut rng = rng_from(7);
+        let mut bm = BoxMuller::default();
+        let n = 200_000;
+        let xs: Vec<f64> = (0..n).map(|_| bm.sample(&mut rng)).collect();
+        let mean = xs.iter().sum::<f64>() / n as f64;
+        let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
+        assert!(mean.abs() < 0.01, "mean {mean}");
+        assert!((var - 1.0).abs() < 0.01, "variance {var}");
+        let within_one = xs.iter().filter(|x| x.abs() < 1.0).count() as f64 / n as f64;
+        assert!((within_one - 0.6827).abs() < 0.005, "P(|Z|<1) = {within_one}");
+    }
+
+    #[test]
+    fn segment_lengths_follow_eq_3_1() {
+        let mut rng = rng_from(11);
+        let mut bm = BoxMuller::default();
+        let n = 100_000;
+        let lens: Vec<u32> = (0..n).map(|_| segment_length(&mut bm, &mut rng, 33)).collect();
+        assert!(lens.iter().all(|&l| (1..=33).contains(&l)));
+        // ω = 1 exactly when |1/Z| < 1.5, i.e. |Z| > 2/3: P = 2·(1 − Φ(2/3)) ≈ 0.505.
+        let ones = lens.iter().filter(|&&l| l == 1).count() as f64 / n as f64;
+        assert!((ones - 0.505).abs() < 0.01, "P(ω=1) = {ones}");
+    }
+}

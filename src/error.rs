@@ -1,0 +1,70 @@
+//! The two ways a command can fail, and the exit codes they map to (SPEC §10).
+
+use std::fmt;
+
+/// A failure: bad input (exit 2) or an internal fault (exit 1).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Error {
+    /// The user's input is wrong: a malformed file, an impossible size, a missing path.
+    Input(String),
+    /// Something failed that the input cannot explain (an I/O fault while writing, a bug).
+    Internal(String),
+}
+
+impl Error {
+    pub fn input(message: impl Into<String>) -> Self {
+        Self::Input(message.into())
+    }
+
+    pub fn internal(message: impl Into<String>) -> Self {
+        Self::Internal(message.into())
+    }
+
+    /// The process exit code of SPEC §10.
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            Self::Input(_) => 2,
+            Self::Internal(_) => 1,
+        }
+    }
+
+    /// Prefixes the message with where it happened (a path, a path with line and column).
+    pub fn context(self, place: impl fmt::Display) -> Self {
+        match self {
+            Self::Input(m) => Self::Input(format!("{place}: {m}")),
+            Self::Internal(m) => Self::Internal(format!("{place}: {m}")),
+        }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Input(m) | Self::Internal(m) => f.write_str(m),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Reading a file the user named: a missing or unreadable file is bad input.
+pub fn read_input(path: &std::path::Path) -> Result<Vec<u8>> {
+    std::fs::read(path).map_err(|e| Error::input(format!("{}: cannot read: {e}", path.display())))
+}
+
+/// Writes `bytes` to `path` through a sibling temporary file and a rename, so a reader never
+/// sees a half-written file and a failed write leaves any earlier file untouched.
+pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> Result<()> {
+    let file_name = path
+        .file_name()
+        .ok_or_else(|| Error::input(format!("{}: not a file path", path.display())))?;
+    let tmp = path.with_file_name(format!(".{}.tmp-{}", file_name.to_string_lossy(), std::process::id()));
+    let fail = |e: std::io::Error| Error::internal(format!("{}: cannot write: {e}", path.display()));
+    std::fs::write(&tmp, bytes).map_err(fail)?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        fail(e)
+    })
+}

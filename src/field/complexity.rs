@@ -1,0 +1,198 @@
+//! The discriminative complexity index of §2.2.2 and §3.2.2: box-counting dimensions of the
+//! pathways (FDP) and of the obstacles (FDO), SPEC §4.
+
+use serde::Serialize;
+
+use super::grid::{CellKind, FieldMap};
+
+/// A field's complexity in both conventions of SPEC §4: `*_2d` is the box-counting dimension
+/// of the binary image (in [1, 2] for a plane figure); the FracLac convention the
+/// dissertation reports (FDP ≈ 2.45–2.75) is `1 + *_2d`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Complexity {
+    pub fdp: f64,
+    pub fdo: f64,
+    pub fdp_2d: f64,
+    pub fdo_2d: f64,
+}
+
+impl Complexity {
+    /// FDP from the free cells (pathways); FDO from the occupied cells, obstacles and victim
+    /// parts alike (§3.2.2 counts two cell types, occupied and free).
+    pub fn of(field: &FieldMap) -> Self {
+        let (w, h) = (field.width() as usize, field.height() as usize);
+        let path: Vec<bool> = field.kinds().iter().map(|&k| k == CellKind::Free).collect();
+        let occupied: Vec<bool> = path.iter().map(|&p| !p).collect();
+        let fdp_2d = box_counting_dimension(&path, w, h);
+        let fdo_2d = box_counting_dimension(&occupied, w, h);
+        Self { fdp: 1.0 + fdp_2d, fdo: 1.0 + fdo_2d, fdp_2d, fdo_2d }
+    }
+}
+
+/// The box-counting dimension of a binary image (row-major, `width` × `height`): the
+/// least-squares slope of log N(s) against log(1/s) (§2.2.2, eq 3.2–3.4).
+///
+/// * Sizes: 1 cell up to 40 % of the span of the foreground's bounding box (§3.2.2), in a
+///   geometric series of ratio √2 (rounded, repeats dropped) so that every octave of scale
+///   weighs the same in the fit; an integer series crowds the large sizes.
+/// * Offsets: for each size, grids shifted by 0, ¼, ½ and ¾ of a box in each axis; the
+///   smallest count is kept (the most efficient cover, Fig 3.4).
+/// * Edge boxes: a box that reaches past the bounding box counts by the share of its side
+///   inside it, per axis (an axis on which the bounding box is thinner than a box counts 1).
+///   Counting such a box as a whole box is what biases naive box counting low: a 64×64
+///   square needs ⌈64/s⌉² whole boxes, not (64/s)², and comes out near 1.89 instead of 2.
+///   With the shares a filled rectangle counts exactly (w/s)·(h/s) and a line exactly w/s at
+///   every size and offset, so the slope measures the figure and not the frame.
+///
+/// Returns 0 for an empty image and for a single cell.
+pub fn box_counting_dimension(image: &[bool], width: usize, height: usize) -> f64 {
+    assert_eq!(image.len(), width * height, "image size");
+    let Some(bbox) = bounding_box(image, width, height) else { return 0.0 };
+    let (x0, y0, x1, y1) = bbox;
+    let (span_x, span_y) = (x1 - x0 + 1, y1 - y0 + 1);
+    let largest = ((span_x.max(span_y) as f64) * 0.4).floor().max(1.0) as usize;
+    let sizes = size_series(largest);
+    if sizes.len() < 2 {
+        return 0.0;
+    }
+    let points: Vec<(f64, f64)> = sizes
+        .iter()
+        .map(|&s| {
+            let n = smallest_cover(image, width, bbox, s, span_x, span_y);
+            ((1.0 / s as f64).ln(), n.ln())
+        })
+        .collect();
+    least_squares_slope(&points)
+}
+
+fn bounding_box(image: &[bool], width: usize, height: usize) -> Option<(usize, usize, usize, usize)> {
+    let mut bbox: Option<(usize, usize, usize, usize)> = None;
+    for y in 0..height {
+        for x in 0..width {
+            if image[y * width + x] {
+                let b = bbox.get_or_insert((x, y, x, y));
+                *b = (b.0.min(x), b.1.min(y), b.2.max(x), b.3.max(y));
+            }
+        }
+    }
+    bbox
+}
+
+/// 1, √2, 2, 2√2, 4, … rounded to whole cells, up to `largest`.
+fn size_series(largest: usize) -> Vec<usize> {
+    let mut sizes: Vec<usize> = (0..)
+        .map(|k| (2f64.powf(k as f64 / 2.0)).round() as usize)
+        .take_while(|&s| s <= largest)
+        .collect();
+    sizes.dedup();
+    sizes
+}
+
+/// The smallest edge-corrected box count of size `s` over the grid offsets.
+fn smallest_cover(
+    image: &[bool],
+    width: usize,
+    (x0, y0, x1, y1): (usize, usize, usize, usize),
+    s: usize,
+    span_x: usize,
+    span_y: usize,
+) -> f64 {
+    let mut offsets: Vec<usize> = (0..4).map(|q| q * s / 4).collect();
+    offsets.dedup();
+    let mut best = f64::INFINITY;
+    let mut hit = Vec::new();
+    for &ox in &offsets {
+        for &oy in &offsets {
+            // Box (i, j) covers x in [x0 − ox + i·s, x0 − ox + (i+1)·s), likewise in y.
+            let nx = (span_x + ox).div_ceil(s);
+            let ny = (span_y + oy).div_ceil(s);
+            hit.clear();
+            hit.resize(nx * ny, false);
+            for y in y0..=y1 {
+                let j = (y - y0 + oy) / s;
+                for x in x0..=x1 {
+                    if image[y * width + x] {
+                        hit[j * nx + (x - x0 + ox) / s] = true;
+                    }
+                }
+            }
+            let share = |i: usize, offset: usize, span: usize| {
+                let lo = (i * s).max(offset);
+                let hi = ((i + 1) * s).min(offset + span);
+                (hi - lo) as f64 / s.min(span) as f64
+            };
+            let count: f64 = (0..ny)
+                .flat_map(|j| (0..nx).map(move |i| (i, j)))
+                .filter(|&(i, j)| hit[j * nx + i])
+                .map(|(i, j)| share(i, ox, span_x) * share(j, oy, span_y))
+                .sum();
+            best = best.min(count);
+        }
+    }
+    best
+}
+
+fn least_squares_slope(points: &[(f64, f64)]) -> f64 {
+    let n = points.len() as f64;
+    let mx = points.iter().map(|p| p.0).sum::<f64>() / n;
+    let my = points.iter().map(|p| p.1).sum::<f64>() / n;
+    let sxy: f64 = points.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = points.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    sxy / sxx
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn image(w: usize, h: usize, on: impl Fn(usize, usize) -> bool) -> Vec<bool> {
+        (0..h).flat_map(|y| (0..w).map(move |x| (x, y))).map(|(x, y)| on(x, y)).collect()
+    }
+
+    #[test]
+    fn filled_square_has_dimension_two() {
+        for side in [64, 33, 50, 100] {
+            let d = box_counting_dimension(&image(side, side, |_, _| true), side, side);
+            assert!((d - 2.0).abs() < 0.03, "{side}x{side} square: {d}");
+        }
+        // Inside a larger frame, away from the origin.
+        let d = box_counting_dimension(&image(90, 90, |x, y| (10..74).contains(&x) && (20..84).contains(&y)), 90, 90);
+        assert!((d - 2.0).abs() < 0.03, "offset square: {d}");
+    }
+
+    #[test]
+    fn straight_lines_have_dimension_one() {
+        let d = box_counting_dimension(&image(64, 64, |_, y| y == 17), 64, 64);
+        assert!((d - 1.0).abs() < 0.03, "horizontal line: {d}");
+        let d = box_counting_dimension(&image(100, 100, |x, _| x == 3), 100, 100);
+        assert!((d - 1.0).abs() < 0.03, "vertical line: {d}");
+        let d = box_counting_dimension(&image(81, 81, |x, y| x == y), 81, 81);
+        assert!((d - 1.0).abs() < 0.03, "diagonal line: {d}");
+    }
+
+    fn in_carpet(mut x: usize, mut y: usize) -> bool {
+        while x > 0 || y > 0 {
+            if x % 3 == 1 && y % 3 == 1 {
+                return false;
+            }
+            x /= 3;
+            y /= 3;
+        }
+        true
+    }
+
+    #[test]
+    fn sierpinski_carpet_has_dimension_log8_over_log3() {
+        let expected = 8f64.ln() / 3f64.ln();
+        for side in [81, 243] {
+            let d = box_counting_dimension(&image(side, side, in_carpet), side, side);
+            assert!((d - expected).abs() < 0.08, "carpet {side}: {d} vs {expected}");
+        }
+    }
+
+    #[test]
+    fn empty_and_single_cell_images_are_zero() {
+        assert_eq!(box_counting_dimension(&image(10, 10, |_, _| false), 10, 10), 0.0);
+        assert_eq!(box_counting_dimension(&image(10, 10, |x, y| x == 4 && y == 4), 10, 10), 0.0);
+    }
+}

@@ -1,0 +1,279 @@
+//! Field files (SPEC §3, §10): canonical RON, PNG (white pathway, black obstacle, red victim)
+//! and MovingAI `.map`, chosen by extension. Every format lists the north edge first.
+
+use std::collections::VecDeque;
+use std::path::Path;
+
+use bevy::math::IVec2;
+use serde::{Deserialize, Serialize};
+
+use super::grid::{CellKind, FieldMap, NEIGHBOURS_4, Pos};
+use crate::error::{Error, Result, read_input, write_atomically};
+
+/// The formats a field can be kept in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FieldFormat {
+    Ron,
+    Png,
+    MovingAi,
+}
+
+impl FieldFormat {
+    pub fn of_path(path: &Path) -> Result<Self> {
+        match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+            Some("ron") => Ok(Self::Ron),
+            Some("png") => Ok(Self::Png),
+            Some("map") => Ok(Self::MovingAi),
+            other => Err(Error::input(format!(
+                "{}: unsupported field format {} (supported: .ron, .png, .map)",
+                path.display(),
+                other.map_or("without an extension".to_string(), |e| format!("'.{e}'"))
+            ))),
+        }
+    }
+}
+
+/// Reads a field; errors name the file (and line:col where the format has lines).
+pub fn load(path: &Path) -> Result<FieldMap> {
+    let format = FieldFormat::of_path(path)?;
+    let bytes = read_input(path)?;
+    decode(&bytes, format).map_err(|e| e.context(path.display()))
+}
+
+/// Writes a field atomically in the format its extension names.
+pub fn save(field: &FieldMap, path: &Path) -> Result<()> {
+    let format = FieldFormat::of_path(path)?;
+    write_atomically(path, &encode(field, format)?)
+}
+
+pub fn decode(bytes: &[u8], format: FieldFormat) -> Result<FieldMap> {
+    match format {
+        FieldFormat::Ron => from_ron(bytes),
+        FieldFormat::Png => from_png(bytes),
+        FieldFormat::MovingAi => from_moving_ai(bytes),
+    }
+}
+
+pub fn encode(field: &FieldMap, format: FieldFormat) -> Result<Vec<u8>> {
+    match format {
+        FieldFormat::Ron => Ok(to_ron(field).into_bytes()),
+        FieldFormat::Png => to_png(field),
+        FieldFormat::MovingAi => Ok(to_moving_ai(field).into_bytes()),
+    }
+}
+
+/// The canonical RON form: `Field(width, height, entrance, rows, victims)`, rows north first,
+/// `.` free, `@` obstacle, `V` victim; victims by their south-west cell.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(rename = "Field", deny_unknown_fields)]
+struct FieldFile {
+    width: u32,
+    height: u32,
+    entrance: (i32, i32),
+    rows: Vec<String>,
+    victims: Vec<(i32, i32)>,
+}
+
+fn symbol(kind: CellKind) -> char {
+    match kind {
+        CellKind::Free => '.',
+        CellKind::Obstacle => '@',
+        CellKind::Victim => 'V',
+    }
+}
+
+fn rows_north_first(field: &FieldMap) -> Vec<String> {
+    let w = field.width() as usize;
+    field.kinds().chunks(w).rev().map(|row| row.iter().map(|&k| symbol(k)).collect()).collect()
+}
+
+pub fn to_ron(field: &FieldMap) -> String {
+    let file = FieldFile {
+        width: field.width(),
+        height: field.height(),
+        entrance: (field.entrance().x, field.entrance().y),
+        rows: rows_north_first(field),
+        victims: field.victims().iter().map(|v| (v.x, v.y)).collect(),
+    };
+    let config = ron::ser::PrettyConfig::new().struct_names(true);
+    ron::ser::to_string_pretty(&file, config).expect("a field always serialises") + "\n"
+}
+
+/// The `line:col: message` of a RON error, the form SPEC §10 asks for.
+pub fn ron_error(e: &ron::error::SpannedError) -> Error {
+    Error::input(format!("{}:{}: {}", e.span.start.line, e.span.start.col, e.code))
+}
+
+fn from_ron(bytes: &[u8]) -> Result<FieldMap> {
+    let text = std::str::from_utf8(bytes).map_err(|e| Error::input(format!("not UTF-8 text: {e}")))?;
+    let file: FieldFile = ron::from_str(text).map_err(|e| ron_error(&e))?;
+    if file.rows.len() != file.height as usize {
+        return Err(Error::input(format!("{} rows for a height of {}", file.rows.len(), file.height)));
+    }
+    let mut kinds = vec![CellKind::Obstacle; file.width as usize * file.height as usize];
+    for (r, row) in file.rows.iter().enumerate() {
+        let y = file.height as usize - 1 - r;
+        if row.chars().count() != file.width as usize {
+            return Err(Error::input(format!("row {r} has {} cells for a width of {}", row.chars().count(), file.width)));
+        }
+        for (x, c) in row.chars().enumerate() {
+            kinds[y * file.width as usize + x] = match c {
+                '.' => CellKind::Free,
+                '@' => CellKind::Obstacle,
+                'V' => CellKind::Victim,
+                other => return Err(Error::input(format!("row {r}, column {x}: unknown cell '{other}' (use . @ V)"))),
+            };
+        }
+    }
+    let victims = file.victims.iter().map(|&(x, y)| IVec2::new(x, y)).collect();
+    FieldMap::from_kinds(file.width, file.height, kinds, victims, IVec2::new(file.entrance.0, file.entrance.1))
+}
+
+/// Groups victim cells into 2×2 blocks (formats without a victim list), south-west cells in
+/// row-major order from the south.
+fn victims_from_cells(width: u32, height: u32, kinds: &[CellKind]) -> Result<Vec<Pos>> {
+    let w = width as i32;
+    let at = |p: Pos| (p.x >= 0 && p.y >= 0 && p.x < w && p.y < height as i32).then(|| (p.y * w + p.x) as usize);
+    let mut seen = vec![false; kinds.len()];
+    let mut victims = Vec::new();
+    for start in 0..kinds.len() {
+        if kinds[start] != CellKind::Victim || seen[start] {
+            continue;
+        }
+        let mut block = vec![IVec2::new(start as i32 % w, start as i32 / w)];
+        let mut queue = VecDeque::from([block[0]]);
+        seen[start] = true;
+        while let Some(p) = queue.pop_front() {
+            for d in NEIGHBOURS_4 {
+                if let Some(i) = at(p + d)
+                    && kinds[i] == CellKind::Victim
+                    && !seen[i]
+                {
+                    seen[i] = true;
+                    block.push(p + d);
+                    queue.push_back(p + d);
+                }
+            }
+        }
+        let sw = block.iter().copied().reduce(|a, b| a.min(b)).expect("block has a cell");
+        let square = block.len() == 4 && block.iter().all(|c| (*c - sw).cmpge(IVec2::ZERO).all() && (*c - sw).cmple(IVec2::ONE).all());
+        if !square {
+            return Err(Error::input(format!(
+                "victim cells at ({}, {}) do not form one 2x2 block ({} cells touch)",
+                sw.x,
+                sw.y,
+                block.len()
+            )));
+        }
+        victims.push(sw);
+    }
+    Ok(victims)
+}
+
+/// A field from terrain alone: victims from the victim cells, entrance the free cell nearest
+/// the south-west corner (SPEC §3).
+fn from_terrain(width: u32, height: u32, kinds: Vec<CellKind>) -> Result<FieldMap> {
+    let victims = victims_from_cells(width, height, &kinds)?;
+    let w = width as usize;
+    let entrance = (0..kinds.len())
+        .filter(|&i| kinds[i] == CellKind::Free)
+        .map(|i| IVec2::new((i % w) as i32, (i / w) as i32))
+        .min_by_key(|p| (p.length_squared(), p.y, p.x))
+        .ok_or_else(|| Error::input("the field has no free cell"))?;
+    FieldMap::from_kinds(width, height, kinds, victims, entrance)
+}
+
+fn to_png(field: &FieldMap) -> Result<Vec<u8>> {
+    let (w, h) = (field.width(), field.height());
+    let img = image::RgbImage::from_fn(w, h, |x, row| {
+        let p = IVec2::new(x as i32, (h - 1 - row) as i32);
+        image::Rgb(match field.kind(p).expect("inside") {
+            CellKind::Free => [255, 255, 255],
+            CellKind::Obstacle => [0, 0, 0],
+            CellKind::Victim => [255, 0, 0],
+        })
+    });
+    let mut out = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut out, image::ImageFormat::Png).map_err(|e| Error::internal(format!("PNG encoding: {e}")))?;
+    Ok(out.into_inner())
+}
+
+fn from_png(bytes: &[u8]) -> Result<FieldMap> {
+    let img = image::load_from_memory_with_format(bytes, image::ImageFormat::Png)
+        .map_err(|e| Error::input(format!("not a readable PNG: {e}")))?
+        .to_rgb8();
+    let (w, h) = img.dimensions();
+    let mut kinds = vec![CellKind::Obstacle; w as usize * h as usize];
+    for (x, row, px) in img.enumerate_pixels() {
+        let [r, g, b] = px.0;
+        let y = (h - 1 - row) as usize;
+        kinds[y * w as usize + x as usize] = if r >= 128 && g < 128 && b < 128 {
+            CellKind::Victim
+        } else if (r as u32 + g as u32 + b as u32) >= 3 * 128 {
+            CellKind::Free
+        } else {
+            CellKind::Obstacle
+        };
+    }
+    from_terrain(w, h, kinds)
+}
+
+fn to_moving_ai(field: &FieldMap) -> String {
+    let mut out = format!("type octile\nheight {}\nwidth {}\nmap\n", field.height(), field.width());
+    for row in rows_north_first(field) {
+        out.push_str(&row);
+        out.push('\n');
+    }
+    out
+}
+
+/// MovingAI grid maps: `.` `G` `S` passable, `@` `O` `T` `W` blocked, and usar's `V` victim.
+fn from_moving_ai(bytes: &[u8]) -> Result<FieldMap> {
+    let text = std::str::from_utf8(bytes).map_err(|e| Error::input(format!("not UTF-8 text: {e}")))?;
+    let mut lines = text.lines().enumerate();
+    let mut header = |key: &str| -> Result<String> {
+        let (n, line) = lines.next().ok_or_else(|| Error::input(format!("missing '{key}' header line")))?;
+        let mut parts = line.split_whitespace();
+        if parts.next() != Some(key) {
+            return Err(Error::input(format!("{}:1: expected '{key}', found '{line}'", n + 1)));
+        }
+        Ok(parts.collect::<Vec<_>>().join(" "))
+    };
+    header("type")?;
+    let number = |s: String, what: &str, line: usize| {
+        s.parse::<u32>().map_err(|_| Error::input(format!("{line}:1: {what} '{s}' is not a whole number")))
+    };
+    let height = number(header("height")?, "height", 2)?;
+    let width = number(header("width")?, "width", 3)?;
+    header("map")?;
+    let mut kinds = vec![CellKind::Obstacle; width as usize * height as usize];
+    let mut rows = 0usize;
+    for (n, line) in lines {
+        if line.trim().is_empty() {
+            continue;
+        }
+        if rows == height as usize {
+            return Err(Error::input(format!("{}:1: more than {height} rows", n + 1)));
+        }
+        if line.chars().count() != width as usize {
+            return Err(Error::input(format!("{}:1: row has {} cells for a width of {width}", n + 1, line.chars().count())));
+        }
+        let y = height as usize - 1 - rows;
+        for (x, c) in line.chars().enumerate() {
+            kinds[y * width as usize + x] = match c {
+                '.' | 'G' | 'S' => CellKind::Free,
+                '@' | 'O' | 'T' | 'W' => CellKind::Obstacle,
+                'V' => CellKind::Victim,
+                other => return Err(Error::input(format!("{}:{}: unknown map cell '{other}'", n + 1, x + 1))),
+            };
+        }
+        rows += 1;
+    }
+    if rows != height as usize {
+        return Err(Error::input(format!("{rows} rows for a height of {height}")));
+    }
+    if width == 0 || height == 0 {
+        return Err(Error::input(format!("field size {width}x{height}: both sides must be at least 1")));
+    }
+    from_terrain(width, height, kinds)
+}

@@ -1,0 +1,142 @@
+//! Per-run measures (SPEC §8, §4.2, eq 3.5, 4.1, 4.2): discovery steps, coverage over time,
+//! p_EA, Q_EE in both forms, steps per agent, and the new-cell pmf.
+
+mod outcome;
+
+use bevy::prelude::*;
+
+pub use outcome::{COVERAGE_MILESTONES, RunOutcome};
+
+use crate::agent::{Agent, AgentState, Arrived, Pose, StepsTaken};
+use crate::field::{Discovered, Discovery, Field};
+use crate::mother::Mother;
+use crate::sim::{ResetSet, RunConfig, RunStatus, SimReset, SimStep, StepCount, StepSet, StopReason, StopRule};
+
+/// Seconds of robot time per step (§3.1.3, Millibot).
+pub const STEP_SECONDS: f64 = 36.0;
+/// Floor area of one cell in m² (0.1 m × 0.1 m, §3.2).
+pub const CELL_AREA_M2: f64 = 0.01;
+
+pub(super) fn plugin(app: &mut App) {
+    app.init_resource::<RunMetrics>();
+    app.add_systems(SimReset, (clear.in_set(ResetSet::Clear), record_arrivals.in_set(ResetSet::Record)));
+    app.add_systems(SimStep, (record_arrivals.in_set(StepSet::Record), check_stop.in_set(StepSet::Stop)));
+}
+
+/// What the Record systems have gathered so far in this run.
+#[derive(Resource, Debug, Clone, Default)]
+pub struct RunMetrics {
+    /// Reachable cells stood on by any agent.
+    pub covered: usize,
+    /// Step at which coverage first reached each of [`COVERAGE_MILESTONES`].
+    pub coverage_steps: [Option<u64>; 5],
+    pub discovered: usize,
+    pub first_discovery: Option<u64>,
+    /// eq 3.5, closed slots: new cells over agent-steps in each slot of `pmf_slot` steps.
+    pub pmf: Vec<f64>,
+    /// (step, covered cells) every `trace_every` steps.
+    pub coverage_trace: Vec<(u64, usize)>,
+    /// Σ d_i so far.
+    pub agent_steps: u64,
+    slot_new: usize,
+    slot_start_agent_steps: u64,
+}
+
+impl RunMetrics {
+    /// The share of this slot's agent-steps that reached a cell nobody had stood on.
+    fn open_slot(&self) -> Option<f64> {
+        let steps = self.agent_steps - self.slot_start_agent_steps;
+        (steps > 0).then(|| self.slot_new as f64 / steps as f64)
+    }
+
+    /// The pmf with the run's last, partly filled slot included.
+    pub fn pmf_with_open_slot(&self) -> Vec<f64> {
+        self.pmf.iter().copied().chain(self.open_slot()).collect()
+    }
+}
+
+fn clear(mut metrics: ResMut<RunMetrics>) {
+    *metrics = RunMetrics::default();
+}
+
+/// Counts arrivals (coverage, visits), victim discoveries, milestones, pmf slots and traces.
+fn record_arrivals(
+    mut field: ResMut<Field>,
+    steps: Res<StepCount>,
+    config: Res<RunConfig>,
+    mut metrics: ResMut<RunMetrics>,
+    agents: Query<(&Agent, &Pose, &Arrived, &StepsTaken)>,
+    mut victims: Query<&mut Discovered>,
+) {
+    let now = steps.0;
+    let mut agent_steps = 0u64;
+    for (agent, pose, arrived, taken) in &agents {
+        agent_steps += taken.0 as u64;
+        if !arrived.0 {
+            continue;
+        }
+        if field.record_visit(pose.0) && field.is_reachable(pose.0) {
+            metrics.covered += 1;
+            metrics.slot_new += 1;
+        }
+        let mut in_view = field.victims_in_view(pose.0);
+        while in_view != 0 {
+            let k = in_view.trailing_zeros() as usize;
+            in_view &= in_view - 1;
+            let mut found = victims.get_mut(field.victim_entities()[k]).expect("victim entity");
+            match found.0 {
+                None => {
+                    found.0 = Some(Discovery { step: now, by: agent.id });
+                    metrics.discovered += 1;
+                    metrics.first_discovery.get_or_insert(now);
+                }
+                // Found by several agents in one step: credit the lowest id, whatever the order.
+                Some(ref mut d) if d.step == now && agent.id < d.by => d.by = agent.id,
+                Some(_) => {}
+            }
+        }
+    }
+    metrics.agent_steps = agent_steps;
+    let (covered, reachable) = (metrics.covered, field.reachable_count());
+    for (reached, &fraction) in metrics.coverage_steps.iter_mut().zip(&COVERAGE_MILESTONES) {
+        if reached.is_none() && covered as f64 >= (fraction * reachable as f64).ceil() {
+            *reached = Some(now);
+        }
+    }
+    if now > 0 && now.is_multiple_of(config.pmf_slot as u64) {
+        let p = metrics.open_slot().unwrap_or(0.0);
+        metrics.pmf.push(p);
+        metrics.slot_new = 0;
+        metrics.slot_start_agent_steps = agent_steps;
+    }
+    if let Some(every) = config.trace_every
+        && now.is_multiple_of(every as u64)
+    {
+        metrics.coverage_trace.push((now, covered));
+    }
+}
+
+/// Ends the run when its stop rule holds, or at the step cap.
+fn check_stop(
+    steps: Res<StepCount>,
+    config: Res<RunConfig>,
+    metrics: Res<RunMetrics>,
+    field: Res<Field>,
+    mothers: Query<&Mother>,
+    agents: Query<&AgentState>,
+    mut status: ResMut<RunStatus>,
+) {
+    let victims = field.map().victims().len();
+    let reason = match config.stop {
+        StopRule::FirstVictim => (metrics.discovered >= 1).then_some(StopReason::FirstVictim),
+        StopRule::AllVictims => (victims > 0 && metrics.discovered == victims).then_some(StopReason::AllVictims),
+        StopRule::Coverage(f) => (metrics.covered as f64 >= (f * field.reachable_count() as f64).ceil())
+            .then_some(StopReason::Coverage),
+        StopRule::TeamDone => {
+            let released = mothers.iter().all(|m| m.all_released(&config));
+            (released && agents.iter().all(|s| *s != AgentState::Active)).then_some(StopReason::TeamDone)
+        }
+        StopRule::MaxSteps => None,
+    };
+    status.0 = reason.or_else(|| (steps.0 >= config.max_steps).then_some(StopReason::MaxSteps));
+}

@@ -1,0 +1,94 @@
+//! The result of one run, as `usar sim --json` prints it and `runs.csv` stores it.
+
+use bevy::prelude::*;
+use serde::Serialize;
+
+use super::{CELL_AREA_M2, RunMetrics, STEP_SECONDS};
+use crate::agent::{Agent, StepsTaken};
+use crate::field::{Discovered, Field, Victim};
+use crate::sim::{RunConfig, RunStatus, StepCount, StopReason};
+
+/// Coverage fractions whose first step is reported (SPEC §8).
+pub const COVERAGE_MILESTONES: [f64; 5] = [0.5, 0.6, 0.9, 0.95, 1.0];
+
+/// The metrics of SPEC §8 for one run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunOutcome {
+    pub steps: u64,
+    pub stop_reason: Option<StopReason>,
+    pub first_discovery_step: Option<u64>,
+    /// Per victim, in field order.
+    pub victim_discovery_steps: Vec<Option<u64>>,
+    pub covered_cells: usize,
+    pub reachable_cells: usize,
+    /// Covered over reachable cells, in [0, 1].
+    pub coverage: f64,
+    /// First step at 50, 60, 90, 95, 100 % coverage.
+    pub coverage_steps: [Option<u64>; 5],
+    /// d_i: time steps each agent spent in the field, by id.
+    pub agent_steps: Vec<u32>,
+    /// eq 4.1: covered over free cells, in percent.
+    pub p_ea: f64,
+    /// eq 4.2: covered cells over Σ d_i, in percent.
+    pub q_ee: f64,
+    /// Robot time of the run in hours (36 s per step).
+    pub hours: f64,
+    /// Area covered in m² (0.01 m² per cell).
+    pub area_m2: f64,
+    /// Tables 6.3–6.4: Q_EE = A / (tna · rt), m² per agent-hour.
+    pub q_ee_m2_per_hour: Option<f64>,
+    /// Tables 6.3–6.4: R_SC = tna · Q_EE, m² per hour for the team.
+    pub r_sc_m2_per_hour: Option<f64>,
+    /// eq 3.5: per slot of `pmf_slot` steps, the probability that an agent-step reached a new
+    /// cell; the last slot may be partial.
+    pub pmf: Vec<f64>,
+    /// (step, covered cells) samples, when the run asked for a trace.
+    pub coverage_trace: Vec<(u64, usize)>,
+}
+
+impl RunOutcome {
+    pub fn of(world: &mut World) -> Self {
+        let steps = world.resource::<StepCount>().0;
+        let stop_reason = world.resource::<RunStatus>().0;
+        let metrics = world.resource::<RunMetrics>().clone();
+        let tna = world.resource::<RunConfig>().team.len();
+        let field = world.resource::<Field>();
+        let reachable_cells = field.reachable_count();
+        let mut victims: Vec<(usize, Option<u64>)> = world
+            .query::<(&Victim, &Discovered)>()
+            .iter(world)
+            .map(|(v, d)| (v.index, d.0.map(|d| d.step)))
+            .collect();
+        victims.sort_unstable_by_key(|v| v.0);
+        let mut agents: Vec<(u16, u32)> =
+            world.query::<(&Agent, &StepsTaken)>().iter(world).map(|(a, s)| (a.id, s.0)).collect();
+        agents.sort_unstable_by_key(|a| a.0);
+        let mut agent_steps: Vec<u32> = agents.into_iter().map(|a| a.1).collect();
+        agent_steps.resize(tna, 0);
+        let covered = metrics.covered;
+        let total_steps: u64 = agent_steps.iter().map(|&s| s as u64).sum();
+        let percent = |num: usize, den: u64| if den == 0 { 0.0 } else { 100.0 * num as f64 / den as f64 };
+        let hours = steps as f64 * STEP_SECONDS / 3600.0;
+        let area_m2 = covered as f64 * CELL_AREA_M2;
+        let r_sc = (hours > 0.0).then(|| area_m2 / hours);
+        Self {
+            steps,
+            stop_reason,
+            first_discovery_step: metrics.first_discovery,
+            victim_discovery_steps: victims.into_iter().map(|v| v.1).collect(),
+            covered_cells: covered,
+            reachable_cells,
+            coverage: if reachable_cells == 0 { 0.0 } else { covered as f64 / reachable_cells as f64 },
+            coverage_steps: metrics.coverage_steps,
+            agent_steps,
+            p_ea: percent(covered, reachable_cells as u64),
+            q_ee: percent(covered, total_steps),
+            hours,
+            area_m2,
+            q_ee_m2_per_hour: r_sc.map(|r| r / tna as f64),
+            r_sc_m2_per_hour: r_sc,
+            pmf: metrics.pmf_with_open_slot(),
+            coverage_trace: metrics.coverage_trace,
+        }
+    }
+}
