@@ -1,1 +1,325 @@
-fn main() {}
+//! The `usar` command line (SPEC §10). All the work is in the library; this file parses
+//! arguments, prints, and maps errors to exit codes (2 bad input, 1 internal failure).
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::Arc;
+
+use clap::{Parser, Subcommand};
+use serde_json::json;
+
+use usar::campaign::{Campaign, Progress, write_results};
+use usar::error::{Error, Result};
+use usar::field::{Complexity, FieldMap, GeneratorParams, GeneratorStop, files, generate};
+use usar::metrics::RunOutcome;
+use usar::rng::{derive_seed, stream};
+use usar::scenario::ScenarioFile;
+use usar::strategy::Algorithm;
+use usar::{RunConfig, Sim, StopRule};
+
+/// The scenario `usar` runs with no arguments.
+const QUICKSTART: &str = include_str!("../scenes/quickstart.ron");
+
+#[derive(Parser)]
+#[command(name = "usar", version, about = "Search-and-rescue robot teams in collapsed buildings: fields, strategies, experiments.")]
+#[command(long_about = "usar simulates teams of small search-and-rescue robots exploring 2D search fields \
+    (after P. Saeedi, UCL 2010). With no command it runs scenes/quickstart.ron headless and prints its summary.")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Generate a search field by Brownian walks (Alg 1) and save it.
+    Generate {
+        /// Field size, e.g. 33x33.
+        #[arg(long, value_parser = parse_size)]
+        size: (u32, u32),
+        /// Trapped victims (2x2 each); at most 3 for 33x33, 4 for 50x50, 7 for 100x100.
+        #[arg(long, default_value_t = 1)]
+        victims: u32,
+        /// Generator agents walking from the entrance.
+        #[arg(long, default_value_t = 1)]
+        generators: u32,
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Keep only fields with FDP (FracLac convention) in LO..HI, e.g. 2.45..2.75.
+        #[arg(long, value_parser = parse_band)]
+        fdp_band: Option<(f64, f64)>,
+        /// When the generators stop digging: all-victims (every victim seen) or first-victim (literal Alg 1).
+        #[arg(long, default_value = "all-victims", value_parser = parse_generator_stop)]
+        stop: GeneratorStop,
+        /// Output file: .ron, .png or .map.
+        #[arg(long)]
+        out: PathBuf,
+        /// Print the field's figures as JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Measure a field's complexity: box-counting dimension of pathways (FDP) and obstacles (FDO).
+    Fd {
+        /// A field file: .ron, .png or .map.
+        field: PathBuf,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Run one simulation and print its metrics.
+    Sim {
+        /// A field file (.ron, .png, .map); otherwise one is generated with --size.
+        #[arg(long, conflicts_with = "size", required_unless_present = "size")]
+        field: Option<PathBuf>,
+        /// Generate a field of this size (e.g. 33x33) from the seed.
+        #[arg(long, value_parser = parse_size)]
+        size: Option<(u32, u32)>,
+        #[arg(long, default_value_t = 1, requires = "size")]
+        victims: u32,
+        #[arg(long, default_value_t = 1, requires = "size")]
+        generators: u32,
+        /// Exploration strategy.
+        #[arg(long, default_value = "brw", value_parser = parse_algorithm)]
+        algorithm: Algorithm,
+        #[arg(long, default_value_t = 3)]
+        agents: u32,
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// first-victim, all-victims, coverage[=F], team-done or max-steps.
+        #[arg(long, default_value = "first-victim", value_parser = parse_stop)]
+        stop: StopRule,
+        #[arg(long, default_value_t = 1_000_000)]
+        max_steps: u64,
+        /// Step budget per agent (battery).
+        #[arg(long)]
+        battery: Option<u32>,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Run a scenario's campaign and write runs.csv, summary.csv, manifest.json and more into DIR.
+    Run {
+        scenario: PathBuf,
+        #[arg(long)]
+        out: PathBuf,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Overwrite results already in DIR.
+        #[arg(long)]
+        force: bool,
+        /// No progress output.
+        #[arg(long, short)]
+        quiet: bool,
+    },
+    /// Check a scenario file and print what it expands to.
+    Validate { scenario: PathBuf },
+}
+
+fn parse_size(s: &str) -> std::result::Result<(u32, u32), String> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("'{s}' is not WxH (e.g. 33x33)"))?;
+    let side = |v: &str| v.trim().parse::<u32>().map_err(|_| format!("'{s}' is not WxH (e.g. 33x33)"));
+    Ok((side(w)?, side(h)?))
+}
+
+fn parse_band(s: &str) -> std::result::Result<(f64, f64), String> {
+    let (lo, hi) = s.split_once("..").ok_or_else(|| format!("'{s}' is not LO..HI (e.g. 2.45..2.75)"))?;
+    let num = |v: &str| v.trim().parse::<f64>().map_err(|_| format!("'{s}' is not LO..HI (e.g. 2.45..2.75)"));
+    Ok((num(lo)?, num(hi)?))
+}
+
+fn parse_generator_stop(s: &str) -> std::result::Result<GeneratorStop, String> {
+    match s {
+        "all-victims" => Ok(GeneratorStop::AllVictims),
+        "first-victim" => Ok(GeneratorStop::FirstVictim),
+        _ => Err(format!("'{s}': use all-victims or first-victim")),
+    }
+}
+
+fn parse_algorithm(s: &str) -> std::result::Result<Algorithm, String> {
+    s.parse().map_err(|e: Error| e.to_string())
+}
+
+fn parse_stop(s: &str) -> std::result::Result<StopRule, String> {
+    StopRule::parse(s).map_err(|e| e.to_string())
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match dispatch(cli.command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(e.exit_code() as u8)
+        }
+    }
+}
+
+fn dispatch(command: Option<Command>) -> Result<()> {
+    match command {
+        None => quickstart(),
+        Some(Command::Generate { size, victims, generators, seed, fdp_band, stop, out, json }) => {
+            let params = GeneratorParams { victims, generators, stop, fdp_band, ..GeneratorParams::new(size.0, size.1) };
+            files::FieldFormat::of_path(&out)?;
+            let generated = generate(&params, seed)?;
+            files::save(&generated.field, &out)?;
+            let summary = json!({
+                "width": size.0, "height": size.1,
+                "free_cells": generated.field.free_cells(),
+                "victims": victims_json(&generated.field),
+                "fdp": generated.complexity.fdp, "fdo": generated.complexity.fdo,
+                "seed": seed,
+            });
+            if json {
+                println!("{summary}");
+            } else {
+                println!(
+                    "wrote {}: {}x{}, {} free cells, {} victims, FDP {:.3}, FDO {:.3} ({} attempts)",
+                    out.display(),
+                    size.0,
+                    size.1,
+                    generated.field.free_cells(),
+                    victims,
+                    generated.complexity.fdp,
+                    generated.complexity.fdo,
+                    generated.attempts
+                );
+            }
+            Ok(())
+        }
+        Some(Command::Fd { field, json }) => {
+            let map = files::load(&field)?;
+            let c = Complexity::of(&map);
+            if json {
+                println!("{}", json!({"fdp": c.fdp, "fdo": c.fdo, "fdp_2d": c.fdp_2d, "fdo_2d": c.fdo_2d}));
+            } else {
+                println!("FDP {:.4} (2D {:.4})  FDO {:.4} (2D {:.4})", c.fdp, c.fdp_2d, c.fdo, c.fdo_2d);
+            }
+            Ok(())
+        }
+        Some(Command::Sim { field, size, victims, generators, algorithm, agents, seed, stop, max_steps, battery, json }) => {
+            let map = match (field, size) {
+                (Some(path), _) => files::load(&path)?,
+                (None, Some((w, h))) => {
+                    let params = GeneratorParams { victims, generators, ..GeneratorParams::new(w, h) };
+                    generate(&params, derive_seed(seed, &[stream::FIELD]))?.field
+                }
+                (None, None) => unreachable!("clap requires --field or --size"),
+            };
+            let config = RunConfig {
+                stop,
+                max_steps,
+                battery,
+                ..RunConfig::new(vec![algorithm; agents as usize])
+            };
+            let complexity = Complexity::of(&map);
+            let map = Arc::new(map);
+            let outcome = Sim::new(map.clone(), config, seed)?.run();
+            if json {
+                println!("{}", sim_json(&map, complexity, algorithm, agents, seed, &outcome));
+            } else {
+                print_outcome(&map, complexity, algorithm, agents, seed, &outcome);
+            }
+            Ok(())
+        }
+        Some(Command::Run { scenario, out, threads, force, quiet }) => {
+            let file = ScenarioFile::load(&scenario)?;
+            if out.join("runs.csv").exists() && !force {
+                return Err(Error::input(format!(
+                    "{}: already holds results (runs.csv); use --force to overwrite or choose another --out",
+                    out.display()
+                )));
+            }
+            if out.exists() && !out.is_dir() {
+                return Err(Error::input(format!("{}: exists and is not a directory", out.display())));
+            }
+            let campaign = Campaign::prepare(file)?;
+            let threads = threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+            if threads == 0 {
+                return Err(Error::input("--threads must be at least 1"));
+            }
+            let progress = Progress::new(campaign.run_count() as u64, quiet);
+            let results = campaign.run(threads, &progress)?;
+            write_results(&campaign, &results, &out)?;
+            print!("{}", campaign.summary_text(&results));
+            println!("results in {}", out.display());
+            Ok(())
+        }
+        Some(Command::Validate { scenario }) => {
+            let file = ScenarioFile::load(&scenario)?;
+            for source in &file.scenario.fields {
+                if let usar::scenario::FieldSource::File(path) = source {
+                    files::load(&file.resolve(path)).map_err(|e| e.context(scenario.display()))?;
+                }
+            }
+            let s = &file.scenario;
+            println!(
+                "ok: scenario '{}': {} fields x {} runs x {} teams = {} runs",
+                s.name,
+                s.field_count(),
+                s.runs,
+                s.teams.len(),
+                s.run_count()
+            );
+            Ok(())
+        }
+    }
+}
+
+/// `usar` with no arguments: the quickstart campaign, headless, summary only.
+fn quickstart() -> Result<()> {
+    let file = ScenarioFile::parse(QUICKSTART.as_bytes(), Path::new("scenes/quickstart.ron"))?;
+    let campaign = Campaign::prepare(file)?;
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let results = campaign.run(threads, &Progress::new(campaign.run_count() as u64, false))?;
+    print!("{}", campaign.summary_text(&results));
+    println!("(usar --help lists the commands; `usar run scenes/quickstart.ron --out DIR` writes the results)");
+    Ok(())
+}
+
+fn victims_json(map: &FieldMap) -> serde_json::Value {
+    json!(map.victims().iter().map(|v| [v.x, v.y]).collect::<Vec<_>>())
+}
+
+fn sim_json(map: &FieldMap, c: Complexity, algorithm: Algorithm, agents: u32, seed: u64, o: &RunOutcome) -> serde_json::Value {
+    let milestones = |i: usize| o.coverage_steps[i];
+    json!({
+        "field": {
+            "width": map.width(), "height": map.height(),
+            "free_cells": map.free_cells(), "reachable_cells": o.reachable_cells,
+            "victims": victims_json(map), "fdp": c.fdp, "fdo": c.fdo,
+        },
+        "algorithm": algorithm.name(), "agents": agents, "seed": seed,
+        "steps": o.steps, "stop_reason": o.stop_reason.map(|r| r.name()),
+        "first_discovery_step": o.first_discovery_step,
+        "victim_discovery_steps": o.victim_discovery_steps,
+        "coverage": o.coverage,
+        "coverage_steps": {"50": milestones(0), "60": milestones(1), "90": milestones(2), "95": milestones(3), "100": milestones(4)},
+        "agent_steps": o.agent_steps, "p_ea": o.p_ea, "q_ee": o.q_ee,
+        "hours": o.hours, "area_m2": o.area_m2,
+        "q_ee_m2_per_hour": o.q_ee_m2_per_hour, "r_sc_m2_per_hour": o.r_sc_m2_per_hour,
+        "pmf": o.pmf,
+    })
+}
+
+fn print_outcome(map: &FieldMap, c: Complexity, algorithm: Algorithm, agents: u32, seed: u64, o: &RunOutcome) {
+    let step = |s: Option<u64>| s.map_or("-".to_string(), |s| format!("{s} ({:.2} h)", s as f64 * 36.0 / 3600.0));
+    println!(
+        "field {}x{}: {} reachable cells, {} victims, FDP {:.3}, FDO {:.3}",
+        map.width(),
+        map.height(),
+        o.reachable_cells,
+        map.victims().len(),
+        c.fdp,
+        c.fdo
+    );
+    println!("{algorithm} x{agents}, seed {seed}: stopped after {} by {}", step(Some(o.steps)), o.stop_reason.map_or("-", |r| r.name()));
+    println!("first victim found at step {}", step(o.first_discovery_step));
+    println!(
+        "coverage {:.1} % ({} of {} cells, {:.2} m²); p_EA {:.2} %, Q_EE {:.2} %, R_SC {} m²/h",
+        100.0 * o.coverage,
+        o.covered_cells,
+        o.reachable_cells,
+        o.area_m2,
+        o.p_ea,
+        o.q_ee,
+        o.r_sc_m2_per_hour.map_or("-".into(), |r| format!("{r:.3}"))
+    );
+}

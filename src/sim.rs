@@ -138,9 +138,27 @@ impl RunConfig {
         Self { team, stop: StopRule::FirstVictim, max_steps: 1_000_000, battery: None, pmf_slot: 100, trace_every: None }
     }
 
+    /// Rejects rules that cannot hold on any field.
+    pub fn validate_rules(&self) -> Result<()> {
+        self.stop.validate()?;
+        if self.max_steps == 0 {
+            return Err(Error::input("max_steps must be at least 1"));
+        }
+        if self.pmf_slot == 0 {
+            return Err(Error::input("pmf_slot must be at least 1"));
+        }
+        if self.trace_every == Some(0) {
+            return Err(Error::input("trace_every must be at least 1"));
+        }
+        if self.battery == Some(0) {
+            return Err(Error::input("a battery needs at least 1 step"));
+        }
+        Ok(())
+    }
+
     /// Rejects a configuration that cannot run on `field`.
     pub fn validate(&self, field: &FieldMap) -> Result<()> {
-        self.stop.validate()?;
+        self.validate_rules()?;
         if self.team.is_empty() {
             return Err(Error::input("a team needs at least 1 agent"));
         }
@@ -160,18 +178,6 @@ impl RunConfig {
                 field.victims().len(),
                 crate::field::MAX_VICTIMS_PER_FIELD
             )));
-        }
-        if self.max_steps == 0 {
-            return Err(Error::input("max_steps must be at least 1"));
-        }
-        if self.pmf_slot == 0 {
-            return Err(Error::input("pmf_slot must be at least 1"));
-        }
-        if self.trace_every == Some(0) {
-            return Err(Error::input("trace_every must be at least 1"));
-        }
-        if self.battery == Some(0) {
-            return Err(Error::input("a battery needs at least 1 step"));
         }
         Ok(())
     }

@@ -1,0 +1,84 @@
+//! Summary statistics for campaign results: mean, standard deviation, 95 % confidence
+//! intervals (Student t) and Pearson correlation with its significance.
+
+use statrs::distribution::{ContinuousCDF, StudentsT};
+
+/// Mean, sample standard deviation and 95 % CI of the mean of a sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Summary {
+    pub n: usize,
+    pub mean: f64,
+    pub std: f64,
+    pub ci95: (f64, f64),
+}
+
+impl Summary {
+    /// `None` for an empty sample; a single value has std 0 and a CI of just that value.
+    pub fn of(xs: &[f64]) -> Option<Self> {
+        let n = xs.len();
+        if n == 0 {
+            return None;
+        }
+        let mean = xs.iter().sum::<f64>() / n as f64;
+        if n == 1 {
+            return Some(Self { n, mean, std: 0.0, ci95: (mean, mean) });
+        }
+        let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+        let std = var.sqrt();
+        let t = StudentsT::new(0.0, 1.0, (n - 1) as f64).expect("n > 1").inverse_cdf(0.975);
+        let half = t * std / (n as f64).sqrt();
+        Some(Self { n, mean, std, ci95: (mean - half, mean + half) })
+    }
+}
+
+/// Pearson's r between paired samples and the two-sided p-value of r ≠ 0
+/// (t = r·√(n−2)/√(1−r²) with n−2 degrees of freedom). `None` below 3 pairs or without spread.
+pub fn pearson(xs: &[f64], ys: &[f64]) -> Option<(f64, f64)> {
+    assert_eq!(xs.len(), ys.len(), "paired samples");
+    let n = xs.len();
+    if n < 3 {
+        return None;
+    }
+    let mx = xs.iter().sum::<f64>() / n as f64;
+    let my = ys.iter().sum::<f64>() / n as f64;
+    let sxy: f64 = xs.iter().zip(ys).map(|(x, y)| (x - mx) * (y - my)).sum();
+    let sxx: f64 = xs.iter().map(|x| (x - mx).powi(2)).sum();
+    let syy: f64 = ys.iter().map(|y| (y - my).powi(2)).sum();
+    if sxx == 0.0 || syy == 0.0 {
+        return None;
+    }
+    let r = (sxy / (sxx * syy).sqrt()).clamp(-1.0, 1.0);
+    let df = (n - 2) as f64;
+    let p = if r.abs() == 1.0 {
+        0.0
+    } else {
+        let t = r * (df / (1.0 - r * r)).sqrt();
+        2.0 * (1.0 - StudentsT::new(0.0, 1.0, df).expect("df > 0").cdf(t.abs()))
+    };
+    Some((r, p))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn summary_matches_hand_values() {
+        let s = Summary::of(&[2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0]).unwrap();
+        assert_eq!(s.mean, 5.0);
+        assert!((s.std - 2.138_089_935).abs() < 1e-6);
+        // t(0.975, 7) = 2.364624
+        assert!((s.ci95.1 - (5.0 + 2.364_624 * s.std / 8f64.sqrt())).abs() < 1e-4);
+        assert!(Summary::of(&[]).is_none());
+    }
+
+    #[test]
+    fn pearson_matches_hand_values() {
+        let (r, p) = pearson(&[1.0, 2.0, 3.0, 4.0, 5.0], &[2.0, 4.0, 5.0, 4.0, 5.0]).unwrap();
+        assert!((r - 0.774_596_669).abs() < 1e-6, "{r}");
+        assert!((p - 0.124_1).abs() < 1e-3, "{p}");
+        let (r, _) = pearson(&[1.0, 2.0, 3.0], &[3.0, 2.0, 1.0]).unwrap();
+        assert_eq!(r, -1.0);
+        assert!(pearson(&[1.0, 1.0, 1.0], &[1.0, 2.0, 3.0]).is_none());
+    }
+}

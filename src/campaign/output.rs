@@ -1,0 +1,350 @@
+//! What `usar run` writes (SPEC §10): runs.csv, summary.csv, fields.csv, correlations.csv,
+//! pmf.csv, coverage.csv (with a trace), the fields themselves, and manifest.json.
+//! Every file is written whole through a rename: a failed campaign leaves nothing half-done.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use serde_json::json;
+
+use super::{Campaign, RunRecord};
+use crate::error::{Error, Result, write_atomically};
+use crate::field::files;
+use crate::metrics::RunOutcome;
+use crate::stats::{Summary, pearson};
+
+/// The finished runs of a campaign, in key order.
+pub struct Results {
+    pub runs: Vec<RunRecord>,
+    pub wall_seconds: f64,
+    pub threads: usize,
+}
+
+fn opt<T: ToString>(v: Option<T>) -> String {
+    v.map_or(String::new(), |v| v.to_string())
+}
+
+fn joined<T>(xs: &[T], f: impl Fn(&T) -> String) -> String {
+    xs.iter().map(f).collect::<Vec<_>>().join(";")
+}
+
+fn csv_bytes(header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> Result<Vec<u8>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let fail = |e: csv::Error| Error::internal(format!("CSV: {e}"));
+    w.write_record(header).map_err(fail)?;
+    for row in rows {
+        w.write_record(&row).map_err(fail)?;
+    }
+    w.into_inner().map_err(|e| Error::internal(format!("CSV: {e}")))
+}
+
+/// A metric of a run as a number, where the run has it.
+type Metric = (&'static str, fn(&RunOutcome) -> Option<f64>);
+
+const METRICS: [Metric; 6] = [
+    ("first_discovery_step", |o| o.first_discovery_step.map(|s| s as f64)),
+    ("steps", |o| Some(o.steps as f64)),
+    ("coverage", |o| Some(o.coverage)),
+    ("p_ea", |o| Some(o.p_ea)),
+    ("q_ee", |o| Some(o.q_ee)),
+    ("r_sc_m2_per_hour", |o| o.r_sc_m2_per_hour),
+];
+
+impl Campaign {
+    fn runs_csv(&self, results: &Results) -> Result<Vec<u8>> {
+        let s = &self.file.scenario;
+        let header = [
+            "scenario", "field", "goal", "run", "team", "team_name", "algorithm", "agents", "seed", "steps",
+            "stop_reason", "first_discovery_step", "victim_discovery_steps", "covered_cells", "reachable_cells",
+            "coverage", "coverage_50", "coverage_60", "coverage_90", "coverage_95", "coverage_100", "agent_steps",
+            "p_ea", "q_ee", "hours", "area_m2", "q_ee_m2_per_hour", "r_sc_m2_per_hour", "pmf",
+        ];
+        let rows = results.runs.iter().map(|r| {
+            let team = &s.teams[r.key.team];
+            let o = &r.outcome;
+            let mut row = vec![
+                s.name.clone(),
+                r.key.field.to_string(),
+                r.key.goal.to_string(),
+                r.key.run.to_string(),
+                r.key.team.to_string(),
+                team.label(),
+                team.algorithm.name().to_string(),
+                team.agents.to_string(),
+                r.seed.to_string(),
+                o.steps.to_string(),
+                o.stop_reason.map_or("", |s| s.name()).to_string(),
+                opt(o.first_discovery_step),
+                joined(&o.victim_discovery_steps, |v| opt(*v)),
+                o.covered_cells.to_string(),
+                o.reachable_cells.to_string(),
+                o.coverage.to_string(),
+            ];
+            row.extend(o.coverage_steps.iter().map(|c| opt(*c)));
+            row.extend([
+                joined(&o.agent_steps, u32::to_string),
+                o.p_ea.to_string(),
+                o.q_ee.to_string(),
+                o.hours.to_string(),
+                o.area_m2.to_string(),
+                opt(o.q_ee_m2_per_hour),
+                opt(o.r_sc_m2_per_hour),
+                joined(&o.pmf, f64::to_string),
+            ]);
+            row
+        });
+        csv_bytes(&header, rows)
+    }
+
+    fn fields_csv(&self) -> Result<Vec<u8>> {
+        let header = [
+            "field", "source", "width", "height", "free_cells", "reachable_cells", "victims", "fdp", "fdo", "fdp_2d",
+            "fdo_2d", "attempts",
+        ];
+        let rows = self.fields.iter().map(|f| {
+            let c = f.complexity;
+            vec![
+                f.index.to_string(),
+                f.source.clone(),
+                f.map.width().to_string(),
+                f.map.height().to_string(),
+                f.map.free_cells().to_string(),
+                f.map.reachable_cells().to_string(),
+                f.map.victims().len().to_string(),
+                c.fdp.to_string(),
+                c.fdo.to_string(),
+                c.fdp_2d.to_string(),
+                c.fdo_2d.to_string(),
+                f.attempts.to_string(),
+            ]
+        });
+        csv_bytes(&header, rows)
+    }
+
+    /// Runs of one team, optionally on one field.
+    fn group<'a>(&self, results: &'a Results, team: usize, field: Option<usize>) -> Vec<&'a RunOutcome> {
+        results
+            .runs
+            .iter()
+            .filter(|r| r.key.team == team && field.is_none_or(|f| r.key.field == f))
+            .map(|r| &r.outcome)
+            .collect()
+    }
+
+    fn summary_csv(&self, results: &Results) -> Result<Vec<u8>> {
+        let header =
+            ["field", "team", "team_name", "metric", "runs", "n", "mean", "std", "ci95_low", "ci95_high"];
+        let mut rows = Vec::new();
+        for (t, team) in self.file.scenario.teams.iter().enumerate() {
+            let scopes = std::iter::once(None).chain((0..self.fields.len()).map(Some));
+            for field in scopes {
+                let group = self.group(results, t, field);
+                for (name, metric) in METRICS {
+                    let xs: Vec<f64> = group.iter().filter_map(|o| metric(o)).collect();
+                    let Some(s) = Summary::of(&xs) else { continue };
+                    rows.push(vec![
+                        field.map_or("all".to_string(), |f| f.to_string()),
+                        t.to_string(),
+                        team.label(),
+                        name.to_string(),
+                        group.len().to_string(),
+                        s.n.to_string(),
+                        s.mean.to_string(),
+                        s.std.to_string(),
+                        s.ci95.0.to_string(),
+                        s.ci95.1.to_string(),
+                    ]);
+                }
+            }
+        }
+        csv_bytes(&header, rows)
+    }
+
+    /// Fig 3.5: per team, Pearson r of the per-field mean discovery step against FDP and FDO.
+    pub fn correlations(&self, results: &Results) -> Vec<Correlation> {
+        let mut out = Vec::new();
+        for t in 0..self.file.scenario.teams.len() {
+            let mut per_field = Vec::new();
+            for f in &self.fields {
+                let xs: Vec<f64> =
+                    self.group(results, t, Some(f.index)).iter().filter_map(|o| o.first_discovery_step).map(|s| s as f64).collect();
+                if let Some(s) = Summary::of(&xs) {
+                    per_field.push((f.complexity, s.mean));
+                }
+            }
+            let means: Vec<f64> = per_field.iter().map(|p| p.1).collect();
+            for (against, index) in [("fdp", 0), ("fdo", 1)] {
+                let xs: Vec<f64> = per_field.iter().map(|p| if index == 0 { p.0.fdp } else { p.0.fdo }).collect();
+                if let Some((r, p)) = pearson(&xs, &means) {
+                    out.push(Correlation { team: t, against, r, p, fields: xs.len() });
+                }
+            }
+        }
+        out
+    }
+
+    fn correlations_csv(&self, results: &Results) -> Result<Vec<u8>> {
+        let header = ["team", "team_name", "metric", "against", "pearson_r", "p_value", "fields"];
+        let rows = self.correlations(results).into_iter().map(|c| {
+            vec![
+                c.team.to_string(),
+                self.file.scenario.teams[c.team].label(),
+                "mean_first_discovery_step".into(),
+                c.against.into(),
+                c.r.to_string(),
+                c.p.to_string(),
+                c.fields.to_string(),
+            ]
+        });
+        csv_bytes(&header, rows)
+    }
+
+    /// eq 3.5 per field and team: the mean over runs of each slot's new-cell probability,
+    /// over the runs that lasted into that slot (later slots of shorter runs are empty).
+    fn pmf_csv(&self, results: &Results) -> Result<Vec<u8>> {
+        let slot = self.file.scenario.pmf_slot as u64;
+        let header = ["field", "team", "team_name", "slot", "first_step", "last_step", "runs", "mean_p"];
+        let mut rows = Vec::new();
+        for (t, team) in self.file.scenario.teams.iter().enumerate() {
+            for f in 0..self.fields.len() {
+                let group = self.group(results, t, Some(f));
+                let slots = group.iter().map(|o| o.pmf.len()).max().unwrap_or(0);
+                for k in 0..slots {
+                    let xs: Vec<f64> = group.iter().filter_map(|o| o.pmf.get(k).copied()).collect();
+                    let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+                    rows.push(vec![
+                        f.to_string(),
+                        t.to_string(),
+                        team.label(),
+                        (k + 1).to_string(),
+                        (k as u64 * slot + 1).to_string(),
+                        ((k as u64 + 1) * slot).to_string(),
+                        xs.len().to_string(),
+                        mean.to_string(),
+                    ]);
+                }
+            }
+        }
+        csv_bytes(&header, rows)
+    }
+
+    fn coverage_csv(&self, results: &Results) -> Result<Vec<u8>> {
+        let header = ["field", "goal", "run", "team", "step", "covered_cells", "coverage"];
+        let rows = results.runs.iter().flat_map(|r| {
+            r.outcome.coverage_trace.iter().map(move |&(step, covered)| {
+                vec![
+                    r.key.field.to_string(),
+                    r.key.goal.to_string(),
+                    r.key.run.to_string(),
+                    r.key.team.to_string(),
+                    step.to_string(),
+                    covered.to_string(),
+                    (covered as f64 / r.outcome.reachable_cells.max(1) as f64).to_string(),
+                ]
+            })
+        });
+        csv_bytes(&header, rows)
+    }
+
+    fn manifest(&self, results: &Results) -> String {
+        let s = &self.file.scenario;
+        let m = json!({
+            "program": "usar",
+            "version": env!("CARGO_PKG_VERSION"),
+            "scenario": s.name,
+            "scenario_file": self.file.path.display().to_string(),
+            "scenario_hash": self.file.hash,
+            "seed": s.seed,
+            "fields": self.fields.len(),
+            "runs_per_field": s.runs,
+            "teams": s.teams.iter().map(|t| t.label()).collect::<Vec<_>>(),
+            "runs": results.runs.len(),
+            "shards_done": ["1/1"],
+            "threads": results.threads,
+            "wall_seconds": results.wall_seconds,
+        });
+        serde_json::to_string_pretty(&m).expect("JSON") + "\n"
+    }
+
+    /// A plain-text summary: per team the main metrics, and the Fig 3.5 correlations.
+    pub fn summary_text(&self, results: &Results) -> String {
+        let s = &self.file.scenario;
+        let mut out = String::new();
+        let _ = writeln!(
+            out,
+            "scenario {}: {} fields x {} runs x {} teams = {} runs in {:.2} s ({} threads)",
+            s.name,
+            self.fields.len(),
+            s.runs,
+            s.teams.len(),
+            results.runs.len(),
+            results.wall_seconds,
+            results.threads
+        );
+        let _ = writeln!(out, "{:<16} {:>6} {:>22} {:>12} {:>9} {:>8} {:>8}", "team", "runs", "first discovery (sd)", "steps", "coverage", "p_EA", "Q_EE");
+        for (t, team) in s.teams.iter().enumerate() {
+            let g = self.group(results, t, None);
+            let stat = |m: fn(&RunOutcome) -> Option<f64>| Summary::of(&g.iter().filter_map(|o| m(o)).collect::<Vec<_>>());
+            let found = g.iter().filter(|o| o.first_discovery_step.is_some()).count();
+            let disc = stat(METRICS[0].1).map_or("-".into(), |d| format!("{:.1} ({:.1}) [{found}/{}]", d.mean, d.std, g.len()));
+            let mean = |i: usize| stat(METRICS[i].1).map_or(f64::NAN, |d| d.mean);
+            let _ = writeln!(
+                out,
+                "{:<16} {:>6} {:>22} {:>12.1} {:>9.3} {:>8.2} {:>8.2}",
+                team.label(),
+                g.len(),
+                disc,
+                mean(1),
+                mean(2),
+                mean(3),
+                mean(4)
+            );
+        }
+        let corr = self.correlations(results);
+        if !corr.is_empty() {
+            let _ = writeln!(out, "mean first-discovery step per field against complexity (Fig 3.5):");
+            for c in corr {
+                let _ = writeln!(
+                    out,
+                    "  {:<16} vs {}: pearson r = {:+.3} (p = {:.2e}, {} fields)",
+                    s.teams[c.team].label(),
+                    c.against.to_uppercase(),
+                    c.r,
+                    c.p,
+                    c.fields
+                );
+            }
+        }
+        out
+    }
+}
+
+/// A correlation of the per-field mean discovery step with a complexity index.
+#[derive(Debug, Clone, Copy)]
+pub struct Correlation {
+    pub team: usize,
+    pub against: &'static str,
+    pub r: f64,
+    pub p: f64,
+    pub fields: usize,
+}
+
+/// Writes every output file of a campaign into `dir` (created if needed).
+pub fn write_results(campaign: &Campaign, results: &Results, dir: &Path) -> Result<()> {
+    let fields_dir = dir.join("fields");
+    std::fs::create_dir_all(&fields_dir)
+        .map_err(|e| Error::internal(format!("{}: cannot create: {e}", fields_dir.display())))?;
+    for f in &campaign.fields {
+        files::save(&f.map, &fields_dir.join(format!("field_{:04}.ron", f.index)))?;
+    }
+    write_atomically(&dir.join("fields.csv"), &campaign.fields_csv()?)?;
+    write_atomically(&dir.join("summary.csv"), &campaign.summary_csv(results)?)?;
+    write_atomically(&dir.join("correlations.csv"), &campaign.correlations_csv(results)?)?;
+    write_atomically(&dir.join("pmf.csv"), &campaign.pmf_csv(results)?)?;
+    if campaign.file.scenario.trace_every.is_some() {
+        write_atomically(&dir.join("coverage.csv"), &campaign.coverage_csv(results)?)?;
+    }
+    write_atomically(&dir.join("manifest.json"), campaign.manifest(results).as_bytes())?;
+    // runs.csv last: its presence marks a complete campaign directory.
+    write_atomically(&dir.join("runs.csv"), &campaign.runs_csv(results)?)
+}
