@@ -8,11 +8,11 @@ use bevy::prelude::*;
 
 use super::{Agent, AgentState, Arrived, Battery, BelievedPose, Intent, Pose, StepsTaken};
 use crate::field::Field;
-use crate::sim::{ResetSet, SimReset, SimStep, StepSet};
+use crate::sim::{SimStep, StepSet};
 
 pub(super) fn plugin(app: &mut App) {
+    app.init_resource::<Claims>();
     app.add_systems(SimStep, (claim_cells.in_set(StepSet::Resolve), move_agents.in_set(StepSet::Move)));
-    app.add_systems(SimReset, size_claims.in_set(ResetSet::Clear));
 }
 
 const UNCLAIMED: u16 = u16::MAX;
@@ -21,11 +21,10 @@ const UNCLAIMED: u16 = u16::MAX;
 #[derive(Resource, Debug, Default)]
 pub struct Claims(Vec<u16>);
 
-fn size_claims(mut commands: Commands, field: Res<Field>) {
-    commands.insert_resource(Claims(vec![UNCLAIMED; field.map().cell_count()]));
-}
-
-fn claim_cells(field: Res<Field>, mut claims: ResMut<Claims>, agents: Query<(&Agent, &Intent, &AgentState)>) {
+pub(crate) fn claim_cells(field: Res<Field>, mut claims: ResMut<Claims>, agents: Query<(&Agent, &Intent, &AgentState)>) {
+    if claims.0.len() != field.map().cell_count() {
+        claims.0 = vec![UNCLAIMED; field.map().cell_count()];
+    }
     for (agent, intent, state) in &agents {
         if *state == AgentState::Active
             && let Some(i) = intent.0.and_then(|t| field.index(t))
@@ -37,7 +36,7 @@ fn claim_cells(field: Res<Field>, mut claims: ResMut<Claims>, agents: Query<(&Ag
 
 /// Winners move, every active agent spends a step, spent batteries finish their agents.
 #[allow(clippy::type_complexity)]
-fn move_agents(
+pub(crate) fn move_agents(
     mut field: ResMut<Field>,
     mut claims: ResMut<Claims>,
     mut agents: Query<(
@@ -76,5 +75,65 @@ fn move_agents(
                 *state = AgentState::Finished;
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use bevy::ecs::system::RunSystemOnce;
+
+    use super::*;
+    use crate::field::{files, spawn_field};
+
+    fn agent_at(world: &mut World, id: u16, at: IVec2, aim: Option<IVec2>) -> Entity {
+        let e = world.spawn((Agent { id }, Pose(at), BelievedPose(at), Intent(aim))).id();
+        world.resource_mut::<Field>().set_occupant(at, Some(e));
+        e
+    }
+
+    #[test]
+    fn the_lowest_id_takes_a_contested_cell_and_the_other_waits() {
+        let mut world = World::new();
+        spawn_field(&mut world, Arc::new(files::from_rows(&["...", "..."]).unwrap()));
+        world.init_resource::<Claims>();
+        let target = IVec2::new(1, 0);
+        // Spawned high id first, so that processing order and id order differ.
+        let high = agent_at(&mut world, 7, IVec2::new(2, 0), Some(target));
+        let low = agent_at(&mut world, 3, IVec2::new(0, 0), Some(target));
+        world.run_system_once(claim_cells).unwrap();
+        world.run_system_once(move_agents).unwrap();
+        assert_eq!(world.get::<Pose>(low).unwrap().0, target);
+        assert_eq!(world.get::<Pose>(high).unwrap().0, IVec2::new(2, 0));
+        let field = world.resource::<Field>();
+        assert_eq!(field.occupant(target), Some(low));
+        assert_eq!(field.occupant(IVec2::new(0, 0)), None);
+        assert_eq!(field.occupant(IVec2::new(2, 0)), Some(high));
+        // Both spent the step; only the winner arrived.
+        assert_eq!(world.get::<StepsTaken>(high).unwrap().0, 1);
+        assert!(world.get::<Arrived>(low).unwrap().0 && !world.get::<Arrived>(high).unwrap().0);
+        // The claim was cleared: next step the loser may take the cell the winner left.
+        world.get_mut::<Intent>(high).unwrap().0 = Some(IVec2::new(2, 1));
+        world.run_system_once(claim_cells).unwrap();
+        world.run_system_once(move_agents).unwrap();
+        assert_eq!(world.get::<Pose>(high).unwrap().0, IVec2::new(2, 1));
+    }
+
+    #[test]
+    fn a_spent_battery_finishes_the_agent() {
+        let mut world = World::new();
+        spawn_field(&mut world, Arc::new(files::from_rows(&["...."]).unwrap()));
+        world.init_resource::<Claims>();
+        let a = agent_at(&mut world, 0, IVec2::new(0, 0), Some(IVec2::new(1, 0)));
+        world.entity_mut(a).insert(Battery(1));
+        world.run_system_once(claim_cells).unwrap();
+        world.run_system_once(move_agents).unwrap();
+        assert_eq!(*world.get::<AgentState>(a).unwrap(), AgentState::Finished);
+        world.get_mut::<Intent>(a).unwrap().0 = Some(IVec2::new(2, 0));
+        world.run_system_once(claim_cells).unwrap();
+        world.run_system_once(move_agents).unwrap();
+        assert_eq!(world.get::<Pose>(a).unwrap().0, IVec2::new(1, 0), "a finished agent stays");
+        assert_eq!(world.get::<StepsTaken>(a).unwrap().0, 1);
     }
 }

@@ -110,14 +110,22 @@ fn from_ron(bytes: &[u8]) -> Result<FieldMap> {
     if file.rows.len() != file.height as usize {
         return Err(Error::input(format!("{} rows for a height of {}", file.rows.len(), file.height)));
     }
-    let mut kinds = vec![CellKind::Obstacle; file.width as usize * file.height as usize];
-    for (r, row) in file.rows.iter().enumerate() {
-        let y = file.height as usize - 1 - r;
-        if row.chars().count() != file.width as usize {
-            return Err(Error::input(format!("row {r} has {} cells for a width of {}", row.chars().count(), file.width)));
+    let kinds = parse_rows(&file.rows, file.width)?;
+    let victims = file.victims.iter().map(|&(x, y)| IVec2::new(x, y)).collect();
+    FieldMap::from_kinds(file.width, file.height, kinds, victims, IVec2::new(file.entrance.0, file.entrance.1))
+}
+
+/// Cell kinds, south row first, from rows of `.` `@` `V` listed north first.
+fn parse_rows(rows: &[impl AsRef<str>], width: u32) -> Result<Vec<CellKind>> {
+    let mut kinds = vec![CellKind::Obstacle; width as usize * rows.len()];
+    for (r, row) in rows.iter().enumerate() {
+        let row = row.as_ref();
+        if row.chars().count() != width as usize {
+            return Err(Error::input(format!("row {r} has {} cells for a width of {width}", row.chars().count())));
         }
+        let y = (rows.len() - 1 - r) * width as usize;
         for (x, c) in row.chars().enumerate() {
-            kinds[y * file.width as usize + x] = match c {
+            kinds[y + x] = match c {
                 '.' => CellKind::Free,
                 '@' => CellKind::Obstacle,
                 'V' => CellKind::Victim,
@@ -125,8 +133,7 @@ fn from_ron(bytes: &[u8]) -> Result<FieldMap> {
             };
         }
     }
-    let victims = file.victims.iter().map(|&(x, y)| IVec2::new(x, y)).collect();
-    FieldMap::from_kinds(file.width, file.height, kinds, victims, IVec2::new(file.entrance.0, file.entrance.1))
+    Ok(kinds)
 }
 
 /// Groups victim cells into 2×2 blocks (formats without a victim list), south-west cells in
@@ -168,6 +175,14 @@ fn victims_from_cells(width: u32, height: u32, kinds: &[CellKind]) -> Result<Vec
         victims.push(sw);
     }
     Ok(victims)
+}
+
+/// A field from rows of `.` (free), `@` (obstacle) and `V` (victim), north row first: the
+/// quick way to hand-make a field for a test or an example. The entrance is the free cell
+/// nearest (0,0).
+pub fn from_rows(rows: &[&str]) -> Result<FieldMap> {
+    let width = rows.first().map_or(0, |r| r.chars().count()) as u32;
+    from_terrain(width, rows.len() as u32, parse_rows(rows, width)?)
 }
 
 /// A field from terrain alone: victims from the victim cells, entrance the free cell nearest

@@ -132,8 +132,10 @@ fn place_victims(field: &mut FieldMap, count: u32, rng: &mut SimRng) -> Result<(
                 "{count} separate 2x2 victims do not fit in a {w}x{h} field away from the entrance"
             )));
         }
-        let sw = free[rng.random_range(0..free.len() as u32) as usize];
-        placed.push(sw);
+        placed.push(free[rng.random_range(0..free.len() as u32) as usize]);
+    }
+    placed.sort_by_key(|v| (v.y, v.x));
+    for sw in placed {
         field.push_victim(sw);
     }
     Ok(())

@@ -77,6 +77,7 @@ impl FieldMap {
         }
         field.kinds = kinds;
         field.victims = victims;
+        field.victims.sort_by_key(|v| (v.y, v.x));
         field.entrance = entrance;
         field.check()?;
         Ok(field)
@@ -128,7 +129,8 @@ impl FieldMap {
         self.entrance
     }
 
-    /// Victims by their south-west cell, in placement order (victim index = list index).
+    /// Victims by their south-west cell, ordered south to north, then west to east
+    /// (victim index = list index, the same in every file format).
     pub fn victims(&self) -> &[Pos] {
         &self.victims
     }

@@ -1,0 +1,183 @@
+//! The command line as users and other tools meet it (SPEC §10): outputs, determinism across
+//! thread counts, and bad input (one `error:` line, exit 2, nothing half-written).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn usar(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_usar")).args(args).output().expect("usar runs")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("usar-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn write(path: &Path, text: &str) -> PathBuf {
+    std::fs::write(path, text).unwrap();
+    path.to_path_buf()
+}
+
+const SMALL: &str = r#"Scenario(
+    name: "small",
+    seed: 9,
+    fields: [Generate(size: (20, 20), count: 3, victims: 1, generators: 2)],
+    runs: 7,
+    teams: [Team(algorithm: Brw, agents: 3), Team(algorithm: Brw, agents: 1, name: "solo")],
+    stop: FirstVictim,
+    max_steps: 100000,
+)"#;
+
+/// Asserts a failure with exit code 2 and a single `error:` line mentioning `needle`.
+fn assert_bad_input(out: &Output, needle: &str) {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "stderr: {stderr}");
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert_eq!(lines.len(), 1, "one line: {stderr}");
+    assert!(lines[0].starts_with("error: "), "{stderr}");
+    assert!(lines[0].contains(needle), "'{needle}' in: {stderr}");
+}
+
+#[test]
+fn runs_csv_does_not_depend_on_the_thread_count() {
+    let dir = tmp("threads");
+    let scenario = write(&dir.join("small.ron"), SMALL);
+    let mut csvs = Vec::new();
+    for threads in ["1", "2", "3"] {
+        let out_dir = dir.join(format!("out{threads}"));
+        let out = usar(&["run", scenario.to_str().unwrap(), "--out", out_dir.to_str().unwrap(), "--threads", threads]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        csvs.push(std::fs::read(out_dir.join("runs.csv")).unwrap());
+        for f in ["summary.csv", "manifest.json", "fields.csv", "correlations.csv", "pmf.csv", "fields/field_0002.ron"] {
+            assert!(out_dir.join(f).exists(), "{f} written");
+        }
+    }
+    assert!(csvs.windows(2).all(|w| w[0] == w[1]), "runs.csv differs between thread counts");
+    let text = String::from_utf8(csvs.remove(0)).unwrap();
+    assert_eq!(text.lines().count(), 1 + 3 * 7 * 2, "header + fields x runs x teams");
+    assert!(text.starts_with("scenario,field,goal,run,team,team_name,algorithm,agents,seed,steps,"));
+}
+
+#[test]
+fn existing_results_are_kept_unless_forced() {
+    let dir = tmp("force");
+    let scenario = write(&dir.join("small.ron"), SMALL);
+    let out_dir = dir.join("out");
+    let args = ["run", scenario.to_str().unwrap(), "--out", out_dir.to_str().unwrap(), "-q"];
+    assert!(usar(&args).status.success());
+    let before = std::fs::read(out_dir.join("runs.csv")).unwrap();
+    assert_bad_input(&usar(&args), "already holds results");
+    assert_eq!(std::fs::read(out_dir.join("runs.csv")).unwrap(), before);
+    let mut forced = args.to_vec();
+    forced.push("--force");
+    assert!(usar(&forced).status.success());
+}
+
+#[test]
+fn generate_fd_and_sim_work_through_every_field_format() {
+    let dir = tmp("formats");
+    let mut fdps = Vec::new();
+    for ext in ["ron", "png", "map"] {
+        let path = dir.join(format!("f.{ext}"));
+        let p = path.to_str().unwrap();
+        let out = usar(&["generate", "--size", "33x33", "--victims", "2", "--seed", "4", "--out", p, "--json"]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let generated: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        for key in ["width", "height", "free_cells", "victims", "fdp", "fdo", "seed"] {
+            assert!(generated.get(key).is_some(), "generate --json has {key}");
+        }
+        let fd: serde_json::Value = serde_json::from_slice(&usar(&["fd", p, "--json"]).stdout).unwrap();
+        assert_eq!(fd["fdp"], generated["fdp"], "{ext}: fd of the saved field");
+        fdps.push(fd["fdp"].as_f64().unwrap());
+        let out = usar(&["sim", "--field", p, "--algorithm", "brw", "--agents", "3", "--seed", "1", "--json"]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let sim: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        for key in [
+            "field", "algorithm", "agents", "seed", "steps", "stop_reason", "first_discovery_step",
+            "victim_discovery_steps", "coverage", "coverage_steps", "agent_steps", "p_ea", "q_ee",
+        ] {
+            assert!(sim.get(key).is_some(), "sim --json has {key}");
+        }
+        for key in ["width", "height", "free_cells", "reachable_cells", "victims", "fdp", "fdo"] {
+            assert!(sim["field"].get(key).is_some(), "sim --json field has {key}");
+        }
+        for key in ["50", "60", "90", "95", "100"] {
+            assert!(sim["coverage_steps"].get(key).is_some());
+        }
+        assert_eq!(sim["field"]["victims"], generated["victims"]);
+    }
+    assert!(fdps.windows(2).all(|w| w[0] == w[1]));
+}
+
+#[test]
+fn fdp_band_fields_land_inside_the_band() {
+    let dir = tmp("band");
+    for seed in 0..6 {
+        let p = dir.join(format!("f{seed}.ron"));
+        let out = usar(&["generate", "--size", "33x33", "--seed", &seed.to_string(), "--fdp-band", "2.45..2.75", "--out", p.to_str().unwrap(), "--json"]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let fdp = v["fdp"].as_f64().unwrap();
+        assert!((2.45..=2.75).contains(&fdp), "seed {seed}: FDP {fdp}");
+    }
+}
+
+#[test]
+fn malformed_scenarios_name_file_line_and_column() {
+    let dir = tmp("malformed");
+    let out_dir = dir.join("out");
+    let bad = write(&dir.join("bad.ron"), "Scenario(\n    name: \"x\",\n    fields: [Generate(size: (33, 33)],\n)");
+    let out = usar(&["run", bad.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]);
+    assert_bad_input(&out, &format!("{}:3:", bad.display()));
+    assert!(!out_dir.exists(), "nothing written on bad input");
+
+    let unknown = write(&dir.join("unknown.ron"), &SMALL.replace("runs: 7,", "runs: 7,\n    colour: 3,"));
+    let out = usar(&["run", unknown.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]);
+    assert_bad_input(&out, "colour");
+    assert_bad_input(&out, &format!("{}:6:", unknown.display()));
+    assert!(!out_dir.exists());
+
+    let out = usar(&["validate", unknown.to_str().unwrap()]);
+    assert_bad_input(&out, "colour");
+    let out = usar(&["validate", write(&dir.join("ok.ron"), SMALL).to_str().unwrap()]);
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("3 fields x 7 runs x 2 teams = 42 runs"));
+}
+
+#[test]
+fn impossible_fields_and_teams_are_bad_input() {
+    let dir = tmp("impossible");
+    let field = dir.join("f.ron");
+    let f = field.to_str().unwrap();
+    assert_bad_input(&usar(&["generate", "--size", "0x33", "--out", f]), "at least 1");
+    assert_bad_input(&usar(&["generate", "--size", "33x33", "--victims", "4", "--out", f]), "between 1 and 3");
+    assert!(!field.exists(), "no field file written on bad input");
+    assert_bad_input(&usar(&["generate", "--size", "33x33", "--out", dir.join("f.bmp").to_str().unwrap()]), "unsupported field format");
+
+    let tiny = write(&dir.join("tiny.map"), "type octile\nheight 2\nwidth 3\nmap\n...\n@@@\n");
+    let t = tiny.to_str().unwrap();
+    assert_bad_input(&usar(&["sim", "--field", t, "--agents", "4"]), "only 3 free cells");
+    let scenario = write(&dir.join("s.ron"), &SMALL.replace("Generate(size: (20, 20), count: 3, victims: 1, generators: 2)", "File(\"tiny.map\")").replace("agents: 3", "agents: 9"));
+    let out_dir = dir.join("out");
+    assert_bad_input(&usar(&["run", scenario.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]), "only 3 free cells");
+    assert!(!out_dir.exists());
+
+    assert_bad_input(&usar(&["sim", "--field", dir.join("missing.ron").to_str().unwrap()]), "missing.ron: cannot read");
+    assert_bad_input(&usar(&["run", dir.join("missing.ron").to_str().unwrap(), "--out", out_dir.to_str().unwrap()]), "cannot read");
+
+    let bad_map = write(&dir.join("bad.map"), "type octile\nheight 2\nwidth 3\nmap\n...\n@x@\n");
+    assert_bad_input(&usar(&["fd", bad_map.to_str().unwrap()]), "bad.map: 6:2: unknown map cell 'x'");
+    let bad_field = write(&dir.join("bad.ron"), "Field(width: 3, height: 1, entrance: (0, 0), rows: [\"...\"], victims: [], extra: 1)");
+    assert_bad_input(&usar(&["fd", bad_field.to_str().unwrap()]), "bad.ron: 1:");
+}
+
+#[test]
+fn no_arguments_runs_the_quickstart_headless() {
+    let out = usar(&[]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("scenario quickstart"), "{stdout}");
+    assert!(stdout.contains("brw-3"));
+}
