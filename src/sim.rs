@@ -162,8 +162,8 @@ impl RunConfig {
         if self.team.is_empty() {
             return Err(Error::input("a team needs at least 1 agent"));
         }
-        if self.team.len() > u16::MAX as usize - 1 {
-            return Err(Error::input(format!("{} agents: at most {} per run", self.team.len(), u16::MAX - 1)));
+        if self.team.len() > crate::field::MAX_AGENTS {
+            return Err(Error::input(format!("{} agents: at most {} per run", self.team.len(), crate::field::MAX_AGENTS)));
         }
         let reachable = field.reachable_cells();
         if self.team.len() > reachable {
@@ -195,10 +195,6 @@ pub struct StepCount(pub u64);
 #[derive(Resource, Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct RunStatus(pub Option<StopReason>);
 
-fn running(status: Res<RunStatus>) -> bool {
-    status.0.is_none()
-}
-
 fn tick(mut steps: ResMut<StepCount>) {
     steps.0 += 1;
 }
@@ -223,8 +219,7 @@ pub(super) fn plugin(app: &mut App) {
             StepSet::Record,
             StepSet::Stop,
         )
-            .chain()
-            .run_if(running),
+            .chain(),
     );
     app.configure_sets(SimReset, (ResetSet::Clear, ResetSet::Start, ResetSet::Record).chain());
     app.add_systems(SimStep, tick.in_set(StepSet::Clock));
@@ -267,15 +262,19 @@ impl Sim {
         self.reset.run(&mut self.world);
     }
 
-    /// One time step (nothing happens once the run has stopped).
+    /// One time step; nothing happens once the run has stopped. (Whoever drives the step
+    /// schedule decides whether it runs — the headless loop here, the app's play/pause —
+    /// so no system has to check.)
     pub fn step(&mut self) {
-        self.step.run(&mut self.world);
+        if self.stopped().is_none() {
+            self.step.run(&mut self.world);
+        }
     }
 
     /// Steps until the stop rule or the step cap ends the run.
     pub fn run(&mut self) -> RunOutcome {
         while self.stopped().is_none() {
-            self.step();
+            self.step.run(&mut self.world);
         }
         self.outcome()
     }

@@ -136,13 +136,13 @@ fn metrics_follow_their_equations() {
 }
 
 fn check_invariants(sim: &mut Sim) -> std::result::Result<(), TestCaseError> {
-    let poses: Vec<(Entity, IVec2)> =
-        sim.world_mut().query::<(Entity, &Pose)>().iter(sim.world()).map(|(e, p)| (e, p.0)).collect();
+    let poses: Vec<(u16, IVec2)> =
+        sim.world_mut().query::<(&Agent, &Pose)>().iter(sim.world()).map(|(a, p)| (a.id, p.0)).collect();
     let field = sim.world().resource::<Field>();
     let mut cells: Vec<IVec2> = poses.iter().map(|p| p.1).collect();
-    for &(e, p) in &poses {
+    for &(id, p) in &poses {
         prop_assert_eq!(field.kind(p), Some(CellKind::Free), "agent on a blocked cell");
-        prop_assert_eq!(field.occupant(p), Some(e), "index and pose disagree");
+        prop_assert_eq!(field.occupant(p), Some(id), "index and pose disagree");
     }
     cells.sort_by_key(|c| (c.x, c.y));
     cells.dedup();

@@ -6,7 +6,7 @@ mod sensing;
 
 use bevy::prelude::*;
 
-pub use sensing::{Seen, Window};
+pub use sensing::Window;
 
 use crate::brownian::BoxMuller;
 use crate::field::Pos;

@@ -22,12 +22,12 @@ const UNCLAIMED: u16 = u16::MAX;
 pub struct Claims(Vec<u16>);
 
 pub(crate) fn claim_cells(field: Res<Field>, mut claims: ResMut<Claims>, agents: Query<(&Agent, &Intent, &AgentState)>) {
-    if claims.0.len() != field.map().cell_count() {
-        claims.0 = vec![UNCLAIMED; field.map().cell_count()];
+    if claims.0.len() != field.slot_count() {
+        claims.0 = vec![UNCLAIMED; field.slot_count()];
     }
     for (agent, intent, state) in &agents {
         if *state == AgentState::Active
-            && let Some(i) = intent.0.and_then(|t| field.index(t))
+            && let Some(i) = intent.0.and_then(|t| field.slot(t))
         {
             claims.0[i] = claims.0[i].min(agent.id);
         }
@@ -40,7 +40,6 @@ pub(crate) fn move_agents(
     mut field: ResMut<Field>,
     mut claims: ResMut<Claims>,
     mut agents: Query<(
-        Entity,
         &Agent,
         &mut Intent,
         &mut Pose,
@@ -51,20 +50,18 @@ pub(crate) fn move_agents(
         Option<&mut Battery>,
     )>,
 ) {
-    for (entity, agent, mut intent, mut pose, mut believed, mut steps, mut state, mut arrived, battery) in &mut agents {
-        arrived.0 = false;
+    for (agent, mut intent, mut pose, mut believed, mut steps, mut state, mut arrived, battery) in &mut agents {
+        arrived.set_if_neq(Arrived(false));
         if *state != AgentState::Active {
             continue;
         }
         steps.0 += 1;
         if let Some(target) = intent.0.take()
-            && let Some(i) = field.index(target)
+            && let Some(i) = field.slot(target)
             && claims.0[i] == agent.id
         {
             claims.0[i] = UNCLAIMED;
-            debug_assert!(field.is_open(target), "agent {} aimed at a closed cell", agent.id);
-            field.set_occupant(pose.0, None);
-            field.set_occupant(target, Some(entity));
+            field.move_agent(pose.0, target, agent.id);
             believed.0 += target - pose.0;
             pose.0 = target;
             arrived.0 = true;
@@ -89,7 +86,7 @@ mod tests {
 
     fn agent_at(world: &mut World, id: u16, at: IVec2, aim: Option<IVec2>) -> Entity {
         let e = world.spawn((Agent { id }, Pose(at), BelievedPose(at), Intent(aim))).id();
-        world.resource_mut::<Field>().set_occupant(at, Some(e));
+        world.resource_mut::<Field>().place(at, id, e);
         e
     }
 
@@ -107,9 +104,11 @@ mod tests {
         assert_eq!(world.get::<Pose>(low).unwrap().0, target);
         assert_eq!(world.get::<Pose>(high).unwrap().0, IVec2::new(2, 0));
         let field = world.resource::<Field>();
-        assert_eq!(field.occupant(target), Some(low));
+        assert_eq!(field.occupant(target), Some(3));
         assert_eq!(field.occupant(IVec2::new(0, 0)), None);
-        assert_eq!(field.occupant(IVec2::new(2, 0)), Some(high));
+        assert!(field.is_open(IVec2::new(0, 0)));
+        assert_eq!(field.occupant(IVec2::new(2, 0)), Some(7));
+        assert_eq!(field.agent_entity(7), Some(high));
         // Both spent the step; only the winner arrived.
         assert_eq!(world.get::<StepsTaken>(high).unwrap().0, 1);
         assert!(world.get::<Arrived>(low).unwrap().0 && !world.get::<Arrived>(high).unwrap().0);

@@ -75,11 +75,14 @@ fn record_arrivals(
         if !arrived.0 {
             continue;
         }
-        if field.record_visit(pose.0) && field.is_reachable(pose.0) {
+        if field.record_visit(pose.0) {
             metrics.covered += 1;
             metrics.slot_new += 1;
         }
         let mut in_view = field.victims_in_view(pose.0);
+        if in_view == 0 {
+            continue;
+        }
         while in_view != 0 {
             let k = in_view.trailing_zeros() as usize;
             in_view &= in_view - 1;

@@ -61,6 +61,6 @@ fn release(
         agent.insert(Battery(budget));
     }
     strategy::equip(config.team[mother.released], &mut agent);
-    field.set_occupant(entrance, Some(agent.id()));
+    field.place(entrance, id, agent.id());
     mother.released += 1;
 }

@@ -1,0 +1,31 @@
+//! Prints the cost of one BRW agent-step in the ECS on a 100×100 field (10 agents unless
+//! the second argument says otherwise):
+//! a quick probe beside `cargo bench --bench brw`. `cargo run --release --example step_cost`.
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use usar::field::{GeneratorParams, generate};
+use usar::strategy::Algorithm;
+use usar::{RunConfig, Sim, StopRule};
+
+fn main() {
+    let arg = |n: usize, default: u64| std::env::args().nth(n).and_then(|s| s.parse().ok()).unwrap_or(default);
+    let (steps, agents) = (arg(1, 200_000), arg(2, 10) as usize);
+    let params = GeneratorParams { victims: 7, generators: 3, ..GeneratorParams::new(100, 100) };
+    let field = Arc::new(generate(&params, 1).unwrap().field);
+    let mut config = RunConfig::new(vec![Algorithm::Brw; agents]);
+    config.stop = StopRule::MaxSteps;
+    config.max_steps = u64::MAX;
+    let mut sim = Sim::new(field, config, 1).unwrap();
+    for _ in 0..20 * agents {
+        sim.step();
+    }
+    let t = Instant::now();
+    for _ in 0..steps {
+        sim.step();
+    }
+    let step_ns = t.elapsed().as_nanos() as f64 / steps as f64;
+    let ns = step_ns / agents as f64;
+    println!("{agents} agents: {step_ns:.0} ns per step, {ns:.1} ns per agent-step, {:.2} M agent-steps/s", 1e3 / ns);
+}
