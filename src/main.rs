@@ -171,7 +171,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
                 println!("{summary}");
             } else {
                 println!(
-                    "wrote {}: {}x{}, {} free cells, {} victims, FDP {:.3}, FDO {:.3} ({} attempts)",
+                    "wrote {}: {}x{}, {} free cells, {} victims, FDP {:.3}, FDO {:.3} (generator attempts: {})",
                     out.display(),
                     size.0,
                     size.1,
@@ -310,7 +310,7 @@ fn print_outcome(map: &FieldMap, c: Complexity, algorithm: Algorithm, agents: u3
         c.fdp,
         c.fdo
     );
-    println!("{algorithm} x{agents}, seed {seed}: stopped after {} by {}", step(Some(o.steps)), o.stop_reason.map_or("-", |r| r.name()));
+    println!("{algorithm} x{agents}, seed {seed}: stopped at step {} by {}", step(Some(o.steps)), o.stop_reason.map_or("-", |r| r.name()));
     println!("first victim found at step {}", step(o.first_discovery_step));
     println!(
         "coverage {:.1} % ({} of {} cells, {:.2} m²); p_EA {:.2} %, Q_EE {:.2} %, R_SC {} m²/h",
