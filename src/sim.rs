@@ -46,6 +46,8 @@ pub enum StepSet {
 pub enum ResetSet {
     /// Forget the previous run: agents, visits, discoveries, counters.
     Clear,
+    /// The mother takes the new team on board (the agents' entities are spawned).
+    Board,
     /// Step 0: the mother releases the first agent.
     Start,
     /// Its arrival on the entrance is recorded.
@@ -221,7 +223,7 @@ pub(super) fn plugin(app: &mut App) {
         )
             .chain(),
     );
-    app.configure_sets(SimReset, (ResetSet::Clear, ResetSet::Start, ResetSet::Record).chain());
+    app.configure_sets(SimReset, (ResetSet::Clear, ResetSet::Board, ResetSet::Start, ResetSet::Record).chain());
     app.add_systems(SimStep, tick.in_set(StepSet::Clock));
     app.add_systems(SimReset, clear_clock.in_set(ResetSet::Clear));
 }

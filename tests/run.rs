@@ -5,7 +5,7 @@ use std::sync::Arc;
 use bevy::ecs::schedule::{LogLevel, ScheduleBuildSettings, ScheduleLabel};
 use bevy::prelude::*;
 use proptest::prelude::*;
-use usar::agent::{Agent, Pose};
+use usar::agent::{Agent, AgentState, Pose};
 use usar::field::{CellKind, Field, FieldMap, GeneratorParams, files, generate};
 use usar::sim::{SimReset, SimStep, StopReason};
 use usar::strategy::Algorithm;
@@ -54,7 +54,7 @@ fn brw_walks_the_corridor_to_the_victim() {
 }
 
 fn on_grid(sim: &mut Sim) -> usize {
-    sim.world_mut().query::<&Agent>().iter(sim.world()).count()
+    sim.world_mut().query::<&AgentState>().iter(sim.world()).filter(|s| **s != AgentState::WithMother).count()
 }
 
 #[test]
@@ -136,8 +136,13 @@ fn metrics_follow_their_equations() {
 }
 
 fn check_invariants(sim: &mut Sim) -> std::result::Result<(), TestCaseError> {
-    let poses: Vec<(u16, IVec2)> =
-        sim.world_mut().query::<(&Agent, &Pose)>().iter(sim.world()).map(|(a, p)| (a.id, p.0)).collect();
+    let poses: Vec<(u16, IVec2)> = sim
+        .world_mut()
+        .query::<(&Agent, &Pose, &AgentState)>()
+        .iter(sim.world())
+        .filter(|(_, _, s)| **s != AgentState::WithMother)
+        .map(|(a, p, _)| (a.id, p.0))
+        .collect();
     let field = sim.world().resource::<Field>();
     let mut cells: Vec<IVec2> = poses.iter().map(|p| p.1).collect();
     for &(id, p) in &poses {

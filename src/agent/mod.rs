@@ -20,18 +20,18 @@ pub(super) fn plugin(app: &mut App) {
 
 /// A search agent: a millibot-sized robot with a unique id (§3.1), given in release order.
 #[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
-#[require(Window, Intent, StepsTaken, Led, AgentState, Arrived)]
+#[require(Pose, BelievedPose, Window, Intent, StepsTaken, Led, AgentState, Arrived)]
 pub struct Agent {
     pub id: u16,
 }
 
-/// Where the agent really is.
-#[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
+/// Where the agent really is (meaningful once released).
+#[derive(Component, Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Pose(pub Pos);
 
 /// Where the agent believes it is, by dead reckoning (SPEC §5); equal to [`Pose`] unless an
 /// error model acts.
-#[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Component, Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct BelievedPose(pub Pos);
 
 /// The colour an agent signals to its neighbours with its LEDs (§3.1, Table 6.1).
@@ -55,9 +55,12 @@ pub struct StepsTaken(pub u32);
 #[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Battery(pub u32);
 
-/// Whether the agent still acts.
+/// Where the agent is in its mission.
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub enum AgentState {
+    /// Carried by the mother, not yet released into the field.
+    WithMother,
+    /// In the field, sensing and moving.
     #[default]
     Active,
     /// Battery spent or strategy done: it stands where it is.

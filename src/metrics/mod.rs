@@ -136,7 +136,7 @@ fn check_stop(
         StopRule::Coverage(f) => (metrics.covered as f64 >= (f * field.reachable_count() as f64).ceil())
             .then_some(StopReason::Coverage),
         StopRule::TeamDone => {
-            let released = mothers.iter().all(|m| m.all_released(&config));
+            let released = mothers.iter().all(Mother::all_released);
             (released && agents.iter().all(|s| *s != AgentState::Active)).then_some(StopReason::TeamDone)
         }
         StopRule::MaxSteps => None,

@@ -3,26 +3,30 @@
 
 use bevy::prelude::*;
 
-use crate::agent::{Agent, AgentRng, Arrived, Battery, BelievedPose, Pose};
+use crate::agent::{Agent, AgentRng, AgentState, Arrived, Battery, BelievedPose, Pose};
 use crate::field::Field;
 use crate::rng::{derive_seed, rng_from, stream};
 use crate::sim::{ResetSet, RunConfig, RunSeed, SimReset, SimStep, StepSet};
 use crate::strategy;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(SimReset, (recall_team.in_set(ResetSet::Clear), release.in_set(ResetSet::Start)));
+    app.add_systems(
+        SimReset,
+        (recall_team.in_set(ResetSet::Clear), board_team.in_set(ResetSet::Board), release.in_set(ResetSet::Start)),
+    );
     app.add_systems(SimStep, release.in_set(StepSet::Dispatch));
 }
 
-/// The mother: how many of the team she has released so far.
-#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+/// The mother: her team in release order (agent id = position) and how many she has released.
+#[derive(Component, Debug, Clone, Default, PartialEq, Eq)]
 pub struct Mother {
+    pub team: Vec<Entity>,
     pub released: usize,
 }
 
 impl Mother {
-    pub fn all_released(&self, config: &RunConfig) -> bool {
-        self.released >= config.team.len()
+    pub fn all_released(&self) -> bool {
+        self.released >= self.team.len()
     }
 }
 
@@ -35,32 +39,39 @@ fn recall_team(mut commands: Commands, mut mothers: Query<&mut Mother>) {
     }
 }
 
+/// Every agent of the team is an entity from the start, carried by the mother until released;
+/// spawning them here keeps the step schedule free of structural changes.
+fn board_team(mut commands: Commands, config: Res<RunConfig>, seed: Res<RunSeed>, mut mothers: Query<&mut Mother>) {
+    let Ok(mut mother) = mothers.single_mut() else { return };
+    for (id, &algorithm) in config.team.iter().enumerate() {
+        let id = id as u16;
+        let rng = rng_from(derive_seed(seed.0, &[stream::AGENT, id as u64]));
+        let mut agent = commands.spawn((Agent { id }, AgentState::WithMother, AgentRng { rng, normal: Default::default() }));
+        if let Some(budget) = config.battery {
+            agent.insert(Battery(budget));
+        }
+        strategy::equip(algorithm, &mut agent);
+        mother.team.push(agent.id());
+    }
+}
+
+/// Puts the next agent on the entrance when it is empty.
 fn release(
-    mut commands: Commands,
-    config: Res<RunConfig>,
-    seed: Res<RunSeed>,
     mut field: ResMut<Field>,
     mut mothers: Query<&mut Mother>,
+    mut agents: Query<(&Agent, &mut AgentState, &mut Pose, &mut BelievedPose, &mut Arrived)>,
 ) {
-    // At reset the mother is spawned by the Clear set's commands, applied before Start.
     let Ok(mut mother) = mothers.single_mut() else { return };
     let entrance = field.map().entrance();
-    if mother.all_released(&config) || !field.is_open(entrance) {
+    if mother.all_released() || !field.is_open(entrance) {
         return;
     }
-    let id = mother.released as u16;
-    let rng = rng_from(derive_seed(seed.0, &[stream::AGENT, id as u64]));
-    let mut agent = commands.spawn((
-        Agent { id },
-        Pose(entrance),
-        BelievedPose(entrance),
-        Arrived(true),
-        AgentRng { rng, normal: Default::default() },
-    ));
-    if let Some(budget) = config.battery {
-        agent.insert(Battery(budget));
-    }
-    strategy::equip(config.team[mother.released], &mut agent);
-    field.place(entrance, id, agent.id());
+    let entity = mother.team[mother.released];
+    let (agent, mut state, mut pose, mut believed, mut arrived) = agents.get_mut(entity).expect("the team is on board");
+    *state = AgentState::Active;
+    pose.0 = entrance;
+    believed.0 = entrance;
+    arrived.0 = true;
+    field.place(entrance, agent.id, entity);
     mother.released += 1;
 }
