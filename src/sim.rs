@@ -189,26 +189,24 @@ impl RunConfig {
 #[derive(Resource, Debug, Clone, Copy, Default)]
 pub struct RunSeed(pub u64);
 
-/// Steps completed in the current run.
+/// The run's clock: steps completed, and whether (and why) the run has ended.
 #[derive(Resource, Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct StepCount(pub u64);
-
-/// Whether the run has ended, and why.
-#[derive(Resource, Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct RunStatus(pub Option<StopReason>);
-
-fn tick(mut steps: ResMut<StepCount>) {
-    steps.0 += 1;
+pub struct RunClock {
+    pub step: u64,
+    pub stopped: Option<StopReason>,
 }
 
-fn clear_clock(mut steps: ResMut<StepCount>, mut status: ResMut<RunStatus>) {
-    *steps = StepCount(0);
-    *status = RunStatus(None);
+fn tick(mut clock: ResMut<RunClock>) {
+    clock.step += 1;
+}
+
+fn clear_clock(mut clock: ResMut<RunClock>) {
+    *clock = RunClock::default();
 }
 
 /// The schedules, their ordered sets, and the clock.
 pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<RunSeed>().init_resource::<StepCount>().init_resource::<RunStatus>();
+    app.init_resource::<RunSeed>().init_resource::<RunClock>();
     app.configure_sets(
         SimStep,
         (
@@ -282,11 +280,11 @@ impl Sim {
     }
 
     pub fn stopped(&self) -> Option<StopReason> {
-        self.world.resource::<RunStatus>().0
+        self.world.resource::<RunClock>().stopped
     }
 
     pub fn steps(&self) -> u64 {
-        self.world.resource::<StepCount>().0
+        self.world.resource::<RunClock>().step
     }
 
     /// The metrics of SPEC §8 for the run so far.

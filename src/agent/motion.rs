@@ -11,25 +11,16 @@ use crate::field::Field;
 use crate::sim::{SimStep, StepSet};
 
 pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<Claims>();
     app.add_systems(SimStep, (claim_cells.in_set(StepSet::Resolve), move_agents.in_set(StepSet::Move)));
 }
 
-const UNCLAIMED: u16 = u16::MAX;
-
-/// Per cell, the lowest id of the agents aiming at it this step.
-#[derive(Resource, Debug, Default)]
-pub struct Claims(Vec<u16>);
-
-pub(crate) fn claim_cells(field: Res<Field>, mut claims: ResMut<Claims>, agents: Query<(&Agent, &Intent, &AgentState)>) {
-    if claims.0.len() != field.slot_count() {
-        claims.0 = vec![UNCLAIMED; field.slot_count()];
-    }
+/// Every active agent with an intent claims its target cell in the [`Field`] index.
+pub(crate) fn claim_cells(mut field: ResMut<Field>, agents: Query<(&Agent, &Intent, &AgentState)>) {
     for (agent, intent, state) in &agents {
         if *state == AgentState::Active
-            && let Some(i) = intent.0.and_then(|t| field.slot(t))
+            && let Some(target) = intent.0
         {
-            claims.0[i] = claims.0[i].min(agent.id);
+            field.claim(target, agent.id);
         }
     }
 }
@@ -38,7 +29,6 @@ pub(crate) fn claim_cells(field: Res<Field>, mut claims: ResMut<Claims>, agents:
 #[allow(clippy::type_complexity)]
 pub(crate) fn move_agents(
     mut field: ResMut<Field>,
-    mut claims: ResMut<Claims>,
     mut agents: Query<(
         &Agent,
         &mut Intent,
@@ -57,10 +47,8 @@ pub(crate) fn move_agents(
         }
         steps.0 += 1;
         if let Some(target) = intent.0.take()
-            && let Some(i) = field.slot(target)
-            && claims.0[i] == agent.id
+            && field.take_claim(target, agent.id)
         {
-            claims.0[i] = UNCLAIMED;
             field.move_agent(pose.0, target, agent.id);
             believed.0 += target - pose.0;
             pose.0 = target;
@@ -94,7 +82,6 @@ mod tests {
     fn the_lowest_id_takes_a_contested_cell_and_the_other_waits() {
         let mut world = World::new();
         spawn_field(&mut world, Arc::new(files::from_rows(&["...", "..."]).unwrap()));
-        world.init_resource::<Claims>();
         let target = IVec2::new(1, 0);
         // Spawned high id first, so that processing order and id order differ.
         let high = agent_at(&mut world, 7, IVec2::new(2, 0), Some(target));
@@ -123,7 +110,6 @@ mod tests {
     fn a_spent_battery_finishes_the_agent() {
         let mut world = World::new();
         spawn_field(&mut world, Arc::new(files::from_rows(&["...."]).unwrap()));
-        world.init_resource::<Claims>();
         let a = agent_at(&mut world, 0, IVec2::new(0, 0), Some(IVec2::new(1, 0)));
         world.entity_mut(a).insert(Battery(1));
         world.run_system_once(claim_cells).unwrap();

@@ -99,7 +99,11 @@ pub struct Field {
     /// Bit k set: victim k is in the 8-cell window of this cell.
     victim_view: Vec<u64>,
     visits: Vec<u32>,
+    /// Per cell, the lowest id of the agents aiming at it this step (`UNCLAIMED` otherwise).
+    claims: Vec<u16>,
 }
+
+const UNCLAIMED: u16 = u16::MAX;
 
 impl Field {
     pub fn map(&self) -> &FieldMap {
@@ -191,6 +195,25 @@ impl Field {
         self.state[b] = CellCode::agent(id);
     }
 
+    /// Agent `id` aims at the cell `to`; of several, the lowest id will get it.
+    #[inline]
+    pub(crate) fn claim(&mut self, to: Pos, id: u16) {
+        if let Some(i) = self.slot(to) {
+            self.claims[i] = self.claims[i].min(id);
+        }
+    }
+
+    /// Whether agent `id` won the cell it claimed; the winner clears the claim.
+    #[inline]
+    pub(crate) fn take_claim(&mut self, to: Pos, id: u16) -> bool {
+        let Some(i) = self.slot(to) else { return false };
+        let won = self.claims[i] == id;
+        if won {
+            self.claims[i] = UNCLAIMED;
+        }
+        won
+    }
+
     /// Victims in the window of `p`, as a bit set.
     #[inline]
     pub fn victims_in_view(&self, p: Pos) -> u64 {
@@ -270,6 +293,7 @@ pub fn spawn_field(world: &mut World, map: Arc<FieldMap>) {
         reachable,
         victim_view,
         visits: vec![0; padded],
+        claims: vec![UNCLAIMED; padded],
         map,
     });
 }

@@ -10,7 +10,7 @@ pub use outcome::{COVERAGE_MILESTONES, RunOutcome};
 use crate::agent::{Agent, AgentState, Arrived, Pose, StepsTaken};
 use crate::field::{Discovered, Discovery, Field};
 use crate::mother::Mother;
-use crate::sim::{ResetSet, RunConfig, RunStatus, SimReset, SimStep, StepCount, StepSet, StopReason, StopRule};
+use crate::sim::{ResetSet, RunClock, RunConfig, SimReset, SimStep, StepSet, StopReason, StopRule};
 
 /// Seconds of robot time per step (§3.1.3, Millibot).
 pub const STEP_SECONDS: f64 = 36.0;
@@ -62,13 +62,13 @@ fn clear(mut metrics: ResMut<RunMetrics>) {
 /// Counts arrivals (coverage, visits), victim discoveries, milestones, pmf slots and traces.
 fn record_arrivals(
     mut field: ResMut<Field>,
-    steps: Res<StepCount>,
+    clock: Res<RunClock>,
     config: Res<RunConfig>,
     mut metrics: ResMut<RunMetrics>,
     agents: Query<(&Agent, &Pose, &Arrived, &StepsTaken)>,
     mut victims: Query<&mut Discovered>,
 ) {
-    let now = steps.0;
+    let now = clock.step;
     let mut agent_steps = 0u64;
     for (agent, pose, arrived, taken) in &agents {
         agent_steps += taken.0 as u64;
@@ -121,13 +121,12 @@ fn record_arrivals(
 
 /// Ends the run when its stop rule holds, or at the step cap.
 fn check_stop(
-    steps: Res<StepCount>,
+    mut clock: ResMut<RunClock>,
     config: Res<RunConfig>,
     metrics: Res<RunMetrics>,
     field: Res<Field>,
     mothers: Query<&Mother>,
     agents: Query<&AgentState>,
-    mut status: ResMut<RunStatus>,
 ) {
     let victims = field.map().victims().len();
     let reason = match config.stop {
@@ -141,5 +140,5 @@ fn check_stop(
         }
         StopRule::MaxSteps => None,
     };
-    status.0 = reason.or_else(|| (steps.0 >= config.max_steps).then_some(StopReason::MaxSteps));
+    clock.stopped = reason.or_else(|| (clock.step >= config.max_steps).then_some(StopReason::MaxSteps));
 }

@@ -6,7 +6,7 @@ use serde::Serialize;
 use super::{CELL_AREA_M2, RunMetrics, STEP_SECONDS};
 use crate::agent::{Agent, StepsTaken};
 use crate::field::{Discovered, Field, Victim};
-use crate::sim::{RunConfig, RunStatus, StepCount, StopReason};
+use crate::sim::{RunClock, RunConfig, StopReason};
 
 /// Coverage fractions whose first step is reported (SPEC §8).
 pub const COVERAGE_MILESTONES: [f64; 5] = [0.5, 0.6, 0.9, 0.95, 1.0];
@@ -48,8 +48,7 @@ pub struct RunOutcome {
 
 impl RunOutcome {
     pub fn of(world: &mut World) -> Self {
-        let steps = world.resource::<StepCount>().0;
-        let stop_reason = world.resource::<RunStatus>().0;
+        let RunClock { step: steps, stopped: stop_reason } = *world.resource::<RunClock>();
         let metrics = world.resource::<RunMetrics>().clone();
         let tna = world.resource::<RunConfig>().team.len();
         let field = world.resource::<Field>();
