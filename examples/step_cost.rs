@@ -17,7 +17,15 @@ fn main() {
     let mut config = RunConfig::new(vec![Algorithm::Brw; agents]);
     config.stop = StopRule::MaxSteps;
     config.max_steps = u64::MAX;
-    let mut sim = Sim::new(field, config, 1).unwrap();
+    let t = Instant::now();
+    let mut sim = Sim::new(field.clone(), config.clone(), 1).unwrap();
+    let build = t.elapsed();
+    let t = Instant::now();
+    for seed in 0..1000 {
+        sim.reset(seed);
+    }
+    let reset = t.elapsed() / 1000;
+    println!("world for 100x100 and {agents} agents: built in {build:?}, reset in {reset:?}");
     for _ in 0..20 * agents {
         sim.step();
     }
