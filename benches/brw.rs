@@ -66,11 +66,9 @@ impl RawWalk {
     fn new(field: &FieldMap, n: usize) -> Self {
         let (w, h) = (field.width() as i32, field.height() as i32);
         let free: Vec<bool> = field.kinds().iter().map(|&k| k == CellKind::Free).collect();
-        let mut victim_near = vec![false; free.len()];
-        for i in 0..free.len() {
-            let p = field.pos(i);
-            victim_near[i] = NEIGHBOURS_8.iter().any(|&d| field.kind(p + d) == Some(CellKind::Victim));
-        }
+        let victim_near: Vec<bool> = (0..free.len())
+            .map(|i| NEIGHBOURS_8.iter().any(|&d| field.kind(field.pos(i) + d) == Some(CellKind::Victim)))
+            .collect();
         let mut occupied = vec![false; free.len()];
         // Spread the agents over the first free cells, as after their release.
         let agents = (0..free.len())

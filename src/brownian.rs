@@ -8,15 +8,9 @@ use crate::rng::SimRng;
 
 /// A Box–Muller source of standard normal numbers: each pair of uniforms gives two normals,
 /// the second kept for the next draw (§3.1.3 "a pair of Gaussian random numbers").
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct BoxMuller {
     spare: Option<f64>,
-}
-
-impl Default for BoxMuller {
-    fn default() -> Self {
-        Self { spare: None }
-    }
 }
 
 impl BoxMuller {

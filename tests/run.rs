@@ -135,6 +135,25 @@ fn metrics_follow_their_equations() {
     assert_eq!(o.pmf.len() as u64, o.steps.div_ceil(100));
 }
 
+#[test]
+fn the_pmf_accounts_for_every_covered_cell() {
+    // One agent spends exactly `slot` agent-steps in every full slot, so Σ p_k × steps_k
+    // must give back the covered cells (eq 3.5's new-cell visits, the entrance included).
+    let field = Arc::new(generate(&GeneratorParams::new(33, 33), 8).unwrap().field);
+    for (seed, slot) in [(1, 100), (2, 37), (3, 1)] {
+        let mut config = brw(1);
+        config.pmf_slot = slot;
+        let o = Sim::new(field.clone(), config, seed).unwrap().run();
+        let full = (o.steps / slot as u64) as usize;
+        let mut cells = 0.0;
+        for (k, p) in o.pmf.iter().enumerate() {
+            let steps = if k < full { slot as u64 } else { o.steps - full as u64 * slot as u64 };
+            cells += p * steps as f64;
+        }
+        assert!((cells - o.covered_cells as f64).abs() < 1e-6, "seed {seed}: {cells} vs {}", o.covered_cells);
+    }
+}
+
 fn check_invariants(sim: &mut Sim) -> std::result::Result<(), TestCaseError> {
     let poses: Vec<(u16, IVec2)> = sim
         .world_mut()

@@ -267,10 +267,10 @@ pub fn spawn_field(world: &mut World, map: Arc<FieldMap>) {
     let mut reachable = vec![false; padded];
     let mut victim_view = vec![0u64; padded];
     let reachable_map = map.reachable();
-    for i in 0..map.cell_count() {
+    for (i, (&kind, &open)) in map.kinds().iter().zip(&reachable_map).enumerate() {
         let p = map.pos(i);
-        terrain[slot(p)] = CellCode::terrain(map.kinds()[i]);
-        reachable[slot(p)] = reachable_map[i];
+        terrain[slot(p)] = CellCode::terrain(kind);
+        reachable[slot(p)] = open;
     }
     for (k, &sw) in map.victims().iter().enumerate() {
         for c in victim_cells(sw) {
