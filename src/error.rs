@@ -37,6 +37,30 @@ impl Error {
     }
 }
 
+impl Error {
+    /// Prefixes the message with the file it is about: `file:line:col: …` when the message
+    /// starts with a `line:col:` position (SPEC §10's form), `file: …` otherwise.
+    pub fn in_file(self, path: &std::path::Path) -> Self {
+        let positioned = |m: &str| {
+            let mut parts = m.splitn(3, ':');
+            let mut number = || parts.next().is_some_and(|p| !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()));
+            number() && number()
+        };
+        let join = |m: String| if positioned(&m) { format!("{}:{m}", path.display()) } else { format!("{}: {m}", path.display()) };
+        match self {
+            Self::Input(m) => Self::Input(join(m)),
+            Self::Internal(m) => Self::Internal(join(m)),
+        }
+    }
+}
+
+impl From<ron::error::SpannedError> for Error {
+    /// A RON syntax or schema error as bad input, positioned `line:col: …`.
+    fn from(e: ron::error::SpannedError) -> Self {
+        Self::Input(format!("{}:{}: {}", e.span.start.line, e.span.start.col, e.code))
+    }
+}
+
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

@@ -168,9 +168,9 @@ fn impossible_fields_and_teams_are_bad_input() {
     assert_bad_input(&usar(&["run", dir.join("missing.ron").to_str().unwrap(), "--out", out_dir.to_str().unwrap()]), "cannot read");
 
     let bad_map = write(&dir.join("bad.map"), "type octile\nheight 2\nwidth 3\nmap\n...\n@x@\n");
-    assert_bad_input(&usar(&["fd", bad_map.to_str().unwrap()]), "bad.map: 6:2: unknown map cell 'x'");
+    assert_bad_input(&usar(&["fd", bad_map.to_str().unwrap()]), "bad.map:6:2: unknown map cell 'x'");
     let bad_field = write(&dir.join("bad.ron"), "Field(width: 3, height: 1, entrance: (0, 0), rows: [\"...\"], victims: [], extra: 1)");
-    assert_bad_input(&usar(&["fd", bad_field.to_str().unwrap()]), "bad.ron: 1:");
+    assert_bad_input(&usar(&["fd", bad_field.to_str().unwrap()]), "bad.ron:1:");
 }
 
 #[test]

@@ -37,7 +37,7 @@ impl FieldFormat {
 pub fn load(path: &Path) -> Result<FieldMap> {
     let format = FieldFormat::of_path(path)?;
     let bytes = read_input(path)?;
-    decode(&bytes, format).map_err(|e| e.context(path.display()))
+    decode(&bytes, format).map_err(|e| e.in_file(path))
 }
 
 /// Writes a field atomically in the format its extension names.
@@ -99,14 +99,9 @@ pub fn to_ron(field: &FieldMap) -> String {
     ron::ser::to_string_pretty(&file, config).expect("a field always serialises") + "\n"
 }
 
-/// The `line:col: message` of a RON error, the form SPEC §10 asks for.
-pub fn ron_error(e: &ron::error::SpannedError) -> Error {
-    Error::input(format!("{}:{}: {}", e.span.start.line, e.span.start.col, e.code))
-}
-
 fn from_ron(bytes: &[u8]) -> Result<FieldMap> {
     let text = std::str::from_utf8(bytes).map_err(|e| Error::input(format!("not UTF-8 text: {e}")))?;
-    let file: FieldFile = ron::from_str(text).map_err(|e| ron_error(&e))?;
+    let file: FieldFile = ron::from_str(text)?;
     if file.rows.len() != file.height as usize {
         return Err(Error::input(format!("{} rows for a height of {}", file.rows.len(), file.height)));
     }

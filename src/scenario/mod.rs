@@ -150,13 +150,10 @@ impl ScenarioFile {
     }
 
     pub fn parse(bytes: &[u8], path: &Path) -> Result<Self> {
-        let place = path.display();
-        let text = std::str::from_utf8(bytes).map_err(|e| Error::input(format!("{place}: not UTF-8 text: {e}")))?;
+        let text = std::str::from_utf8(bytes).map_err(|e| Error::input(format!("not UTF-8 text: {e}")).in_file(path))?;
         let options = ron::Options::default().with_default_extension(Extensions::IMPLICIT_SOME);
-        let scenario: Scenario = options
-            .from_str(text)
-            .map_err(|e| Error::input(format!("{place}:{}:{}: {}", e.span.start.line, e.span.start.col, e.code)))?;
-        scenario.validate().map_err(|e| e.context(&place))?;
+        let scenario: Scenario = options.from_str(text).map_err(|e| Error::from(e).in_file(path))?;
+        scenario.validate().map_err(|e| e.in_file(path))?;
         Ok(Self { scenario, path: path.to_path_buf(), hash: fnv1a(bytes) })
     }
 
