@@ -91,6 +91,9 @@ enum Command {
         /// Step budget per agent (battery).
         #[arg(long)]
         battery: Option<u32>,
+        /// Sample coverage every N steps into `coverage_trace` (JSON).
+        #[arg(long)]
+        trace_every: Option<u32>,
         #[arg(long)]
         json: bool,
     },
@@ -194,7 +197,20 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             }
             Ok(())
         }
-        Some(Command::Sim { field, size, victims, generators, algorithm, agents, seed, stop, max_steps, battery, json }) => {
+        Some(Command::Sim {
+            field,
+            size,
+            victims,
+            generators,
+            algorithm,
+            agents,
+            seed,
+            stop,
+            max_steps,
+            battery,
+            trace_every,
+            json,
+        }) => {
             let map = match (field, size) {
                 (Some(path), _) => files::load(&path)?,
                 (None, Some((w, h))) => {
@@ -203,12 +219,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
                 }
                 (None, None) => unreachable!("clap requires --field or --size"),
             };
-            let config = RunConfig {
-                stop,
-                max_steps,
-                battery,
-                ..RunConfig::new(vec![algorithm; agents as usize])
-            };
+            let config = RunConfig { stop, max_steps, battery, trace_every, ..RunConfig::new(vec![algorithm; agents as usize]) };
             let complexity = Complexity::of(&map);
             let map = Arc::new(map);
             let outcome = Sim::new(map.clone(), config, seed)?.run();
@@ -296,6 +307,7 @@ fn sim_json(map: &FieldMap, c: Complexity, algorithm: Algorithm, agents: u32, se
         "hours": o.hours, "area_m2": o.area_m2,
         "q_ee_m2_per_hour": o.q_ee_m2_per_hour, "r_sc_m2_per_hour": o.r_sc_m2_per_hour,
         "pmf": o.pmf,
+        "coverage_trace": o.coverage_trace.iter().map(|&(step, cells)| json!({"step": step, "covered_cells": cells})).collect::<Vec<_>>(),
     })
 }
 

@@ -91,7 +91,7 @@ fn generate_fd_and_sim_work_through_every_field_format() {
         let fd: serde_json::Value = serde_json::from_slice(&usar(&["fd", p, "--json"]).stdout).unwrap();
         assert_eq!(fd["fdp"], generated["fdp"], "{ext}: fd of the saved field");
         fdps.push(fd["fdp"].as_f64().unwrap());
-        let out = usar(&["sim", "--field", p, "--algorithm", "brw", "--agents", "3", "--seed", "1", "--json"]);
+        let out = usar(&["sim", "--field", p, "--algorithm", "brw", "--agents", "3", "--seed", "1", "--trace-every", "10", "--json"]);
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
         let sim: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         for key in [
@@ -107,6 +107,8 @@ fn generate_fd_and_sim_work_through_every_field_format() {
             assert!(sim["coverage_steps"].get(key).is_some());
         }
         assert_eq!(sim["field"]["victims"], generated["victims"]);
+        let trace = sim["coverage_trace"].as_array().unwrap();
+        assert_eq!(trace.len() as u64, sim["steps"].as_u64().unwrap() / 10 + 1, "step 0 and every 10th");
     }
     assert!(fdps.windows(2).all(|w| w[0] == w[1]));
 }
