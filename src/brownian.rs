@@ -57,6 +57,31 @@ mod tests {
         assert!((within_one - 0.6827).abs() < 0.005, "P(|Z|<1) = {within_one}");
     }
 
+    /// Two-sample Kolmogorov–Smirnov against rand_distr's (Ziggurat) standard normal: the
+    /// hand-written Box–Muller draws the same distribution.
+    #[test]
+    fn box_muller_matches_rand_distr() {
+        use rand_distr::{Distribution, StandardNormal};
+        let n = 50_000;
+        let mut bm = BoxMuller::default();
+        let mut rng = rng_from(3);
+        let mut ours: Vec<f64> = (0..n).map(|_| bm.sample(&mut rng)).collect();
+        let mut theirs: Vec<f64> = (0..n).map(|_| StandardNormal.sample(&mut rng)).collect();
+        ours.sort_by(f64::total_cmp);
+        theirs.sort_by(f64::total_cmp);
+        let (mut i, mut j, mut d) = (0, 0, 0f64);
+        while i < n && j < n {
+            if ours[i] <= theirs[j] {
+                i += 1;
+            } else {
+                j += 1;
+            }
+            d = d.max((i as f64 - j as f64).abs() / n as f64);
+        }
+        // Critical value at α = 0.001 for two samples of n: 1.95 · √(2/n).
+        assert!(d < 1.95 * (2.0 / n as f64).sqrt(), "KS distance {d}");
+    }
+
     #[test]
     fn segment_lengths_follow_eq_3_1() {
         let mut rng = rng_from(11);
