@@ -274,9 +274,11 @@ fn dispatch(command: Option<Command>) -> Result<()> {
     }
 }
 
-/// `usar` with no arguments: the quickstart campaign, headless, summary only.
+/// `usar` with no arguments: the quickstart campaign, headless, summary only — from
+/// scenes/quickstart.ron when run in the repository, else the copy built into the binary.
 fn quickstart() -> Result<()> {
-    let file = ScenarioFile::parse(QUICKSTART.as_bytes(), Path::new("scenes/quickstart.ron"))?;
+    let path = Path::new("scenes/quickstart.ron");
+    let file = if path.exists() { ScenarioFile::load(path)? } else { ScenarioFile::parse(QUICKSTART.as_bytes(), path)? };
     let campaign = Campaign::prepare(file)?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let results = campaign.run(threads, &Progress::new(campaign.run_count() as u64, false))?;
