@@ -5,8 +5,7 @@ use std::hint::black_box;
 use std::sync::Arc;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use rand::RngExt;
-use usar::brownian::{BoxMuller, segment_length};
+use usar::brownian::{BoxMuller, Segment};
 use usar::field::{CellKind, FieldMap, GeneratorParams, NEIGHBOURS_4, NEIGHBOURS_8, generate};
 use usar::rng::{SimRng, rng_from};
 use usar::strategy::Algorithm;
@@ -50,15 +49,16 @@ fn ecs(c: &mut Criterion) {
     group.finish();
 }
 
-/// The same walk as a plain loop over vectors: Alg 4 with Box–Muller segments, the agent
-/// occupancy grid, lowest-id-first moves and a victim check of the 8-cell window.
+/// The same walk as a plain loop over vectors: Alg 4's segments (the same
+/// [`Segment::next`]), the agent occupancy grid, agents moving in id order, and a victim
+/// check of the 8-cell window.
 struct RawWalk {
     width: i32,
     height: i32,
     free: Vec<bool>,
     victim_near: Vec<bool>,
     occupied: Vec<bool>,
-    agents: Vec<(i32, i32, Option<usize>, u32, SimRng, BoxMuller)>,
+    agents: Vec<(i32, i32, Segment, SimRng, BoxMuller)>,
     found: u64,
 }
 
@@ -77,7 +77,7 @@ impl RawWalk {
             .enumerate()
             .map(|(k, i)| {
                 occupied[i] = true;
-                ((i as i32 % w), (i as i32 / w), None, 0, rng_from(k as u64), BoxMuller::default())
+                ((i as i32 % w), (i as i32 / w), Segment::default(), rng_from(k as u64), BoxMuller::default())
             })
             .collect();
         Self { width: w, height: h, free, victim_near, occupied, agents, found: 0 }
@@ -85,44 +85,22 @@ impl RawWalk {
 
     fn step(&mut self) {
         let cap = self.width.max(self.height) as u32;
-        for (x, y, heading, remaining, rng, normal) in &mut self.agents {
-            let open = |d: usize, occupied: &[bool]| {
-                let (nx, ny) = (*x + NEIGHBOURS_4[d].x, *y + NEIGHBOURS_4[d].y);
-                nx >= 0 && ny >= 0 && nx < self.width && ny < self.height && {
-                    let i = (ny * self.width + nx) as usize;
-                    self.free[i] && !occupied[i]
+        let (w, h) = (self.width, self.height);
+        for (x, y, segment, rng, normal) in &mut self.agents {
+            let occupied = &self.occupied;
+            let free = &self.free;
+            let open = |d: u8| {
+                let (nx, ny) = (*x + NEIGHBOURS_4[d as usize].x, *y + NEIGHBOURS_4[d as usize].y);
+                nx >= 0 && ny >= 0 && nx < w && ny < h && {
+                    let i = (ny * w + nx) as usize;
+                    free[i] && !occupied[i]
                 }
             };
-            let d = match *heading {
-                Some(d) if *remaining > 0 && open(d, &self.occupied) => {
-                    *remaining -= 1;
-                    Some(d)
-                }
-                _ => {
-                    let omega = segment_length(normal, rng, cap);
-                    let mut options = [0usize; 4];
-                    let mut n = 0;
-                    for d in 0..4 {
-                        if open(d, &self.occupied) {
-                            options[n] = d;
-                            n += 1;
-                        }
-                    }
-                    if n == 0 {
-                        None
-                    } else {
-                        let d = options[rng.random_range(0..n as u32) as usize];
-                        *heading = Some(d);
-                        *remaining = omega - 1;
-                        Some(d)
-                    }
-                }
-            };
-            if let Some(d) = d {
-                self.occupied[(*y * self.width + *x) as usize] = false;
-                *x += NEIGHBOURS_4[d].x;
-                *y += NEIGHBOURS_4[d].y;
-                let i = (*y * self.width + *x) as usize;
+            if let Some(d) = segment.next(open, normal, rng, cap) {
+                self.occupied[(*y * w + *x) as usize] = false;
+                *x += NEIGHBOURS_4[d as usize].x;
+                *y += NEIGHBOURS_4[d as usize].y;
+                let i = (*y * w + *x) as usize;
                 self.occupied[i] = true;
                 self.found += self.victim_near[i] as u64;
             }

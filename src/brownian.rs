@@ -38,6 +38,45 @@ pub fn segment_length(normal: &mut BoxMuller, rng: &mut SimRng, cap: u32) -> u32
     (omega.min(cap as f64) as u32).clamp(1, cap.max(1))
 }
 
+/// One straight segment of a Brownian walk (Alg 4's θ and ω): the heading, a 4-neighbour
+/// index (0 E, 1 N, 2 W, 3 S), and the moves left in the segment.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Segment {
+    pub heading: Option<u8>,
+    pub remaining: u32,
+}
+
+impl Segment {
+    /// Alg 4 lines 5–11, shared by the field generator and the BRW explorer: keep the heading
+    /// while the segment lasts and the cell ahead is open; otherwise draw a new ω (eq 3.1)
+    /// and a random open direction. A segment of ω makes ω moves. `None`: no direction is
+    /// open, and the next call draws afresh.
+    pub fn next(&mut self, open: impl Fn(u8) -> bool, normal: &mut BoxMuller, rng: &mut SimRng, cap: u32) -> Option<u8> {
+        if let Some(h) = self.heading
+            && self.remaining > 0
+            && open(h)
+        {
+            self.remaining -= 1;
+            return Some(h);
+        }
+        let omega = segment_length(normal, rng, cap);
+        let (mut options, mut n) = ([0u8; 4], 0);
+        for d in 0..4 {
+            if open(d) {
+                options[n] = d;
+                n += 1;
+            }
+        }
+        if n == 0 {
+            *self = Self::default();
+            return None;
+        }
+        let h = options[rng.random_range(0..n as u32) as usize];
+        *self = Self { heading: Some(h), remaining: omega - 1 };
+        Some(h)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

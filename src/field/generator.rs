@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::complexity::Complexity;
 use super::grid::{CellKind, FieldMap, NEIGHBOURS_4, NEIGHBOURS_8, Pos, victim_cells};
-use crate::brownian::{BoxMuller, segment_length};
+use crate::brownian::{BoxMuller, Segment};
 use crate::error::{Error, Result};
 use crate::rng::{SimRng, derive_seed, rng_from, stream};
 
@@ -152,25 +152,13 @@ fn dig_pathways(field: &mut FieldMap, params: &GeneratorParams, rng: &mut SimRng
     let victim_of = victim_index(field);
     let mut seen = vec![false; field.victims().len()];
     let mut unseen = seen.len();
-    let mut walkers = vec![(entrance, None::<usize>, 0u32, BoxMuller::default()); params.generators as usize];
+    let mut walkers = vec![(entrance, Segment::default(), BoxMuller::default()); params.generators as usize];
     let budget = 4000 * field.cell_count() as u64;
     for _ in 0..budget {
-        for (pos, dir, remaining, normal) in walkers.iter_mut() {
-            let open = |d: usize| field.kind(*pos + NEIGHBOURS_4[d]).is_some_and(|k| k != CellKind::Victim);
-            match *dir {
-                Some(d) if *remaining > 0 && open(d) => *remaining -= 1,
-                _ => {
-                    let omega = segment_length(normal, rng, cap);
-                    let options: Vec<usize> = (0..4).filter(|&d| open(d)).collect();
-                    if options.is_empty() {
-                        continue;
-                    }
-                    let d = options[rng.random_range(0..options.len() as u32) as usize];
-                    *dir = Some(d);
-                    *remaining = omega - 1;
-                }
-            }
-            *pos += NEIGHBOURS_4[dir.expect("a direction was chosen")];
+        for (pos, segment, normal) in walkers.iter_mut() {
+            let open = |d: u8| field.kind(*pos + NEIGHBOURS_4[d as usize]).is_some_and(|k| k != CellKind::Victim);
+            let Some(heading) = segment.next(open, normal, rng, cap) else { continue };
+            *pos += NEIGHBOURS_4[heading as usize];
             field.set_kind(*pos, CellKind::Free);
             for n in NEIGHBOURS_8 {
                 if let Some(k) = field.index(*pos + n).and_then(|i| victim_of[i])
