@@ -122,6 +122,36 @@ mod tests {
     }
 
     #[test]
+    fn a_segment_keeps_its_heading_for_omega_moves_unless_blocked() {
+        let mut rng = rng_from(5);
+        let mut bm = BoxMuller::default();
+        let mut lengths = Vec::new();
+        let mut segment = Segment::default();
+        let (mut run, mut last) = (0u32, None);
+        for _ in 0..100_000 {
+            let was_fresh = segment.remaining == 0;
+            let h = segment.next(|_| true, &mut bm, &mut rng, 1000).unwrap();
+            if was_fresh || Some(h) != last {
+                if run > 0 {
+                    lengths.push(run);
+                }
+                run = 0;
+            }
+            run += 1;
+            last = Some(h);
+        }
+        // Every fresh segment starts a run, so the runs are the segments: one move with
+        // P(ω = 1) ≈ 0.505, and never a change of heading inside a segment.
+        let ones = lengths.iter().filter(|&&l| l == 1).count() as f64 / lengths.len() as f64;
+        assert!((ones - 0.505).abs() < 0.02, "{ones}");
+        // A closed cell ahead ends the segment at once; nothing open means wait.
+        let mut segment = Segment { heading: Some(0), remaining: 50 };
+        assert_eq!(segment.next(|d| d == 2, &mut bm, &mut rng, 1000), Some(2));
+        assert_eq!(segment.next(|_| false, &mut bm, &mut rng, 1000), None);
+        assert_eq!(segment, Segment::default());
+    }
+
+    #[test]
     fn segment_lengths_follow_eq_3_1() {
         let mut rng = rng_from(11);
         let mut bm = BoxMuller::default();
