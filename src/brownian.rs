@@ -131,7 +131,8 @@ mod tests {
         for _ in 0..100_000 {
             let was_fresh = segment.remaining == 0;
             let h = segment.next(|_| true, &mut bm, &mut rng, 1000).unwrap();
-            if was_fresh || Some(h) != last {
+            assert!(was_fresh || Some(h) == last, "heading changed inside a segment");
+            if was_fresh {
                 if run > 0 {
                     lengths.push(run);
                 }
