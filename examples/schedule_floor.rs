@@ -19,6 +19,11 @@ fn touch(counter: Res<Counter>, agents: Query<&Agent>) {
 
 fn main() {
     let agents: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(10);
+    println!("8 empty systems over {agents} entities: {:.0} ns per schedule run", measure(1_000_000, agents));
+}
+
+/// ns per run of the eight-system schedule over `agents` entities.
+fn measure(steps: u32, agents: usize) -> f64 {
     let mut world = World::new();
     world.init_resource::<Counter>();
     for i in 0..agents {
@@ -28,10 +33,14 @@ fn main() {
     schedule.set_executor(SingleThreadedExecutor::new());
     schedule.add_systems((touch, touch, touch, touch, touch, touch, touch, touch).chain());
     schedule.run(&mut world);
-    let steps = 1_000_000;
     let t = Instant::now();
     for _ in 0..steps {
         schedule.run(&mut world);
     }
-    println!("8 empty systems over {agents} entities: {:.0} ns per schedule run", t.elapsed().as_nanos() as f64 / steps as f64);
+    t.elapsed().as_nanos() as f64 / steps as f64
+}
+
+#[test]
+fn the_floor_schedule_runs() {
+    assert!(measure(100, 3) > 0.0);
 }

@@ -12,6 +12,12 @@ use usar::{RunConfig, Sim, StopRule};
 fn main() {
     let arg = |n: usize, default: u64| std::env::args().nth(n).and_then(|s| s.parse().ok()).unwrap_or(default);
     let (steps, agents) = (arg(1, 200_000), arg(2, 10) as usize);
+    let ns = measure(steps, agents);
+    println!("{agents} agents: {:.0} ns per step, {ns:.1} ns per agent-step, {:.2} M agent-steps/s", ns * agents as f64, 1e3 / ns);
+}
+
+/// Prints the world's build and reset times; returns ns per agent-step over `steps` steps.
+fn measure(steps: u64, agents: usize) -> f64 {
     let params = GeneratorParams { victims: 7, generators: 3, ..GeneratorParams::new(100, 100) };
     let field = Arc::new(generate(&params, 1).unwrap().field);
     let mut config = RunConfig::new(vec![Algorithm::Brw; agents]);
@@ -33,7 +39,10 @@ fn main() {
     for _ in 0..steps {
         sim.step();
     }
-    let step_ns = t.elapsed().as_nanos() as f64 / steps as f64;
-    let ns = step_ns / agents as f64;
-    println!("{agents} agents: {step_ns:.0} ns per step, {ns:.1} ns per agent-step, {:.2} M agent-steps/s", 1e3 / ns);
+    t.elapsed().as_nanos() as f64 / (steps * agents as u64) as f64
+}
+
+#[test]
+fn the_probe_measures_a_short_run() {
+    assert!(measure(50, 3) > 0.0);
 }
