@@ -23,7 +23,7 @@ impl Progress {
         let bar = (!quiet && terminal).then(|| {
             let bar = ProgressBar::new(total);
             bar.set_style(
-                ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs ({per_sec}, eta {eta})")
+                ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} runs, eta {eta}")
                     .expect("valid template")
                     .progress_chars("=> "),
             );
