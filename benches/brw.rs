@@ -108,5 +108,25 @@ impl RawWalk {
     }
 }
 
-criterion_group!(benches, ecs);
+/// Whole BRW runs to the first victim on 33×33 fields with 3 agents, as campaigns make them:
+/// one world per field, reset between runs (and, beside it, a world built for every run).
+fn runs(c: &mut Criterion) {
+    let field = Arc::new(generate(&GeneratorParams { generators: 2, ..GeneratorParams::new(33, 33) }, 3).unwrap().field);
+    let config = RunConfig::new(vec![Algorithm::Brw; 3]);
+    let mut group = c.benchmark_group("brw_33x33_3_agents_first_victim");
+    group.throughput(Throughput::Elements(1));
+    let mut sim = Sim::new(field.clone(), config.clone(), 0).unwrap();
+    let mut seed = 0;
+    group.bench_function("reset_and_run", |b| {
+        b.iter(|| {
+            seed += 1;
+            sim.reset(seed);
+            black_box(sim.run().steps)
+        })
+    });
+    group.bench_function("build_world", |b| b.iter(|| black_box(Sim::new(field.clone(), config.clone(), 1).unwrap())));
+    group.finish();
+}
+
+criterion_group!(benches, ecs, runs);
 criterion_main!(benches);
