@@ -284,20 +284,24 @@ impl Campaign {
         let _ = writeln!(out, "{:<16} {:>6} {:>22} {:>12} {:>9} {:>8} {:>8}", "team", "runs", "first discovery (sd)", "steps", "coverage", "p_EA", "Q_EE");
         for (t, team) in s.teams.iter().enumerate() {
             let g = self.group(results, t, None);
-            let stat = |m: fn(&RunOutcome) -> Option<f64>| Summary::of(&g.iter().filter_map(|o| m(o)).collect::<Vec<_>>());
+            let stat = |name: &str| {
+                let (_, metric) = METRICS.iter().find(|m| m.0 == name).expect("a listed metric");
+                Summary::of(&g.iter().filter_map(|o| metric(o)).collect::<Vec<_>>())
+            };
             let found = g.iter().filter(|o| o.first_discovery_step.is_some()).count();
-            let disc = stat(METRICS[0].1).map_or("-".into(), |d| format!("{:.1} ({:.1}) [{found}/{}]", d.mean, d.std, g.len()));
-            let mean = |i: usize| stat(METRICS[i].1).map_or(f64::NAN, |d| d.mean);
+            let disc = stat("first_discovery_step")
+                .map_or("-".into(), |d| format!("{:.1} ({:.1}) [{found}/{}]", d.mean, d.std, g.len()));
+            let mean = |name: &str| stat(name).map_or(f64::NAN, |d| d.mean);
             let _ = writeln!(
                 out,
                 "{:<16} {:>6} {:>22} {:>12.1} {:>9.3} {:>8.2} {:>8.2}",
                 team.label(),
                 g.len(),
                 disc,
-                mean(1),
-                mean(2),
-                mean(3),
-                mean(4)
+                mean("steps"),
+                mean("coverage"),
+                mean("p_ea"),
+                mean("q_ee")
             );
         }
         let corr = self.correlations(results);
