@@ -9,7 +9,7 @@ use serde_json::json;
 
 use super::{Campaign, RunRecord};
 use crate::error::{Error, Result, write_atomically};
-use crate::field::files;
+use crate::field::{Complexity, files};
 use crate::metrics::RunOutcome;
 use crate::stats::{Summary, pearson};
 
@@ -173,8 +173,9 @@ impl Campaign {
                 }
             }
             let means: Vec<f64> = per_field.iter().map(|p| p.1).collect();
-            for (against, index) in [("fdp", 0), ("fdo", 1)] {
-                let xs: Vec<f64> = per_field.iter().map(|p| if index == 0 { p.0.fdp } else { p.0.fdo }).collect();
+            let indices: [(&'static str, fn(&Complexity) -> f64); 2] = [("fdp", |c| c.fdp), ("fdo", |c| c.fdo)];
+            for (against, index) in indices {
+                let xs: Vec<f64> = per_field.iter().map(|p| index(&p.0)).collect();
                 if let Some((r, p)) = pearson(&xs, &means) {
                     out.push(Correlation { team: t, against, r, p, fields: xs.len() });
                 }
