@@ -20,7 +20,7 @@ pub struct SimStep;
 #[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
 pub struct SimReset;
 
-/// The ordered parts of one step, chained once in [`plugin`].
+/// The ordered parts of one step, chained once in the sim plugin.
 #[derive(SystemSet, Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum StepSet {
     /// Advance the step counter.
