@@ -1,6 +1,6 @@
 //! The Brownian segment lengths shared by the field generator (Alg 1) and the BRW explorer
 //! (Alg 4): ω = |GRN × Δt| / Δt steps, eq 3.1, with the Gaussian random number drawn by the
-//! Box–Muller method (Box & Muller 1958, the dissertation's [BM58]) as §3.1.3 prescribes.
+//! Box–Muller method (Box & Muller 1958, the dissertation's reference BM58) as §3.1.3 prescribes.
 
 use rand::RngExt;
 
