@@ -181,7 +181,7 @@ fn dig_pathways(field: &mut FieldMap, params: &GeneratorParams, rng: &mut SimRng
 }
 
 /// For each cell, the index of the victim whose block holds it.
-pub(crate) fn victim_index(field: &FieldMap) -> Vec<Option<usize>> {
+fn victim_index(field: &FieldMap) -> Vec<Option<usize>> {
     let mut of = vec![None; field.cell_count()];
     for (k, &sw) in field.victims().iter().enumerate() {
         for c in victim_cells(sw) {
