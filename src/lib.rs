@@ -8,6 +8,7 @@ pub mod brownian;
 pub mod campaign;
 pub mod error;
 pub mod field;
+pub mod memory;
 pub mod metrics;
 pub mod mother;
 pub mod rng;
@@ -22,10 +23,29 @@ pub use error::{Error, Result};
 pub use sim::{RunConfig, Sim, StopRule};
 
 /// Everything a run needs, headless: the same plugins drive the desktop app.
-pub struct SimPlugin;
+#[derive(Debug, Clone, Default)]
+pub struct SimPlugin {
+    /// Only these strategies' systems (a run's team); `None`: every strategy.
+    pub algorithms: Option<Vec<strategy::Algorithm>>,
+}
+
+impl SimPlugin {
+    /// The plugins a team needs, and no idle systems for strategies it does not use.
+    pub fn for_team(team: &[strategy::Algorithm]) -> Self {
+        let mut algorithms = team.to_vec();
+        algorithms.sort_unstable();
+        algorithms.dedup();
+        Self { algorithms: Some(algorithms) }
+    }
+}
 
 impl Plugin for SimPlugin {
     fn build(&self, app: &mut App) {
-        app.add_plugins((sim::plugin, field::plugin, agent::plugin, mother::plugin, strategy::plugin, metrics::plugin));
+        app.add_plugins((sim::plugin, field::plugin, agent::plugin, mother::plugin, metrics::plugin));
+        let algorithms = self.algorithms.as_deref();
+        strategy::plugin(app, algorithms);
+        if algorithms.is_none_or(|list| list.iter().any(|a| a.uses_memory())) {
+            app.add_plugins(memory::plugin);
+        }
     }
 }

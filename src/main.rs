@@ -11,6 +11,7 @@ use serde_json::json;
 use usar::campaign::{Campaign, Progress, write_results};
 use usar::error::{Error, Result};
 use usar::field::{Complexity, FieldMap, GeneratorParams, GeneratorStop, files, generate};
+use usar::memory::{ErrorModels, Kidnap, MemoryMode, Odometry};
 use usar::metrics::RunOutcome;
 use usar::rng::{derive_seed, stream};
 use usar::scenario::ScenarioFile;
@@ -94,6 +95,8 @@ enum Command {
         /// Sample coverage every N steps into `coverage_trace` (JSON).
         #[arg(long)]
         trace_every: Option<u32>,
+        #[command(flatten)]
+        memory: MemoryArgs,
         #[arg(long)]
         json: bool,
     },
@@ -133,6 +136,39 @@ fn parse_generator_stop(s: &str) -> std::result::Result<GeneratorStop, String> {
         "all-victims" => Ok(GeneratorStop::AllVictims),
         "first-victim" => Ok(GeneratorStop::FirstVictim),
         _ => Err(format!("'{s}': use all-victims or first-victim")),
+    }
+}
+
+/// Memory and error-model options of `usar sim` (SPEC §5); they act on memory-based strategies.
+#[derive(clap::Args, Debug)]
+struct MemoryArgs {
+    /// Periodic odometry error: every N steps a random frontier cell is recorded as visited
+    /// (§5.4.4; 15 is the dissertation's "6.6 %").
+    #[arg(long, value_name = "EVERY")]
+    odometry: Option<u32>,
+    /// Actuation slip: probability of deviating to each side of an intended move (§5.4: 0.15).
+    #[arg(long, value_name = "P")]
+    slip: Option<f64>,
+    /// Kidnap agent 0 at this step: it loses its last 10 records (§5.7).
+    #[arg(long, value_name = "STEP")]
+    kidnap: Option<u64>,
+    /// One memory shared by the team instead of one per agent.
+    #[arg(long)]
+    shared_memory: bool,
+    /// Moves of ANT, Oracle, Frontier and the walk home: 4 or 8.
+    #[arg(long, default_value_t = 8)]
+    neighbourhood: u8,
+}
+
+impl MemoryArgs {
+    fn apply(&self, config: &mut RunConfig) {
+        config.errors = ErrorModels {
+            odometry: self.odometry.map(|every| Odometry::Periodic { every }),
+            slip: self.slip,
+            kidnap: self.kidnap.map(|step| Kidnap { step, agent: 0, records: 10 }),
+        };
+        config.memory = if self.shared_memory { MemoryMode::Shared } else { MemoryMode::Own };
+        config.params.neighbourhood = self.neighbourhood;
     }
 }
 
@@ -209,6 +245,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             max_steps,
             battery,
             trace_every,
+            memory,
             json,
         }) => {
             let map = match (field, size) {
@@ -219,7 +256,8 @@ fn dispatch(command: Option<Command>) -> Result<()> {
                 }
                 (None, None) => unreachable!("clap requires --field or --size"),
             };
-            let config = RunConfig { stop, max_steps, battery, trace_every, ..RunConfig::new(vec![algorithm; agents as usize]) };
+            let mut config = RunConfig { stop, max_steps, battery, trace_every, ..RunConfig::new(vec![algorithm; agents as usize]) };
+            memory.apply(&mut config);
             let complexity = Complexity::of(&map);
             let map = Arc::new(map);
             let outcome = Sim::new(map.clone(), config, seed)?.run();

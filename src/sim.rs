@@ -9,8 +9,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::field::{FieldMap, spawn_field};
+use crate::memory::{ErrorModels, MemoryMode};
 use crate::metrics::RunOutcome;
-use crate::strategy::Algorithm;
+use crate::strategy::{Algorithm, StrategyParams};
 
 /// One time step of the simulation (36 s of robot time, §3.1.3).
 #[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
@@ -29,6 +30,8 @@ pub enum StepSet {
     Sense,
     /// Every strategy picks each of its agents' next cell.
     Decide,
+    /// Actuation noise turns some intended moves aside (the slip error model).
+    Slip,
     /// Agents wanting the same cell: the lowest id wins, the others wait.
     Resolve,
     /// Winners move one cell; every active agent spends the step.
@@ -133,11 +136,26 @@ pub struct RunConfig {
     pub pmf_slot: u32,
     /// Sample the coverage every this many steps (a coverage-over-time trace), if set.
     pub trace_every: Option<u32>,
+    /// Own memory per agent or one for the team.
+    pub memory: MemoryMode,
+    /// Error models acting on the memory-based agents.
+    pub errors: ErrorModels,
+    pub params: StrategyParams,
 }
 
 impl RunConfig {
     pub fn new(team: Vec<Algorithm>) -> Self {
-        Self { team, stop: StopRule::FirstVictim, max_steps: 1_000_000, battery: None, pmf_slot: 100, trace_every: None }
+        Self {
+            team,
+            stop: StopRule::FirstVictim,
+            max_steps: 1_000_000,
+            battery: None,
+            pmf_slot: 100,
+            trace_every: None,
+            memory: MemoryMode::Own,
+            errors: ErrorModels::default(),
+            params: StrategyParams::default(),
+        }
     }
 
     /// Rejects rules that cannot hold on any field.
@@ -155,7 +173,8 @@ impl RunConfig {
         if self.battery == Some(0) {
             return Err(Error::input("a battery needs at least 1 step"));
         }
-        Ok(())
+        self.errors.validate()?;
+        self.params.validate()
     }
 
     /// Rejects a configuration that cannot run on `field`.
@@ -166,6 +185,11 @@ impl RunConfig {
         }
         if self.team.len() > crate::field::MAX_AGENTS {
             return Err(Error::input(format!("{} agents: at most {} per run", self.team.len(), crate::field::MAX_AGENTS)));
+        }
+        if let Some(k) = self.errors.kidnap
+            && k.agent as usize >= self.team.len()
+        {
+            return Err(Error::input(format!("kidnap: agent {} is not in a team of {}", k.agent, self.team.len())));
         }
         let reachable = field.reachable_cells();
         if self.team.len() > reachable {
@@ -213,6 +237,7 @@ pub(super) fn plugin(app: &mut App) {
             StepSet::Clock,
             StepSet::Sense,
             StepSet::Decide,
+            StepSet::Slip,
             StepSet::Resolve,
             StepSet::Move,
             StepSet::Dispatch,
@@ -238,7 +263,7 @@ impl Sim {
     pub fn new(field: Arc<FieldMap>, config: RunConfig, seed: u64) -> Result<Self> {
         config.validate(&field)?;
         let mut app = App::empty();
-        app.add_plugins(crate::SimPlugin);
+        app.add_plugins(crate::SimPlugin::for_team(&config.team));
         app.insert_resource(config);
         app.finish();
         app.cleanup();

@@ -23,7 +23,7 @@ fn corridor() -> Arc<FieldMap> {
 #[test]
 fn the_step_schedule_has_no_ambiguous_systems() {
     let mut app = App::empty();
-    app.add_plugins(usar::SimPlugin);
+    app.add_plugins(usar::SimPlugin::default());
     let strict = ScheduleBuildSettings { ambiguity_detection: LogLevel::Error, ..default() };
     for label in [SimStep.intern(), SimReset.intern()] {
         app.edit_schedule(label, |s| {

@@ -2,10 +2,13 @@
 //! components; sensing of the 8-cell window; one-cell moves with conflicts resolved.
 
 mod motion;
+mod moves;
 mod sensing;
 
 use bevy::prelude::*;
 
+pub use moves::{Moves, direction_of, terrain_free};
+pub(crate) use sensing::sense;
 pub use sensing::Window;
 
 use crate::brownian::BoxMuller;
@@ -20,7 +23,7 @@ pub(super) fn plugin(app: &mut App) {
 
 /// A search agent: a millibot-sized robot with a unique id (§3.1), given in release order.
 #[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
-#[require(Pose, BelievedPose, Window, Intent, StepsTaken, Led, AgentState, Arrived)]
+#[require(Pose, BelievedPose, Window, Intent, StepsTaken, Led, AgentState, Arrived, Waiting)]
 pub struct Agent {
     pub id: u16,
 }
@@ -63,13 +66,34 @@ pub enum AgentState {
     /// In the field, sensing and moving.
     #[default]
     Active,
-    /// Battery spent or strategy done: it stands where it is.
+    /// Its strategy is done: it walks back through its memory to the mother (§5.5).
+    Returning,
+    /// Battery spent, strategy done, or lost on the way home: it stands where it is.
     Finished,
+    /// Back with the mother, off the grid (SPEC §2: it docks).
+    Docked,
+}
+
+impl AgentState {
+    /// On the grid and acting: sensing, deciding, moving.
+    #[inline]
+    pub fn is_in_field(self) -> bool {
+        matches!(self, Self::Active | Self::Returning)
+    }
+
+    /// Done for this run: finished where it stands, or docked.
+    pub fn is_done(self) -> bool {
+        matches!(self, Self::Finished | Self::Docked)
+    }
 }
 
 /// The cell the agent's strategy wants next; `None` waits.
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Intent(pub Option<Pos>);
+
+/// Steps the agent has waited in a row for a teammate standing in its way.
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Waiting(pub u32);
 
 /// Set when the agent entered a cell this step (release or move), for the Record systems.
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]

@@ -8,6 +8,7 @@ use bevy::prelude::*;
 
 use super::{Agent, AgentState, Arrived, Battery, BelievedPose, Intent, Pose, StepsTaken};
 use crate::field::Field;
+use crate::memory::Slip;
 use crate::sim::{SimStep, StepSet};
 
 pub(super) fn plugin(app: &mut App) {
@@ -17,7 +18,7 @@ pub(super) fn plugin(app: &mut App) {
 /// Every active agent with an intent claims its target cell in the [`Field`] index.
 pub(crate) fn claim_cells(mut field: ResMut<Field>, agents: Query<(&Agent, &Intent, &AgentState)>) {
     for (agent, intent, state) in &agents {
-        if *state == AgentState::Active
+        if state.is_in_field()
             && let Some(target) = intent.0
         {
             field.claim(target, agent.id);
@@ -25,7 +26,9 @@ pub(crate) fn claim_cells(mut field: ResMut<Field>, agents: Query<(&Agent, &Inte
     }
 }
 
-/// Winners move, every active agent spends a step, spent batteries finish their agents.
+/// Winners move, every agent in the field spends a step, spent batteries finish their agents.
+/// Dead reckoning adds the intended move ([`Slip`] says how far the real one was off); the
+/// believed pose never leaves the field's frame, which the agent knows.
 #[allow(clippy::type_complexity)]
 pub(crate) fn move_agents(
     mut field: ResMut<Field>,
@@ -38,11 +41,12 @@ pub(crate) fn move_agents(
         &mut AgentState,
         &mut Arrived,
         Option<&mut Battery>,
+        Option<&Slip>,
     )>,
 ) {
-    for (agent, mut intent, mut pose, mut believed, mut steps, mut state, mut arrived, battery) in &mut agents {
+    for (agent, mut intent, mut pose, mut believed, mut steps, mut state, mut arrived, battery, slip) in &mut agents {
         arrived.set_if_neq(Arrived(false));
-        if *state != AgentState::Active {
+        if !state.is_in_field() {
             continue;
         }
         steps.0 += 1;
@@ -50,7 +54,12 @@ pub(crate) fn move_agents(
             && field.take_claim(target, agent.id)
         {
             field.move_agent(pose.0, target, agent.id);
-            believed.0 += target - pose.0;
+            let deviation = slip.map_or(IVec2::ZERO, |s| s.deviation);
+            believed.0 += target - pose.0 - deviation;
+            if deviation != IVec2::ZERO {
+                let map = field.map();
+                believed.0 = believed.0.clamp(IVec2::ZERO, IVec2::new(map.width() as i32 - 1, map.height() as i32 - 1));
+            }
             pose.0 = target;
             arrived.0 = true;
         }

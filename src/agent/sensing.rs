@@ -36,7 +36,7 @@ impl Window {
 
 pub(crate) fn sense(field: Res<Field>, mut agents: Query<(&Pose, &AgentState, &mut Window), With<Agent>>) {
     for (pose, state, mut window) in &mut agents {
-        if *state == AgentState::Active {
+        if state.is_in_field() {
             window.0 = field.window(pose.0);
         }
     }

@@ -195,6 +195,19 @@ impl Field {
         self.state[b] = CellCode::agent(id);
     }
 
+    /// Takes agent `id` off the grid (it docked with the mother).
+    pub(crate) fn remove_agent(&mut self, at: Pos, id: u16) {
+        let i = self.slot_inside(at);
+        debug_assert_eq!(self.state[i], CellCode::agent(id), "agent {id} is not on ({}, {})", at.x, at.y);
+        self.state[i] = self.terrain[i];
+    }
+
+    /// Terrain of a cell of the field, agents left aside.
+    #[inline]
+    pub fn terrain(&self, p: Pos) -> CellCode {
+        self.slot(p).map_or(CellCode::OUTSIDE, |i| self.terrain[i])
+    }
+
     /// Agent `id` aims at the cell `to`; of several, the lowest id will get it.
     #[inline]
     pub(crate) fn claim(&mut self, to: Pos, id: u16) {

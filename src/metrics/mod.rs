@@ -136,7 +136,7 @@ fn check_stop(
             .then_some(StopReason::Coverage),
         StopRule::TeamDone => {
             let released = mothers.iter().all(Mother::all_released);
-            (released && agents.iter().all(|s| *s != AgentState::Active)).then_some(StopReason::TeamDone)
+            (released && agents.iter().all(|s| s.is_done())).then_some(StopReason::TeamDone)
         }
         StopRule::MaxSteps => None,
     };

@@ -50,7 +50,7 @@ fn board_team(mut commands: Commands, config: Res<RunConfig>, seed: Res<RunSeed>
         if let Some(budget) = config.battery {
             agent.insert(Battery(budget));
         }
-        strategy::equip(algorithm, &mut agent);
+        strategy::equip(algorithm, id, &config, &mut agent);
         mother.team.push(agent.id());
     }
 }

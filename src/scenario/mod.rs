@@ -8,8 +8,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, read_input};
 use crate::field::{GeneratorParams, GeneratorStop};
+use crate::memory::{ErrorModels, Kidnap, MemoryMode, Odometry};
 use crate::sim::{RunConfig, StopRule};
-use crate::strategy::Algorithm;
+use crate::strategy::{Algorithm, StrategyParams};
 
 /// One experiment: fields × runs × teams, with the rules every run follows.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -41,6 +42,21 @@ pub struct Scenario {
     /// Write a coverage-over-time trace sampled every this many steps.
     #[serde(default)]
     pub trace_every: Option<u32>,
+    /// `Own` (default: each agent its own memory, as in Ch 5) or `Shared`.
+    #[serde(default)]
+    pub memory: MemoryMode,
+    /// Odometry error of the memory-based agents, e.g. `Periodic(every: 15)` (§5.4.4).
+    #[serde(default)]
+    pub odometry: Option<Odometry>,
+    /// Actuation slip probability per side, e.g. `0.15` (§5.4).
+    #[serde(default)]
+    pub slip: Option<f64>,
+    /// A kidnap, e.g. `(step: 500, agent: 0)` (§5.7).
+    #[serde(default)]
+    pub kidnap: Option<Kidnap>,
+    /// Strategy parameters; see `docs/scenarios.md`.
+    #[serde(default)]
+    pub params: StrategyParams,
 }
 
 mod defaults {
@@ -201,6 +217,9 @@ impl Scenario {
             battery: self.battery,
             pmf_slot: self.pmf_slot,
             trace_every: self.trace_every,
+            memory: self.memory,
+            errors: ErrorModels { odometry: self.odometry, slip: self.slip, kidnap: self.kidnap },
+            params: self.params,
         }
     }
 

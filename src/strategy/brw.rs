@@ -6,10 +6,11 @@ use bevy::prelude::*;
 use crate::agent::{AgentRng, AgentState, Intent, Pose, Window};
 use crate::brownian::Segment;
 use crate::field::{Field, NEIGHBOURS_4};
-use crate::sim::{SimStep, StepSet};
+use super::Decider;
+use crate::sim::SimStep;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(SimStep, walk.in_set(StepSet::Decide));
+    app.add_systems(SimStep, walk.in_set(Decider::Brw));
 }
 
 /// Alg 4's state: the current straight segment.

@@ -1,7 +1,15 @@
 //! Exploration strategies (SPEC §6), one plugin each, adding its components and its systems
 //! in [`crate::sim::StepSet::Decide`]. Agents of different strategies can share a run.
 
+pub mod ant;
+pub mod brick_mortar;
 pub mod brw;
+pub mod eant;
+pub mod frontier;
+mod home;
+pub mod oracle;
+mod params;
+pub mod tree;
 
 use std::fmt;
 use std::str::FromStr;
@@ -9,28 +17,118 @@ use std::str::FromStr;
 use bevy::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::error::Error;
+pub use params::{StrategyParams, TieBreak};
 
-pub(super) fn plugin(app: &mut App) {
-    app.add_plugins(brw::plugin);
+use rand::RngExt;
+
+use crate::agent::{AgentState, Moves, Waiting, Window, terrain_free};
+use crate::error::Error;
+use crate::rng::SimRng;
+use crate::memory::{Brick, Recall, Slip, slot_for};
+use crate::sim::{RunConfig, SimStep, StepSet};
+
+/// The strategies of `algorithms` (all of them for `None`), and the walk home.
+pub(crate) fn plugin(app: &mut App, algorithms: Option<&[Algorithm]>) {
+    let has = |a: Algorithm| algorithms.is_none_or(|list| list.contains(&a));
+    // Each strategy decides for its own agents only, so their order does not matter; fixing
+    // it keeps the ambiguity check meaningful for everything else they touch.
+    app.configure_sets(
+        SimStep,
+        (Decider::Brw, Decider::Ant, Decider::Tree, Decider::Oracle, Decider::BrickMortar, Decider::Frontier, Decider::Eant, Decider::Home)
+            .chain()
+            .in_set(StepSet::Decide),
+    );
+    if has(Algorithm::Brw) {
+        app.add_plugins(brw::plugin);
+    }
+    if has(Algorithm::Ant) {
+        app.add_plugins(ant::plugin);
+    }
+    if has(Algorithm::Tree) {
+        app.add_plugins(tree::plugin);
+    }
+    if has(Algorithm::Oracle) {
+        app.add_plugins(oracle::plugin);
+    }
+    if has(Algorithm::BrickMortar) || has(Algorithm::HybridBrickMortar) {
+        app.add_plugins(brick_mortar::plugin);
+    }
+    if has(Algorithm::Frontier) {
+        app.add_plugins(frontier::plugin);
+    }
+    if has(Algorithm::Eant) {
+        app.add_plugins(eant::plugin);
+    }
+    if Algorithm::ALL.into_iter().any(|a| has(a) && a.uses_memory()) {
+        app.add_plugins(home::plugin);
+    }
 }
 
-/// The strategies usar runs. In scenario files they are written as here (`Brw`); on the
-/// command line in kebab case (`brw`).
+/// The order of the strategies' decisions inside [`StepSet::Decide`].
+#[derive(SystemSet, Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Decider {
+    Brw,
+    Ant,
+    Tree,
+    Oracle,
+    BrickMortar,
+    Frontier,
+    Eant,
+    /// Agents whose strategy is done walk home (§5.5).
+    Home,
+}
+
+/// The strategies usar runs. In scenario files they are written as here (`BrickMortar`); on
+/// the command line in kebab case (`brick-mortar`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum Algorithm {
     /// Brownian random walk, §3.1.3, Alg 4.
     Brw,
+    /// Least-visited neighbour, §3.3, Alg 2.
+    Ant,
+    /// On-line spanning-tree coverage, §3.3, Alg 3.
+    Tree,
+    /// Knows the map and the victims: the shortest path, §3.3.
+    Oracle,
+    /// Brick & Mortar, §5.3, Alg 7.
+    BrickMortar,
+    /// Brick & Mortar falling back to ANT when trapped, §2.3.1, §5.4.4.
+    HybridBrickMortar,
+    /// Frontier-based exploration (Yamauchi), §5.2.
+    Frontier,
+    /// Extended ANT, §7.1, Alg 9.
+    Eant,
 }
 
 impl Algorithm {
-    pub const ALL: [Algorithm; 1] = [Algorithm::Brw];
+    pub const ALL: [Algorithm; 8] = [
+        Algorithm::Brw,
+        Algorithm::Ant,
+        Algorithm::Tree,
+        Algorithm::Oracle,
+        Algorithm::BrickMortar,
+        Algorithm::HybridBrickMortar,
+        Algorithm::Frontier,
+        Algorithm::Eant,
+    ];
 
     /// The command-line name (SPEC §10).
     pub fn name(self) -> &'static str {
         match self {
             Self::Brw => "brw",
+            Self::Ant => "ant",
+            Self::Tree => "tree",
+            Self::Oracle => "oracle",
+            Self::BrickMortar => "brick-mortar",
+            Self::HybridBrickMortar => "hybrid-brick-mortar",
+            Self::Frontier => "frontier",
+            Self::Eant => "eant",
         }
+    }
+
+    /// Keeps an occupancy grid memory, and so is subject to the error models (SPEC §5).
+    pub fn uses_memory(self) -> bool {
+        !matches!(self, Self::Brw | Self::Oracle)
     }
 }
 
@@ -51,9 +149,69 @@ impl FromStr for Algorithm {
     }
 }
 
-/// Gives a newly released agent its strategy's components.
-pub(crate) fn equip(algorithm: Algorithm, agent: &mut EntityCommands) {
+/// Gives a newly boarded agent its strategy's components, and a memory-based one its memory
+/// and the error models of the run.
+pub(crate) fn equip(algorithm: Algorithm, id: u16, config: &RunConfig, agent: &mut EntityCommands) {
     match algorithm {
         Algorithm::Brw => agent.insert(brw::BrownianWalk::default()),
+        Algorithm::Ant => agent.insert(ant::Ant),
+        Algorithm::Tree => agent.insert(tree::Tree::default()),
+        Algorithm::Oracle => agent.insert(oracle::Oracle),
+        Algorithm::BrickMortar => agent.insert(brick_mortar::BrickMortar::default()),
+        Algorithm::HybridBrickMortar => agent.insert(brick_mortar::BrickMortar { hybrid: true, ..default() }),
+        Algorithm::Frontier => agent.insert(frontier::Frontier::default()),
+        Algorithm::Eant => agent.insert(eant::Eant::new(id)),
     };
+    if algorithm.uses_memory() {
+        agent.insert((slot_for(config.memory, id), Recall::default(), Brick::default()));
+        if let Some(p) = config.errors.slip {
+            agent.insert(Slip::new(p));
+        }
+    }
+}
+
+/// What an agent does when its strategy has nothing left to do: walk home if it has a memory
+/// to find the way with (and the run asks for it), else stop where it is.
+pub(crate) fn done(state: &mut AgentState, params: &StrategyParams, has_memory: bool) {
+    *state = if has_memory && params.return_home { AgentState::Returning } else { AgentState::Finished };
+}
+
+/// Takes direction `k` if the window shows it open. If a teammate stands there the agent
+/// waits; after `patience` steps of waiting it steps aside to a random open cell with
+/// probability ½ each further step (the coin keeps neighbours from stepping aside and back
+/// in lockstep), which breaks the face-to-face standoffs of corridors. A cell the window shows closed although
+/// the agent's memory said otherwise (its pose is wrong) is waited on too: its memory is
+/// corrected by this step's sensing, and the next decision takes that into account.
+/// Returns the direction moved in, if any.
+pub(crate) fn step_or_wait(
+    k: usize,
+    window: &Window,
+    moves: Moves,
+    waiting: &mut Waiting,
+    patience: u32,
+    rng: &mut SimRng,
+) -> Option<usize> {
+    if moves.can_move(window, k) {
+        waiting.0 = 0;
+        return Some(k);
+    }
+    if !terrain_free(window.0[k]) {
+        return None;
+    }
+    waiting.0 += 1;
+    if waiting.0 <= patience || rng.random::<bool>() {
+        return None;
+    }
+    waiting.0 = 0;
+    random_open(window, moves, rng)
+}
+
+/// A random direction the window shows open, if any.
+pub(crate) fn random_open(window: &Window, moves: Moves, rng: &mut SimRng) -> Option<usize> {
+    let open = moves.directions().filter(|&k| moves.can_move(window, k)).count() as u32;
+    if open == 0 {
+        return None;
+    }
+    let pick = rng.random_range(0..open) as usize;
+    moves.directions().filter(|&k| moves.can_move(window, k)).nth(pick)
 }

@@ -1,0 +1,179 @@
+//! The error models of SPEC §5, off by default and applied to every memory-based strategy:
+//! the periodic odometry error of §5.4.4 ("6.6 %"), actuation slip (§5.4) and kidnap
+//! (§5.7, §6.3.2).
+
+use bevy::prelude::*;
+use rand::RngExt;
+use serde::{Deserialize, Serialize};
+
+use super::{Memories, MemorySlot, Recall, record};
+use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, StepsTaken, Window, direction_of};
+use crate::error::{Error, Result};
+use crate::field::NEIGHBOURS_8;
+use crate::sim::{RunClock, RunConfig, SimStep, StepSet};
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(SimStep, (slip.in_set(StepSet::Slip), (odometry, kidnap).chain().in_set(StepSet::Record).after(record)));
+}
+
+/// Which errors corrupt the memory-based agents of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ErrorModels {
+    pub odometry: Option<Odometry>,
+    /// Probability of deviating to each of the two directions beside the intended one.
+    pub slip: Option<f64>,
+    pub kidnap: Option<Kidnap>,
+}
+
+impl ErrorModels {
+    pub fn validate(&self) -> Result<()> {
+        if let Some(Odometry::Periodic { every: 0 }) = self.odometry {
+            return Err(Error::input("odometry: Periodic(every) must be at least 1"));
+        }
+        if let Some(p) = self.slip
+            && !(0.0..=0.5).contains(&p)
+        {
+            return Err(Error::input(format!("slip {p} must be in [0, 0.5] (it applies to each side)")));
+        }
+        if let Some(k) = self.kidnap
+            && k.records as usize >= super::RECORDS_KEPT
+        {
+            return Err(Error::input(format!("kidnap: at most {} records", super::RECORDS_KEPT - 1)));
+        }
+        Ok(())
+    }
+}
+
+/// Odometry error models.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Odometry {
+    /// §5.4.4: every `every` steps (15: "6.6 %") the agent records one random cell of its
+    /// frontier — not visited, 8-adjacent to a visited cell, possibly an obstacle — as
+    /// visited and explored.
+    Periodic { every: u32 },
+}
+
+/// A kidnap (§5.7, §6.3.2): at `step`, agent `agent` loses its last `records` memory records
+/// and its believed pose jumps back to where it was before them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Kidnap {
+    pub step: u64,
+    #[serde(default)]
+    pub agent: u16,
+    #[serde(default = "ten")]
+    pub records: u32,
+}
+
+fn ten() -> u32 {
+    10
+}
+
+/// Actuation noise on an agent's moves: `deviation` is how far this step's real move lands
+/// from the intended one, so that dead reckoning records the intended cell (SPEC §5).
+#[derive(Component, Debug, Clone, Copy, PartialEq)]
+pub struct Slip {
+    pub probability: f64,
+    pub deviation: IVec2,
+}
+
+impl Slip {
+    pub fn new(probability: f64) -> Self {
+        Self { probability, deviation: IVec2::ZERO }
+    }
+}
+
+/// A move deviates to each of the two neighbouring directions with the slip probability, if
+/// the window shows that cell open (and no corner is cut); the agent's odometry still
+/// records the intended move.
+fn slip(
+    config: Res<RunConfig>,
+    mut agents: Query<(&Pose, &Window, &AgentState, &mut Intent, &mut Slip, &mut AgentRng)>,
+) {
+    let moves = Moves { eight: true, corner_cutting: config.params.corner_cutting };
+    for (pose, window, state, mut intent, mut slip, mut rng) in &mut agents {
+        slip.deviation = IVec2::ZERO;
+        let Some(target) = intent.0 else { continue };
+        if !state.is_in_field() {
+            continue;
+        }
+        let Some(k) = direction_of(target - pose.0) else { continue };
+        let u: f64 = rng.rng.random();
+        let side = if u < slip.probability {
+            (k + 1) % 8
+        } else if u < 2.0 * slip.probability {
+            (k + 7) % 8
+        } else {
+            continue;
+        };
+        if moves.can_move(window, side) {
+            let actual = pose.0 + NEIGHBOURS_8[side];
+            slip.deviation = actual - target;
+            intent.0 = Some(actual);
+        }
+    }
+}
+
+/// §5.4.4's periodic error: every `every` steps of its own, each memory-based agent records
+/// a random cell of its frontier as visited and explored.
+fn odometry(
+    config: Res<RunConfig>,
+    mut memories: ResMut<Memories>,
+    mut agents: Query<(&MemorySlot, &StepsTaken, &AgentState, &mut AgentRng)>,
+) {
+    let Some(Odometry::Periodic { every }) = config.errors.odometry else { return };
+    for (slot, steps, state, mut rng) in &mut agents {
+        if !state.is_in_field() || steps.0 == 0 || !steps.0.is_multiple_of(every) {
+            continue;
+        }
+        let memory = &mut memories.0[slot.0];
+        let mut count = 0u32;
+        memory.for_each_error_cell(|_| count += 1);
+        if count == 0 {
+            continue;
+        }
+        let pick = rng.rng.random_range(0..count);
+        let mut seen = 0u32;
+        let mut chosen = None;
+        memory.for_each_error_cell(|p| {
+            if seen == pick {
+                chosen = Some(p);
+            }
+            seen += 1;
+        });
+        if let Some(p) = chosen {
+            memory.record_false_visit(p);
+        }
+    }
+}
+
+/// The kidnap: the lost records are taken back from the agent's memory and its believed
+/// pose returns to the last record it keeps.
+fn kidnap(
+    config: Res<RunConfig>,
+    clock: Res<RunClock>,
+    mut memories: ResMut<Memories>,
+    mut agents: Query<(&Agent, &MemorySlot, &AgentState, &mut Recall, &mut BelievedPose)>,
+) {
+    let Some(k) = config.errors.kidnap else { return };
+    if clock.step != k.step {
+        return;
+    }
+    for (agent, slot, state, mut recall, mut believed) in &mut agents {
+        if agent.id != k.agent || !state.is_in_field() {
+            continue;
+        }
+        let memory = &mut memories.0[slot.0];
+        for _ in 0..k.records {
+            if recall.records.len() <= 1 {
+                break;
+            }
+            let p = recall.records.pop_back().expect("more than one record");
+            memory.unvisit(p);
+        }
+        if let Some(&back) = recall.records.back() {
+            believed.0 = back;
+        }
+    }
+}

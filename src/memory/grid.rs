@@ -1,0 +1,276 @@
+//! The occupancy grid memory of §5.2 (SPEC §5), in believed coordinates over a predefined
+//! frame (§3.3: its size is known from outside, so an agent can tell when it is complete).
+
+use crate::agent::Window;
+use crate::field::{NEIGHBOURS_8, Pos, Seen};
+
+/// Occupancy of a cell never sensed.
+pub const UNKNOWN: f32 = 0.5;
+/// Occupancy of a cell sensed free (a pathway, possibly holding an agent).
+pub const FREE: f32 = 0.0;
+/// Occupancy of a cell sensed closed: rubble, a victim's part, or beyond the border.
+pub const OCCUPIED: f32 = 1.0;
+
+/// One occupancy grid memory: what an agent (or a team sharing it) believes of its frame.
+///
+/// Besides the occupancy probabilities it keeps the visit counter of every cell (C[Nr] of
+/// Alg 2) and the virtual walls of Brick & Mortar (§5.3: "visited" cells, equivalent to
+/// obstacles). It also keeps, incrementally, how many cells are still *unresolved*: known
+/// free and either never visited or next to an unknown cell. The memory is complete when
+/// none is left — every pathway the agent can know of has been stood on, and standing on a
+/// cell senses all eight around it, so nothing reachable remains unknown.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MemoryGrid {
+    width: i32,
+    height: i32,
+    occupancy: Vec<f32>,
+    visits: Vec<u32>,
+    walls: Vec<bool>,
+    unresolved: u32,
+}
+
+impl MemoryGrid {
+    /// An empty memory of a `width` × `height` frame: every cell unknown, nothing visited.
+    pub fn new(width: u32, height: u32) -> Self {
+        let cells = width as usize * height as usize;
+        Self {
+            width: width as i32,
+            height: height as i32,
+            occupancy: vec![UNKNOWN; cells],
+            visits: vec![0; cells],
+            walls: vec![false; cells],
+            unresolved: 0,
+        }
+    }
+
+    /// Forgets everything, keeping the allocation.
+    pub fn clear(&mut self) {
+        self.occupancy.fill(UNKNOWN);
+        self.visits.fill(0);
+        self.walls.fill(false);
+        self.unresolved = 0;
+    }
+
+    pub fn width(&self) -> u32 {
+        self.width as u32
+    }
+
+    pub fn height(&self) -> u32 {
+        self.height as u32
+    }
+
+    #[inline]
+    fn index(&self, p: Pos) -> Option<usize> {
+        (p.x >= 0 && p.y >= 0 && p.x < self.width && p.y < self.height)
+            .then(|| p.y as usize * self.width as usize + p.x as usize)
+    }
+
+    pub fn contains(&self, p: Pos) -> bool {
+        self.index(p).is_some()
+    }
+
+    /// The nearest cell of the frame: a believed pose never leaves the frame the agent knows.
+    pub fn clamp(&self, p: Pos) -> Pos {
+        Pos::new(p.x.clamp(0, self.width - 1), p.y.clamp(0, self.height - 1))
+    }
+
+    /// Occupancy probability; beyond the frame a cell is known closed.
+    #[inline]
+    pub fn occupancy(&self, p: Pos) -> f32 {
+        self.index(p).map_or(OCCUPIED, |i| self.occupancy[i])
+    }
+
+    /// Known free (SPEC §5: probability 0).
+    #[inline]
+    pub fn is_free(&self, p: Pos) -> bool {
+        self.occupancy(p) == FREE
+    }
+
+    #[inline]
+    pub fn is_unknown(&self, p: Pos) -> bool {
+        self.occupancy(p) == UNKNOWN
+    }
+
+    /// Times the cell has been recorded as stood on (C[Nr] of Alg 2).
+    #[inline]
+    pub fn visits(&self, p: Pos) -> u32 {
+        self.index(p).map_or(0, |i| self.visits[i])
+    }
+
+    /// A Brick & Mortar virtual wall (§5.3).
+    #[inline]
+    pub fn is_wall(&self, p: Pos) -> bool {
+        self.index(p).is_some_and(|i| self.walls[i])
+    }
+
+    /// Known free, not walled: a cell Brick & Mortar may still enter.
+    #[inline]
+    pub fn is_accessible(&self, p: Pos) -> bool {
+        self.index(p).is_some_and(|i| self.occupancy[i] == FREE && !self.walls[i])
+    }
+
+    /// Known free and next to an unknown cell of the frame: Yamauchi's frontier (§5.2).
+    pub fn is_frontier(&self, p: Pos) -> bool {
+        self.is_free(p) && NEIGHBOURS_8.iter().any(|&d| self.is_unknown(p + d))
+    }
+
+    /// Cells still to resolve before the memory is complete (see the type's docs).
+    pub fn unresolved(&self) -> u32 {
+        self.unresolved
+    }
+
+    /// No known pathway left unvisited or next to the unknown (§3.3, §5.5: "fills its
+    /// occupancy grid memory").
+    pub fn is_complete(&self) -> bool {
+        self.unresolved == 0
+    }
+
+    /// Cells recorded free.
+    pub fn known_free(&self) -> usize {
+        self.occupancy.iter().filter(|&&o| o == FREE).count()
+    }
+
+    fn is_unresolved(&self, p: Pos) -> bool {
+        self.index(p).is_some_and(|i| self.occupancy[i] == FREE && (self.visits[i] == 0 || self.is_frontier(p)))
+    }
+
+    /// Applies `change` to cell `p` and keeps the unresolved count: a cell's state touches
+    /// its own status and that of its eight neighbours.
+    fn update(&mut self, p: Pos, change: impl FnOnce(&mut Self, usize)) {
+        let Some(i) = self.index(p) else { return };
+        let around = |m: &Self| {
+            m.is_unresolved(p) as u32 + NEIGHBOURS_8.iter().filter(|&&d| m.is_unresolved(p + d)).count() as u32
+        };
+        let before = around(self);
+        change(self, i);
+        self.unresolved = self.unresolved + around(self) - before;
+    }
+
+    fn set_occupancy(&mut self, p: Pos, value: f32) {
+        if self.index(p).is_some_and(|i| self.occupancy[i] != value) {
+            self.update(p, |m, i| m.occupancy[i] = value);
+        }
+    }
+
+    /// Records what the agent senses (§3.1.1) around the cell it believes it stands on: that
+    /// cell is free, and each window cell is free (pathway or teammate) or occupied.
+    pub fn sense(&mut self, at: Pos, window: &Window) {
+        self.set_occupancy(at, FREE);
+        for (k, d) in NEIGHBOURS_8.iter().enumerate() {
+            let value = match window.seen(k) {
+                Seen::Free | Seen::Agent(_) => FREE,
+                Seen::Obstacle | Seen::Victim | Seen::Outside => OCCUPIED,
+            };
+            self.set_occupancy(at + *d, value);
+        }
+    }
+
+    /// Counts an arrival on `p`; true when it is the first (Nr grows, Alg 2 line 7).
+    pub fn visit(&mut self, p: Pos) -> bool {
+        let Some(i) = self.index(p) else { return false };
+        let first = self.visits[i] == 0;
+        if first {
+            self.update(p, |m, i| m.visits[i] = 1);
+        } else {
+            self.visits[i] += 1;
+        }
+        first
+    }
+
+    /// Takes back one recorded arrival on `p` (a kidnap's lost records, SPEC §5).
+    pub fn unvisit(&mut self, p: Pos) {
+        let Some(i) = self.index(p) else { return };
+        match self.visits[i] {
+            0 => {}
+            1 => self.update(p, |m, i| m.visits[i] = 0),
+            _ => self.visits[i] -= 1,
+        }
+    }
+
+    /// Marks `p` as a virtual wall (§5.3 "visited").
+    pub fn brick(&mut self, p: Pos) {
+        if let Some(i) = self.index(p) {
+            self.walls[i] = true;
+        }
+    }
+
+    /// The odometry error of §5.4.4: a cell never stood on is recorded as free, visited and
+    /// explored — for Brick & Mortar that is a virtual wall ("added to the list of visited
+    /// and explored cells").
+    pub fn record_false_visit(&mut self, p: Pos) {
+        if self.index(p).is_none() {
+            return;
+        }
+        self.set_occupancy(p, FREE);
+        self.visit(p);
+        self.brick(p);
+    }
+
+    /// The error cells §5.4.4 draws from: not visited, 8-adjacent to a visited cell, free,
+    /// unknown or occupied alike. Calls `each` for every one, in a fixed order.
+    pub fn for_each_error_cell(&self, mut each: impl FnMut(Pos)) {
+        for y in 0..self.height {
+            for x in 0..self.width {
+                let p = Pos::new(x, y);
+                if self.visits(p) == 0 && NEIGHBOURS_8.iter().any(|&d| self.visits(p + d) > 0) {
+                    each(p);
+                }
+            }
+        }
+    }
+
+    /// Recomputes the unresolved count from scratch (for tests of the incremental one).
+    pub fn count_unresolved(&self) -> u32 {
+        (0..self.height)
+            .flat_map(|y| (0..self.width).map(move |x| Pos::new(x, y)))
+            .filter(|&p| self.is_unresolved(p))
+            .count() as u32
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::field::CellCode;
+
+    fn all_free() -> Window {
+        Window([CellCode::FREE; 8])
+    }
+
+    #[test]
+    fn sensing_and_visiting_resolve_cells_and_complete_a_closed_room() {
+        // A 3×3 frame: standing in the middle senses all of it.
+        let mut m = MemoryGrid::new(3, 3);
+        m.sense(Pos::new(1, 1), &all_free());
+        assert_eq!(m.unresolved(), 9, "nine free cells, none visited");
+        m.visit(Pos::new(1, 1));
+        assert_eq!(m.unresolved(), 8);
+        for y in 0..3 {
+            for x in 0..3 {
+                if (x, y) != (1, 1) {
+                    m.visit(Pos::new(x, y));
+                }
+            }
+        }
+        assert!(m.is_complete());
+        assert_eq!(m.count_unresolved(), 0);
+        m.unvisit(Pos::new(0, 0));
+        assert_eq!(m.unresolved(), 1);
+    }
+
+    #[test]
+    fn a_visited_cell_next_to_the_unknown_stays_unresolved() {
+        let mut m = MemoryGrid::new(5, 1);
+        let mut w = Window([CellCode::OUTSIDE; 8]);
+        w.0[0] = CellCode::FREE; // east
+        w.0[4] = CellCode::FREE; // west
+        m.sense(Pos::new(2, 0), &w);
+        m.visit(Pos::new(2, 0));
+        assert_eq!(m.unresolved(), 2, "(1,0) and (3,0): free, unvisited");
+        m.record_false_visit(Pos::new(3, 0));
+        assert!(m.is_frontier(Pos::new(3, 0)), "(4,0) is still unknown");
+        assert_eq!(m.unresolved(), m.count_unresolved());
+        assert!(m.is_wall(Pos::new(3, 0)) && !m.is_accessible(Pos::new(3, 0)));
+        assert_eq!(m.occupancy(Pos::new(-1, 0)), OCCUPIED, "beyond the frame is closed");
+    }
+}

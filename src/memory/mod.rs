@@ -1,0 +1,141 @@
+//! Memory of memory-based agents (§5.2, SPEC §5): occupancy grid memories in believed
+//! coordinates, visit counters, Ns/Nr, the error models that corrupt them (odometry, slip,
+//! kidnap), and shortest paths through them.
+//!
+//! The grids live in the [`Memories`] resource and each agent points at its own
+//! ([`MemoryMode::Own`], the default of Ch 5) or at the team's one ([`MemoryMode::Shared`]):
+//! one source of truth either way. Strategies only read memories while they decide; what an
+//! agent learns is written by the systems here, in the Sense and Record parts of the step.
+
+mod errors;
+mod grid;
+mod path;
+
+use std::collections::VecDeque;
+
+use bevy::prelude::*;
+use serde::{Deserialize, Serialize};
+
+pub use errors::{ErrorModels, Kidnap, Odometry, Slip};
+pub use grid::{FREE, MemoryGrid, OCCUPIED, UNKNOWN};
+pub use path::{PathSearch, Route};
+
+use crate::agent::{AgentState, Arrived, BelievedPose, Window};
+use crate::field::{Field, Pos};
+use crate::sim::{ResetSet, RunConfig, SimReset, SimStep, StepSet};
+
+pub(super) fn plugin(app: &mut App) {
+    app.init_resource::<Memories>();
+    app.add_systems(SimReset, (prepare.in_set(ResetSet::Board), record.in_set(ResetSet::Record)));
+    app.add_systems(
+        SimStep,
+        (memorise.in_set(StepSet::Sense).after(crate::agent::sense), record.in_set(StepSet::Record)),
+    );
+    app.add_plugins(errors::plugin);
+}
+
+/// Whether each agent keeps its own memory or the team shares one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum MemoryMode {
+    /// Each agent its own memory, no information sharing (§5.3: "no team work").
+    #[default]
+    Own,
+    /// One memory written and read by the whole team.
+    Shared,
+}
+
+/// The occupancy grid memories of the run, indexed by [`MemorySlot`].
+#[derive(Resource, Debug, Default)]
+pub struct Memories(pub Vec<MemoryGrid>);
+
+/// Which grid of [`Memories`] an agent remembers with.
+#[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MemorySlot(pub usize);
+
+/// How many recent records a kidnap can take back, plus the pose before them.
+const RECORDS_KEPT: usize = 16;
+
+/// An agent's own account of its exploration: Nr (unique cells it has recorded, Alg 2) and
+/// its latest records (the believed cells it arrived on), which a kidnap takes back.
+#[derive(Component, Debug, Clone, Default, PartialEq, Eq)]
+pub struct Recall {
+    pub unique_cells: u32,
+    records: VecDeque<Pos>,
+}
+
+impl Recall {
+    fn push(&mut self, p: Pos) {
+        if self.records.len() == RECORDS_KEPT {
+            self.records.pop_front();
+        }
+        self.records.push_back(p);
+    }
+
+    /// The agent's latest records, oldest first.
+    pub fn records(&self) -> impl Iterator<Item = &Pos> {
+        self.records.iter()
+    }
+}
+
+/// A virtual wall an agent's strategy asks to lay this step (Brick & Mortar's "visited"
+/// cell, §5.3); the Record systems write it into the agent's memory.
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Brick(pub Option<Pos>);
+
+/// One empty memory per agent (or one for the team) over the field's frame.
+fn prepare(mut memories: ResMut<Memories>, config: Res<RunConfig>, field: Res<Field>) {
+    let (w, h) = (field.map().width(), field.map().height());
+    let count = match config.memory {
+        MemoryMode::Own => config.team.len(),
+        MemoryMode::Shared => 1,
+    };
+    memories.0.truncate(count);
+    for m in &mut memories.0 {
+        if (m.width(), m.height()) == (w, h) {
+            m.clear();
+        } else {
+            *m = MemoryGrid::new(w, h);
+        }
+    }
+    while memories.0.len() < count {
+        memories.0.push(MemoryGrid::new(w, h));
+    }
+}
+
+/// The slot an agent of id `id` uses under `mode`.
+pub(crate) fn slot_for(mode: MemoryMode, id: u16) -> MemorySlot {
+    MemorySlot(match mode {
+        MemoryMode::Own => id as usize,
+        MemoryMode::Shared => 0,
+    })
+}
+
+/// Each agent writes its window into its memory around the cell it believes it is on.
+fn memorise(mut memories: ResMut<Memories>, agents: Query<(&MemorySlot, &BelievedPose, &Window, &AgentState)>) {
+    for (slot, believed, window, state) in &agents {
+        if state.is_in_field() {
+            memories.0[slot.0].sense(believed.0, window);
+        }
+    }
+}
+
+/// Arrivals are recorded as visits of the believed cell; requested virtual walls are laid.
+fn record(
+    mut memories: ResMut<Memories>,
+    mut agents: Query<(&MemorySlot, &BelievedPose, &Arrived, &mut Recall, Option<&mut Brick>)>,
+) {
+    for (slot, believed, arrived, mut recall, brick) in &mut agents {
+        let memory = &mut memories.0[slot.0];
+        if let Some(mut brick) = brick
+            && let Some(p) = brick.0.take()
+        {
+            memory.brick(p);
+        }
+        if arrived.0 {
+            if memory.visit(believed.0) {
+                recall.unique_cells += 1;
+            }
+            recall.push(believed.0);
+        }
+    }
+}

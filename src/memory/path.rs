@@ -1,0 +1,114 @@
+//! Shortest paths through an agent's memory: Brick & Mortar's walk to the nearest unexplored
+//! cell, Frontier's path to the nearest frontier (§5.2), and the way home to the mother.
+//!
+//! A breadth-first search over the believed grid, written by hand because it runs inside a
+//! step: its scratch arrays live in the system's `Local` and are stamped, not cleared, so a
+//! search allocates nothing and costs only the cells it reaches.
+
+use std::collections::VecDeque;
+
+use rand::RngExt;
+
+use super::MemoryGrid;
+use crate::agent::Moves;
+use crate::field::{NEIGHBOURS_8, Pos};
+use crate::rng::SimRng;
+
+/// The first step of a shortest path and where it leads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Route {
+    /// Direction of the first move, an index into [`NEIGHBOURS_8`].
+    pub first: usize,
+    pub target: Pos,
+    /// Moves to the target.
+    pub length: u32,
+}
+
+/// Reusable breadth-first search scratch.
+#[derive(Debug, Default)]
+pub struct PathSearch {
+    stamp: Vec<u32>,
+    /// Per reached cell, the direction it was entered by.
+    came_by: Vec<u8>,
+    generation: u32,
+    frontier: VecDeque<(Pos, u32)>,
+}
+
+impl PathSearch {
+    /// The nearest cell satisfying `goal`, reached from `from` through cells that are
+    /// `passable` (the goal cell itself need only be a goal), moving by `moves` with corners
+    /// checked against known-free memory. Of several goals at the same distance, `prefer`
+    /// wins if it is one, else one at random (§5.2: "one will be selected randomly").
+    pub fn nearest(
+        &mut self,
+        memory: &MemoryGrid,
+        from: Pos,
+        moves: Moves,
+        passable: impl Fn(Pos) -> bool,
+        goal: impl Fn(Pos) -> bool,
+        prefer: Option<Pos>,
+        rng: &mut SimRng,
+    ) -> Option<Route> {
+        let width = memory.width() as usize;
+        let cells = width * memory.height() as usize;
+        if self.stamp.len() != cells {
+            self.stamp = vec![0; cells];
+            self.came_by = vec![0; cells];
+            self.generation = 0;
+        }
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            self.stamp.fill(0);
+            self.generation = 1;
+        }
+        let index = |p: Pos| p.y as usize * width + p.x as usize;
+        let from = memory.clamp(from);
+        self.stamp[index(from)] = self.generation;
+        self.frontier.clear();
+        self.frontier.push_back((from, 0));
+        let mut found: Option<(Pos, u32)> = None;
+        let mut ties = 0u32;
+        while let Some((p, d)) = self.frontier.pop_front() {
+            if found.is_some_and(|(_, fd)| d >= fd) {
+                break;
+            }
+            for k in moves.directions() {
+                let q = p + NEIGHBOURS_8[k];
+                if !memory.contains(q) || self.stamp[index(q)] == self.generation {
+                    continue;
+                }
+                if !moves.corner_ok(k, |j| memory.is_free(p + NEIGHBOURS_8[j])) {
+                    continue;
+                }
+                let is_goal = goal(q);
+                if !is_goal && !passable(q) {
+                    continue;
+                }
+                self.stamp[index(q)] = self.generation;
+                self.came_by[index(q)] = k as u8;
+                if is_goal {
+                    ties += 1;
+                    let take = match found {
+                        None => true,
+                        Some((best, _)) if Some(best) == prefer => false,
+                        Some(_) if Some(q) == prefer => true,
+                        Some(_) => rng.random_range(0..ties) == 0,
+                    };
+                    if take {
+                        found = Some((q, d + 1));
+                    }
+                } else {
+                    self.frontier.push_back((q, d + 1));
+                }
+            }
+        }
+        let (target, length) = found?;
+        let mut at = target;
+        let mut first = self.came_by[index(at)] as usize;
+        while at - NEIGHBOURS_8[first] != from {
+            at -= NEIGHBOURS_8[first];
+            first = self.came_by[index(at)] as usize;
+        }
+        Some(Route { first, target, length })
+    }
+}

@@ -1,0 +1,124 @@
+//! Extended ANT (§7.1, Alg 9, eq 7.1–7.4): each agent has a default angle from {N, NE, E}
+//! that scatters the team. For its first NP steps it follows that angle, getting round
+//! obstacles by a Brownian walk; then every step it weights each free vision segment by an
+//! EWMA (λ = 0.7) of how often it chose that segment (eq 7.1), with the segment opposite its
+//! default angle penalised by NP (eq 7.3). It stops when its memory frame is complete.
+//!
+//! EANT "differs from the ANT algorithm by using a weight factor for each vision segment":
+//! it is ANT — the least-visited free neighbour of its memory — with the segment weight
+//! deciding among equally visited neighbours. (Alg 9 read alone, weights without visit
+//! counts, is a memoryless walk that rocks back and forth in the first dead end it meets,
+//! never completing its memory; see docs/interpretations.md.)
+
+use bevy::prelude::*;
+
+use super::{Decider, done};
+use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, StepsTaken, Window};
+use crate::brownian::Segment;
+use crate::field::{Field, NEIGHBOURS_8};
+use crate::memory::{Memories, MemorySlot};
+use crate::sim::{RunConfig, SimStep};
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(SimStep, decide.in_set(Decider::Eant));
+}
+
+/// The default angles of §7.1, assigned by agent id in turn: N, NE, E (as direction indices).
+const DEFAULT_ANGLES: [usize; 3] = [2, 1, 0];
+
+/// An EANT agent's segment statistics (Table 7.1).
+#[derive(Component, Debug, Clone, PartialEq)]
+pub struct Eant {
+    /// angle_p, a direction index.
+    pub default_angle: usize,
+    /// NP: steps following angle_p in the scatter phase, then every EANT step (Alg 9 line 30).
+    pub np: u32,
+    /// N_θi: times each segment was chosen.
+    pub chosen: [u32; 8],
+    /// W_i at the last step (eq 7.4).
+    pub weights: [f64; 8],
+    /// The Brownian walk that gets round obstacles while scattering.
+    walk: Segment,
+}
+
+impl Eant {
+    pub fn new(id: u16) -> Self {
+        Self {
+            default_angle: DEFAULT_ANGLES[id as usize % 3],
+            np: 0,
+            chosen: [0; 8],
+            weights: [0.0; 8],
+            walk: Segment::default(),
+        }
+    }
+
+    /// eq 7.4: the EWMA of each free segment's share of the steps; the segment opposite the
+    /// default angle counts NP more choices (eq 7.3). Returns, of the least-visited free
+    /// segments (`visits`), the lightest. (Alg 9 starts W_min at 1, which would leave an
+    /// agent whose only way out weighs more than 1 standing for ever; we take the lightest.)
+    fn weigh(
+        &mut self,
+        free: impl Iterator<Item = usize>,
+        visits: impl Fn(usize) -> u32,
+        ns: u32,
+        lambda: f64,
+        mut better: impl FnMut(f64) -> bool,
+    ) -> Option<usize> {
+        let opposite = (self.default_angle + 4) % 8;
+        let ns = ns.max(1) as f64;
+        let mut choice = None;
+        for k in free {
+            let count = self.chosen[k] + if k == opposite { self.np } else { 0 };
+            self.weights[k] = lambda * count as f64 / ns + (1.0 - lambda) * self.weights[k];
+            // Visits first, the weight (below 1 + NP/Ns ≤ 3) to order equal counts.
+            if better(visits(k) as f64 * 4.0 + self.weights[k]) {
+                choice = Some(k);
+            }
+        }
+        choice
+    }
+}
+
+#[allow(clippy::type_complexity)]
+fn decide(
+    config: Res<RunConfig>,
+    field: Res<Field>,
+    memories: Res<Memories>,
+    mut agents: Query<(&Pose, &BelievedPose, &Window, &MemorySlot, &StepsTaken, &mut AgentState, &mut Intent, &mut AgentRng, &mut Eant), With<Agent>>,
+) {
+    let params = &config.params;
+    let eight = Moves { eight: true, corner_cutting: params.corner_cutting };
+    let cap = field.map().width().max(field.map().height());
+    for (pose, believed, window, slot, steps, mut state, mut intent, mut rng, mut eant) in &mut agents {
+        if *state != AgentState::Active {
+            continue;
+        }
+        intent.0 = None;
+        let memory = &memories.0[slot.0];
+        if memory.is_complete() {
+            done(&mut state, params, true);
+            continue;
+        }
+        let AgentRng { rng, normal } = &mut *rng;
+        let k = if eant.np < params.eant_scatter_steps {
+            eant.np += 1;
+            let k = eant.default_angle;
+            if eight.can_move(window, k) {
+                Some(k)
+            } else {
+                eant.walk.next(|h| window.orthogonal(h as usize).is_open(), normal, rng, cap).map(|h| 2 * h as usize)
+            }
+        } else {
+            let mut best = None;
+            let free = eight.directions().filter(|&k| eight.can_move(window, k));
+            let visits = |k: usize| memory.visits(believed.0 + NEIGHBOURS_8[k]);
+            let k = eant.weigh(free, visits, steps.0, params.eant_lambda, |w| params.ties.offer(&mut best, w, rng));
+            if let Some(k) = k {
+                eant.chosen[k] += 1;
+                eant.np += 1;
+            }
+            k
+        };
+        intent.0 = k.map(|k| pose.0 + NEIGHBOURS_8[k]);
+    }
+}

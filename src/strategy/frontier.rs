@@ -1,0 +1,85 @@
+//! Frontier-based exploration (§5.2, Yamauchi 1997): a frontier is a cell the agent's memory
+//! knows free next to one it has never sensed. The agent takes the shortest path through
+//! known-free memory to the nearest frontier (of several at the same distance, one at
+//! random), and gives a frontier up when it has not got closer to it for a while — "its
+//! location will be assigned to 0 probability". With no frontier left it is done.
+
+use bevy::prelude::*;
+
+use super::{Decider, done, step_or_wait};
+use crate::agent::{AgentRng, AgentState, BelievedPose, Intent, Pose, Waiting, Window};
+use crate::field::{NEIGHBOURS_8, Pos};
+use crate::memory::{Memories, MemorySlot, PathSearch};
+use crate::sim::{RunConfig, SimStep};
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(SimStep, decide.in_set(Decider::Frontier));
+}
+
+/// A frontier agent's goal and the frontiers it has given up.
+#[derive(Component, Debug, Clone, Default, PartialEq, Eq)]
+pub struct Frontier {
+    pub target: Option<Pos>,
+    /// The shortest distance to `target` seen so far, and the steps since it last shrank.
+    closest: u32,
+    stalled: u32,
+    pub abandoned: Vec<Pos>,
+}
+
+#[allow(clippy::type_complexity)]
+fn decide(
+    config: Res<RunConfig>,
+    memories: Res<Memories>,
+    mut search: Local<PathSearch>,
+    mut agents: Query<(
+        &Pose,
+        &BelievedPose,
+        &Window,
+        &MemorySlot,
+        &mut AgentState,
+        &mut Intent,
+        &mut Waiting,
+        &mut AgentRng,
+        &mut Frontier,
+    )>,
+) {
+    let params = &config.params;
+    let moves = params.moves();
+    for (pose, believed, window, slot, mut state, mut intent, mut waiting, mut rng, mut frontier) in &mut agents {
+        if *state != AgentState::Active {
+            continue;
+        }
+        intent.0 = None;
+        let memory = &memories.0[slot.0];
+        let abandoned = &frontier.abandoned;
+        let route = search.nearest(
+            memory,
+            believed.0,
+            moves,
+            |p| memory.is_free(p),
+            |p| memory.is_frontier(p) && !abandoned.contains(&p),
+            frontier.target,
+            &mut rng.rng,
+        );
+        let Some(route) = route else {
+            done(&mut state, params, true);
+            continue;
+        };
+        if frontier.target != Some(route.target) {
+            frontier.target = Some(route.target);
+            (frontier.closest, frontier.stalled) = (route.length, 0);
+        } else if route.length < frontier.closest {
+            (frontier.closest, frontier.stalled) = (route.length, 0);
+        } else {
+            frontier.stalled += 1;
+        }
+        if frontier.stalled > params.frontier_timeout {
+            frontier.abandoned.push(route.target);
+            frontier.target = None;
+            continue;
+        }
+        if let Some(k) = step_or_wait(route.first, window, moves, &mut waiting, params.patience, &mut rng.rng) {
+            intent.0 = Some(pose.0 + NEIGHBOURS_8[k]);
+        }
+    }
+}
