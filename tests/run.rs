@@ -7,6 +7,7 @@ use bevy::prelude::*;
 use proptest::prelude::*;
 use usar::agent::{Agent, AgentState, Pose};
 use usar::field::{CellKind, Field, FieldMap, GeneratorParams, files, generate};
+use usar::memory::{ErrorModels, Kidnap, MemoryMode, Odometry};
 use usar::sim::{SimReset, SimStep, StopReason};
 use usar::strategy::Algorithm;
 use usar::{RunConfig, Sim, StopRule};
@@ -159,7 +160,7 @@ fn check_invariants(sim: &mut Sim) -> std::result::Result<(), TestCaseError> {
         .world_mut()
         .query::<(&Agent, &Pose, &AgentState)>()
         .iter(sim.world())
-        .filter(|(_, _, s)| **s != AgentState::WithMother)
+        .filter(|(_, _, s)| !matches!(**s, AgentState::WithMother | AgentState::Docked))
         .map(|(a, p, _)| (a.id, p.0))
         .collect();
     let field = sim.world().resource::<Field>();
@@ -175,15 +176,29 @@ fn check_invariants(sim: &mut Sim) -> std::result::Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(ProptestConfig::with_cases(96))]
 
-    /// No agent ever stands on an obstacle or victim cell or shares a cell (BRW).
+    /// No agent ever stands on an obstacle or victim cell or shares a cell: every strategy,
+    /// mixed in one team, with and without each error model, own or shared memory.
     #[test]
-    fn agents_never_collide_or_enter_rubble(field_seed in 0u64..10_000, run_seed in any::<u64>(), agents in 1usize..12) {
+    fn agents_never_collide_or_enter_rubble(
+        field_seed in 0u64..10_000,
+        run_seed in any::<u64>(),
+        team in prop::collection::vec(prop::sample::select(Algorithm::ALL.to_vec()), 1..12),
+        errors in 0usize..4,
+        shared in any::<bool>(),
+    ) {
         let field = Arc::new(generate(&GeneratorParams { victims: 2, generators: 2, ..GeneratorParams::new(30, 30) }, field_seed).unwrap().field);
-        let mut config = brw(agents);
+        let mut config = RunConfig::new(team);
         config.max_steps = 600;
         config.stop = StopRule::MaxSteps;
+        config.memory = if shared { MemoryMode::Shared } else { MemoryMode::Own };
+        config.errors = match errors {
+            0 => ErrorModels::default(),
+            1 => ErrorModels { odometry: Some(Odometry::Periodic { every: 15 }), ..default() },
+            2 => ErrorModels { slip: Some(0.15), ..default() },
+            _ => ErrorModels { kidnap: Some(Kidnap { step: 100, agent: 0, records: 10 }), slip: Some(0.15), ..default() },
+        };
         let mut sim = Sim::new(field, config, run_seed).unwrap();
         check_invariants(&mut sim)?;
         while sim.stopped().is_none() {

@@ -91,9 +91,14 @@ impl AgentState {
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Intent(pub Option<Pos>);
 
-/// Steps the agent has waited in a row for a teammate standing in its way.
+/// The agent in traffic: steps it has waited in a row for a teammate standing in its way,
+/// and, after giving way, the steps it keeps backing off and in which direction.
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct Waiting(pub u32);
+pub struct Waiting {
+    pub blocked: u32,
+    pub backoff: u32,
+    pub heading: usize,
+}
 
 /// Set when the agent entered a cell this step (release or move), for the Record systems.
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]

@@ -77,10 +77,15 @@ impl Recall {
     }
 }
 
-/// A virtual wall an agent's strategy asks to lay this step (Brick & Mortar's "visited"
-/// cell, §5.3); the Record systems write it into the agent's memory.
+/// What an agent's strategy asks to write into its memory this step, besides what it senses
+/// and where it arrives; the Record systems write it.
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct Brick(pub Option<Pos>);
+pub struct Marks {
+    /// A virtual wall: Brick & Mortar's "visited" cell (§5.3).
+    pub wall: Option<Pos>,
+    /// A cell left to the teammate standing on it, recorded as explored.
+    pub ceded: Option<Pos>,
+}
 
 /// One empty memory per agent (or one for the team) over the field's frame.
 fn prepare(mut memories: ResMut<Memories>, config: Res<RunConfig>, field: Res<Field>) {
@@ -119,17 +124,18 @@ fn memorise(mut memories: ResMut<Memories>, agents: Query<(&MemorySlot, &Believe
     }
 }
 
-/// Arrivals are recorded as visits of the believed cell; requested virtual walls are laid.
+/// Arrivals are recorded as visits of the believed cell; the strategies' marks are written.
 fn record(
     mut memories: ResMut<Memories>,
-    mut agents: Query<(&MemorySlot, &BelievedPose, &Arrived, &mut Recall, Option<&mut Brick>)>,
+    mut agents: Query<(&MemorySlot, &BelievedPose, &Arrived, &mut Recall, &mut Marks)>,
 ) {
-    for (slot, believed, arrived, mut recall, brick) in &mut agents {
+    for (slot, believed, arrived, mut recall, mut marks) in &mut agents {
         let memory = &mut memories.0[slot.0];
-        if let Some(mut brick) = brick
-            && let Some(p) = brick.0.take()
-        {
+        if let Some(p) = marks.wall.take() {
             memory.brick(p);
+        }
+        if let Some(p) = marks.ceded.take() {
+            memory.visit(p);
         }
         if arrived.0 {
             if memory.visit(believed.0) {

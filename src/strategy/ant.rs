@@ -4,8 +4,8 @@
 
 use bevy::prelude::*;
 
-use super::Decider;
-use crate::agent::{AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, Window};
+use super::{Decider, Traffic};
+use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, Waiting, Window, terrain_free};
 use crate::field::{NEIGHBOURS_8, Pos};
 use crate::memory::{Memories, MemoryGrid, MemorySlot};
 use crate::rng::SimRng;
@@ -20,8 +20,11 @@ pub(super) fn plugin(app: &mut App) {
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Ant;
 
-/// Alg 2: the open neighbour (by the window) whose believed cell has the fewest recorded
-/// visits C; equal counts are broken by `ties`. `None`: boxed in.
+/// Alg 2: the free neighbour (by the window) whose believed cell has the fewest recorded
+/// visits C; equal counts are broken by `ties`. A teammate may stand on it: the agent then
+/// waits or gives way by [`super::Traffic`] rather than take a worse cell — two agents each
+/// avoiding the cell the other stands on can otherwise swing back and forth in step for
+/// ever. `None`: boxed in.
 pub(crate) fn least_visited(
     memory: &MemoryGrid,
     believed: Pos,
@@ -33,7 +36,8 @@ pub(crate) fn least_visited(
     let mut best = None;
     let mut choice = None;
     for k in moves.directions() {
-        if moves.can_move(window, k) && ties.offer(&mut best, memory.visits(believed + NEIGHBOURS_8[k]) as f64, rng) {
+        let reachable = moves.has(k) && terrain_free(window.0[k]) && moves.corner_ok(k, |j| terrain_free(window.0[j]));
+        if reachable && ties.offer(&mut best, memory.visits(believed + NEIGHBOURS_8[k]) as f64, rng) {
             choice = Some(k);
         }
     }
@@ -43,14 +47,20 @@ pub(crate) fn least_visited(
 fn decide(
     config: Res<RunConfig>,
     memories: Res<Memories>,
-    mut agents: Query<(&Pose, &BelievedPose, &Window, &MemorySlot, &AgentState, &mut Intent, &mut AgentRng), With<Ant>>,
+    mut agents: Query<
+        (&Agent, &Pose, &BelievedPose, &Window, &MemorySlot, &AgentState, &mut Intent, &mut Waiting, &mut AgentRng),
+        With<Ant>,
+    >,
 ) {
-    let moves = config.params.moves();
-    for (pose, believed, window, slot, state, mut intent, mut rng) in &mut agents {
+    let params = &config.params;
+    let moves = params.moves();
+    for (agent, pose, believed, window, slot, state, mut intent, mut waiting, mut rng) in &mut agents {
         if *state != AgentState::Active {
             continue;
         }
-        let k = least_visited(&memories.0[slot.0], believed.0, window, moves, config.params.ties, &mut rng.rng);
+        let rng = &mut rng.rng;
+        let k = least_visited(&memories.0[slot.0], believed.0, window, moves, params.ties, rng)
+            .and_then(|k| Traffic::new(agent.id, params).step(k, window, moves, &mut waiting, rng, |_| true));
         intent.0 = k.map(|k| pose.0 + NEIGHBOURS_8[k]);
     }
 }

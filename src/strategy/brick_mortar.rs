@@ -16,10 +16,10 @@
 use bevy::prelude::*;
 
 use super::ant::least_visited;
-use super::{Decider, done, step_or_wait};
-use crate::agent::{AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, Waiting, Window};
+use super::{Decider, Traffic, done};
+use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, Waiting, Window};
 use crate::field::{NEIGHBOURS_4, NEIGHBOURS_8, Pos};
-use crate::memory::{Brick, Memories, MemoryGrid, MemorySlot, PathSearch};
+use crate::memory::{Marks, Memories, MemoryGrid, MemorySlot, PathSearch};
 use crate::sim::{RunConfig, SimStep};
 
 pub(super) fn plugin(app: &mut App) {
@@ -69,6 +69,7 @@ fn decide(
     memories: Res<Memories>,
     mut search: Local<PathSearch>,
     mut agents: Query<(
+        &Agent,
         &Pose,
         &BelievedPose,
         &Window,
@@ -77,12 +78,12 @@ fn decide(
         &mut Intent,
         &mut Waiting,
         &mut AgentRng,
-        &mut Brick,
+        &mut Marks,
         &mut BrickMortar,
     )>,
 ) {
     let params = &config.params;
-    for (pose, believed, window, slot, mut state, mut intent, mut waiting, mut rng, mut brick, mut bm) in &mut agents {
+    for (agent, pose, believed, window, slot, mut state, mut intent, mut waiting, mut rng, mut marks, mut bm) in &mut agents {
         if *state != AgentState::Active {
             continue;
         }
@@ -91,33 +92,33 @@ fn decide(
         let memory = &memories.0[slot.0];
         // 1. Marking.
         let bricked = (!memory.is_wall(here) && can_brick(memory, here)).then_some(here);
-        brick.0 = bricked;
+        marks.wall = bricked;
         // 2. Navigation: an unexplored neighbour, the most walled-in first.
-        // (One a teammate stands on is left to it, as TREE does.)
-        let unexplored = |k: usize| {
+        let unexplored_next = |k: usize| {
             let c = here + NEIGHBOURS_8[k];
             window.0[k].is_open() && memory.is_accessible(c) && memory.visits(c) == 0
         };
         let mut best = None;
         let mut pick = None;
-        for k in Moves::FOUR.directions().filter(|&k| unexplored(k)) {
+        for k in Moves::FOUR.directions().filter(|&k| unexplored_next(k)) {
             let score = -(walls_around(memory, here + NEIGHBOURS_8[k], bricked) as f64);
             if params.ties.offer(&mut best, score, &mut rng.rng) {
                 pick = Some(k);
             }
         }
-        let (k, moves, trapped) = if let Some(k) = pick {
+        let explored = |p: Pos| memory.is_accessible(p) && memory.visits(p) > 0;
+        let unexplored = |p: Pos| memory.is_accessible(p) && memory.visits(p) == 0;
+        let mut walk = |through: &dyn Fn(Pos) -> bool| {
+            search.nearest(memory, here, Moves::FOUR, through, unexplored, None, &mut rng.rng).map(|r| r.first)
+        };
+        // An agent that gave way onto one of its virtual walls may stand in a walled pocket:
+        // it may then cross walls to get back to what is left.
+        let route = pick.or_else(|| walk(&explored)).or_else(|| {
+            let on_wall = !memory.is_accessible(here);
+            on_wall.then(|| walk(&|p| memory.is_free(p))).flatten()
+        });
+        let (k, moves, trapped) = if let Some(k) = route {
             (k, Moves::FOUR, false)
-        } else if let Some(route) = search.nearest(
-            memory,
-            here,
-            Moves::FOUR,
-            |p| memory.is_accessible(p) && memory.visits(p) > 0,
-            |p| memory.is_accessible(p) && memory.visits(p) == 0,
-            None,
-            &mut rng.rng,
-        ) {
-            (route.first, Moves::FOUR, false)
         } else if bm.hybrid && !memory.is_complete() {
             let moves = params.moves();
             match least_visited(memory, here, window, moves, params.ties, &mut rng.rng) {
@@ -129,8 +130,56 @@ fn decide(
             continue;
         };
         bm.trapped = trapped;
-        if let Some(moved) = step_or_wait(k, window, moves, &mut waiting, params.patience, &mut rng.rng) {
+        // An unexplored target a teammate stands on is left to it: this agent records it as
+        // explored and plans anew. Waiting for it deadlocks dead ends — the teammate inside
+        // wants out through this agent, which wants in.
+        let next = here + NEIGHBOURS_8[k];
+        if !trapped && window.0[k].agent_id().is_some() && memory.visits(next) == 0 {
+            marks.ceded = Some(next);
+            continue;
+        }
+        if let Some(moved) = Traffic::new(agent.id, params).step(k, window, moves, &mut waiting, &mut rng.rng, |_| true) {
             intent.0 = Some(pose.0 + NEIGHBOURS_8[moved]);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::agent::Window;
+    use crate::field::CellCode;
+
+    /// A memory of a 3×3 frame sensed from its centre, with `rows` (north first; `.` free,
+    /// `#` rubble) as the window showed it.
+    fn sensed(rows: [&str; 3]) -> MemoryGrid {
+        let mut m = MemoryGrid::new(3, 3);
+        let at = Pos::new(1, 1);
+        let window = Window(std::array::from_fn(|k| {
+            let p = at + NEIGHBOURS_8[k];
+            let c = rows[2 - p.y as usize].as_bytes()[p.x as usize];
+            if c == b'.' { CellCode::FREE } else { CellCode::OBSTACLE }
+        }));
+        m.sense(at, &window);
+        m
+    }
+
+    #[test]
+    fn a_cell_is_bricked_only_if_its_open_neighbours_stay_connected() {
+        let centre = Pos::new(1, 1);
+        // A corridor's middle joins west and east: never bricked.
+        assert!(!can_brick(&sensed(["###", "...", "###"]), centre));
+        // A dead end: bricked.
+        assert!(can_brick(&sensed(["###", "#..", "###"]), centre));
+        // A corner whose two open sides also meet through the diagonal: bricked; without
+        // the diagonal they meet only through this cell: kept.
+        assert!(can_brick(&sensed(["#..", "#..", "###"]), centre));
+        assert!(!can_brick(&sensed(["#.#", "#..", "###"]), centre));
+        assert!(can_brick(&sensed([".#.", "...", "..."]), centre), "E-SE-S-SW-W-NW-N stays one run");
+        assert!(!can_brick(&sensed(["#.#", "...", "#.#"]), centre), "a crossing");
+        // A virtual wall counts as a wall.
+        let mut m = sensed(["###", "...", "###"]);
+        m.brick(Pos::new(0, 1));
+        assert!(can_brick(&m, centre));
     }
 }

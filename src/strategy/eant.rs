@@ -12,8 +12,8 @@
 
 use bevy::prelude::*;
 
-use super::{Decider, done};
-use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, StepsTaken, Window};
+use super::{Decider, Traffic, done};
+use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, StepsTaken, Waiting, Window, terrain_free};
 use crate::brownian::Segment;
 use crate::field::{Field, NEIGHBOURS_8};
 use crate::memory::{Memories, MemorySlot};
@@ -84,12 +84,24 @@ fn decide(
     config: Res<RunConfig>,
     field: Res<Field>,
     memories: Res<Memories>,
-    mut agents: Query<(&Pose, &BelievedPose, &Window, &MemorySlot, &StepsTaken, &mut AgentState, &mut Intent, &mut AgentRng, &mut Eant), With<Agent>>,
+    mut agents: Query<(
+        &Agent,
+        &Pose,
+        &BelievedPose,
+        &Window,
+        &MemorySlot,
+        &StepsTaken,
+        &mut AgentState,
+        &mut Intent,
+        &mut Waiting,
+        &mut AgentRng,
+        &mut Eant,
+    )>,
 ) {
     let params = &config.params;
     let eight = Moves { eight: true, corner_cutting: params.corner_cutting };
     let cap = field.map().width().max(field.map().height());
-    for (pose, believed, window, slot, steps, mut state, mut intent, mut rng, mut eant) in &mut agents {
+    for (agent, pose, believed, window, slot, steps, mut state, mut intent, mut waiting, mut rng, mut eant) in &mut agents {
         if *state != AgentState::Active {
             continue;
         }
@@ -110,14 +122,15 @@ fn decide(
             }
         } else {
             let mut best = None;
-            let free = eight.directions().filter(|&k| eight.can_move(window, k));
+            // Free segments, teammates or not: see `ant::least_visited`.
+            let free = eight.directions().filter(|&k| terrain_free(window.0[k]) && eight.corner_ok(k, |j| terrain_free(window.0[j])));
             let visits = |k: usize| memory.visits(believed.0 + NEIGHBOURS_8[k]);
             let k = eant.weigh(free, visits, steps.0, params.eant_lambda, |w| params.ties.offer(&mut best, w, rng));
             if let Some(k) = k {
                 eant.chosen[k] += 1;
                 eant.np += 1;
             }
-            k
+            k.and_then(|k| Traffic::new(agent.id, params).step(k, window, eight, &mut waiting, rng, |_| true))
         };
         intent.0 = k.map(|k| pose.0 + NEIGHBOURS_8[k]);
     }

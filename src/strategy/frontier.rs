@@ -6,8 +6,8 @@
 
 use bevy::prelude::*;
 
-use super::{Decider, done, step_or_wait};
-use crate::agent::{AgentRng, AgentState, BelievedPose, Intent, Pose, Waiting, Window};
+use super::{Decider, Traffic, done};
+use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Pose, Waiting, Window};
 use crate::field::{NEIGHBOURS_8, Pos};
 use crate::memory::{Memories, MemorySlot, PathSearch};
 use crate::sim::{RunConfig, SimStep};
@@ -32,6 +32,7 @@ fn decide(
     memories: Res<Memories>,
     mut search: Local<PathSearch>,
     mut agents: Query<(
+        &Agent,
         &Pose,
         &BelievedPose,
         &Window,
@@ -45,7 +46,7 @@ fn decide(
 ) {
     let params = &config.params;
     let moves = params.moves();
-    for (pose, believed, window, slot, mut state, mut intent, mut waiting, mut rng, mut frontier) in &mut agents {
+    for (agent, pose, believed, window, slot, mut state, mut intent, mut waiting, mut rng, mut frontier) in &mut agents {
         if *state != AgentState::Active {
             continue;
         }
@@ -73,12 +74,14 @@ fn decide(
         } else {
             frontier.stalled += 1;
         }
-        if frontier.stalled > params.frontier_timeout {
+        // A frontier a teammate stands on is the teammate's to resolve (see Brick & Mortar).
+        let taken = route.length == 1 && window.0[route.first].agent_id().is_some();
+        if taken || frontier.stalled > params.frontier_timeout {
             frontier.abandoned.push(route.target);
             frontier.target = None;
             continue;
         }
-        if let Some(k) = step_or_wait(route.first, window, moves, &mut waiting, params.patience, &mut rng.rng) {
+        if let Some(k) = Traffic::new(agent.id, params).step(route.first, window, moves, &mut waiting, &mut rng.rng, |_| true) {
             intent.0 = Some(pose.0 + NEIGHBOURS_8[k]);
         }
     }

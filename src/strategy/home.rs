@@ -3,7 +3,7 @@
 
 use bevy::prelude::*;
 
-use super::{Decider, step_or_wait};
+use super::{Decider, Traffic};
 use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Pose, Waiting, Window};
 use crate::field::{Field, NEIGHBOURS_8};
 use crate::memory::{Memories, MemorySlot, PathSearch};
@@ -57,7 +57,7 @@ fn walk_home(
             *state = AgentState::Finished;
             continue;
         };
-        if let Some(k) = step_or_wait(route.first, window, moves, &mut waiting, config.params.patience, &mut rng.rng) {
+        if let Some(k) = Traffic::new(agent.id, &config.params).step(route.first, window, moves, &mut waiting, &mut rng.rng, |_| true) {
             intent.0 = Some(pose.0 + NEIGHBOURS_8[k]);
         }
     }

@@ -21,10 +21,10 @@ pub use params::{StrategyParams, TieBreak};
 
 use rand::RngExt;
 
-use crate::agent::{AgentState, Moves, Waiting, Window, terrain_free};
+use crate::agent::{AgentState, Moves, Waiting, Window};
 use crate::error::Error;
 use crate::rng::SimRng;
-use crate::memory::{Brick, Recall, Slip, slot_for};
+use crate::memory::{Marks, Recall, Slip, slot_for};
 use crate::sim::{RunConfig, SimStep, StepSet};
 
 /// The strategies of `algorithms` (all of them for `None`), and the walk home.
@@ -163,7 +163,7 @@ pub(crate) fn equip(algorithm: Algorithm, id: u16, config: &RunConfig, agent: &m
         Algorithm::Eant => agent.insert(eant::Eant::new(id)),
     };
     if algorithm.uses_memory() {
-        agent.insert((slot_for(config.memory, id), Recall::default(), Brick::default()));
+        agent.insert((slot_for(config.memory, id), Recall::default(), Marks::default()));
         if let Some(p) = config.errors.slip {
             agent.insert(Slip::new(p));
         }
@@ -176,42 +176,69 @@ pub(crate) fn done(state: &mut AgentState, params: &StrategyParams, has_memory: 
     *state = if has_memory && params.return_home { AgentState::Returning } else { AgentState::Finished };
 }
 
-/// Takes direction `k` if the window shows it open. If a teammate stands there the agent
-/// waits; after `patience` steps of waiting it steps aside to a random open cell with
-/// probability ½ each further step (the coin keeps neighbours from stepping aside and back
-/// in lockstep), which breaks the face-to-face standoffs of corridors. A cell the window shows closed although
-/// the agent's memory said otherwise (its pose is wrong) is waited on too: its memory is
-/// corrected by this step's sensing, and the next decision takes that into account.
-/// Returns the direction moved in, if any.
-pub(crate) fn step_or_wait(
-    k: usize,
-    window: &Window,
-    moves: Moves,
-    waiting: &mut Waiting,
-    patience: u32,
-    rng: &mut SimRng,
-) -> Option<usize> {
-    if moves.can_move(window, k) {
-        waiting.0 = 0;
-        return Some(k);
-    }
-    if !terrain_free(window.0[k]) {
-        return None;
-    }
-    waiting.0 += 1;
-    if waiting.0 <= patience || rng.random::<bool>() {
-        return None;
-    }
-    waiting.0 = 0;
-    random_open(window, moves, rng)
+/// How an agent moves among teammates: the right of way goes to the lower id, and a
+/// blocked agent waits only so long.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Traffic {
+    pub id: u16,
+    pub patience: u32,
 }
 
-/// A random direction the window shows open, if any.
-pub(crate) fn random_open(window: &Window, moves: Moves, rng: &mut SimRng) -> Option<usize> {
-    let open = moves.directions().filter(|&k| moves.can_move(window, k)).count() as u32;
+impl Traffic {
+    pub fn new(id: u16, params: &StrategyParams) -> Self {
+        Self { id, patience: params.patience }
+    }
+
+    /// Takes direction `k` if the window shows it open. If a teammate stands there, the
+    /// agent gives way at once to a lower id and otherwise waits; after `patience` steps it
+    /// gives way too, with probability ½ each further step (the coin keeps neighbours from
+    /// stepping aside and back in lockstep). Giving way is a step to a random open cell that
+    /// `aside` allows, and then up to `patience` more steps on in the same direction where
+    /// it is open: backing off far enough lets opposing traffic through a corridor. A cell
+    /// the window shows closed although memory said otherwise (the pose is wrong) is waited
+    /// on: this step's sensing corrects the memory for the next decision. Returns the
+    /// direction moved.
+    pub fn step(
+        self,
+        k: usize,
+        window: &Window,
+        moves: Moves,
+        waiting: &mut Waiting,
+        rng: &mut SimRng,
+        aside: impl Fn(usize) -> bool,
+    ) -> Option<usize> {
+        if waiting.backoff > 0 {
+            waiting.backoff -= 1;
+            if moves.can_move(window, waiting.heading) && aside(waiting.heading) {
+                return Some(waiting.heading);
+            }
+            waiting.backoff = 0;
+        }
+        if moves.can_move(window, k) {
+            waiting.blocked = 0;
+            return Some(k);
+        }
+        let Some(other) = window.0[k].agent_id() else { return None };
+        waiting.blocked += 1;
+        let give_way = other < self.id || (waiting.blocked > self.patience && rng.random::<bool>());
+        if !give_way {
+            return None;
+        }
+        waiting.blocked = 0;
+        let aside = random_open(window, moves, rng, aside)?;
+        waiting.heading = aside;
+        waiting.backoff = rng.random_range(0..=self.patience);
+        Some(aside)
+    }
+}
+
+/// A random direction the window shows open and `allowed` accepts, if any.
+pub(crate) fn random_open(window: &Window, moves: Moves, rng: &mut SimRng, allowed: impl Fn(usize) -> bool) -> Option<usize> {
+    let ok = |k: &usize| moves.can_move(window, *k) && allowed(*k);
+    let open = moves.directions().filter(ok).count() as u32;
     if open == 0 {
         return None;
     }
     let pick = rng.random_range(0..open) as usize;
-    moves.directions().filter(|&k| moves.can_move(window, k)).nth(pick)
+    moves.directions().filter(ok).nth(pick)
 }

@@ -7,8 +7,8 @@ use std::collections::VecDeque;
 
 use bevy::prelude::*;
 
-use super::{Decider, step_or_wait};
-use crate::agent::{AgentRng, AgentState, Intent, Moves, Pose, Waiting, Window, terrain_free};
+use super::{Decider, Traffic};
+use crate::agent::{Agent, AgentRng, AgentState, Intent, Moves, Pose, Waiting, Window, terrain_free};
 use crate::field::{CellKind, Discovered, Field, FieldMap, NEIGHBOURS_8, Victim};
 use crate::sim::{RunConfig, SimStep};
 
@@ -87,13 +87,13 @@ fn decide(
     field: Res<Field>,
     mut map: ResMut<OracleMap>,
     victims: Query<(&Victim, &Discovered)>,
-    mut agents: Query<(&Pose, &Window, &mut AgentState, &mut Intent, &mut Waiting, &mut AgentRng), With<Oracle>>,
+    mut agents: Query<(&Agent, &Pose, &Window, &mut AgentState, &mut Intent, &mut Waiting, &mut AgentRng), With<Oracle>>,
 ) {
     let targets = victims.iter().filter(|(_, d)| d.0.is_none()).fold(0u64, |m, (v, _)| m | 1 << v.index);
     let moves = config.params.moves();
     map.update(&field, targets, moves);
     let terrain = field.map();
-    for (pose, window, mut state, mut intent, mut waiting, mut rng) in &mut agents {
+    for (agent, pose, window, mut state, mut intent, mut waiting, mut rng) in &mut agents {
         if *state != AgentState::Active {
             continue;
         }
@@ -110,7 +110,7 @@ fn decide(
             .find(|&k| nearer(k) && moves.can_move(window, k))
             .or_else(|| moves.directions().find(|&k| nearer(k) && terrain_free(window.0[k])));
         if let Some(k) = step
-            && let Some(moved) = step_or_wait(k, window, moves, &mut waiting, config.params.patience, &mut rng.rng)
+            && let Some(moved) = Traffic::new(agent.id, &config.params).step(k, window, moves, &mut waiting, &mut rng.rng, |_| true)
         {
             intent.0 = Some(pose.0 + NEIGHBOURS_8[moved]);
         }

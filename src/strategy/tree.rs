@@ -7,8 +7,8 @@
 
 use bevy::prelude::*;
 
-use super::{Decider, done, step_or_wait};
-use crate::agent::{AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, Waiting, Window, direction_of, terrain_free};
+use super::{Decider, Traffic, done};
+use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, Waiting, Window, direction_of, terrain_free};
 use crate::field::{NEIGHBOURS_8, Pos};
 use crate::memory::{Memories, MemorySlot};
 use crate::sim::{RunConfig, SimStep};
@@ -38,11 +38,10 @@ fn decide(
     config: Res<RunConfig>,
     memories: Res<Memories>,
     mut agents: Query<
-        (&Pose, &BelievedPose, &Window, &MemorySlot, &mut AgentState, &mut Intent, &mut Waiting, &mut AgentRng, &mut Tree),
+        (&Agent, &Pose, &BelievedPose, &Window, &MemorySlot, &mut AgentState, &mut Intent, &mut Waiting, &mut AgentRng, &mut Tree),
     >,
 ) {
-    let patience = config.params.patience;
-    for (pose, believed, window, slot, mut state, mut intent, mut waiting, mut rng, mut tree) in &mut agents {
+    for (agent, pose, believed, window, slot, mut state, mut intent, mut waiting, mut rng, mut tree) in &mut agents {
         if *state != AgentState::Active {
             continue;
         }
@@ -78,7 +77,7 @@ fn decide(
                 }
             }
         };
-        let Some(moved) = step_or_wait(k, window, Moves::FOUR, &mut waiting, patience, &mut rng.rng) else { continue };
+        let Some(moved) = Traffic::new(agent.id, &config.params).step(k, window, Moves::FOUR, &mut waiting, &mut rng.rng, |_| true) else { continue };
         let to = here + NEIGHBOURS_8[moved];
         tree.pending = Some(if back && moved == k { Pending::Back { to } } else { Pending::Forward { from: here, to } });
         intent.0 = Some(pose.0 + NEIGHBOURS_8[moved]);

@@ -1,0 +1,282 @@
+//! The memory-based explorers (SPEC §5–6) on generated fields: what each must do without
+//! errors, and what the error models do to them.
+
+use std::collections::VecDeque;
+use std::sync::Arc;
+
+use bevy::prelude::*;
+use proptest::prelude::*;
+use usar::agent::{Agent, AgentState, BelievedPose, Pose};
+use usar::field::{CellKind, FieldMap, GeneratorParams, NEIGHBOURS_8, files, generate, victim_cells};
+use usar::memory::{ErrorModels, Kidnap, Memories, MemoryMode, Odometry};
+use usar::metrics::RunOutcome;
+use usar::sim::StopReason;
+use usar::strategy::Algorithm;
+use usar::{RunConfig, Sim, StopRule};
+
+fn field(size: u32, generators: u32, seed: u64) -> Arc<FieldMap> {
+    Arc::new(generate(&GeneratorParams { generators, ..GeneratorParams::new(size, size) }, seed).unwrap().field)
+}
+
+fn config(algorithm: Algorithm, agents: usize, stop: StopRule, max_steps: u64) -> RunConfig {
+    RunConfig { stop, max_steps, ..RunConfig::new(vec![algorithm; agents]) }
+}
+
+fn states(sim: &mut Sim) -> Vec<AgentState> {
+    sim.world_mut().query::<&AgentState>().iter(sim.world()).copied().collect()
+}
+
+/// Moves from the entrance to the nearest free cell with a victim cell in its window, by
+/// 8-neighbour moves that cut no corner: computed here from the map alone.
+fn bfs_to_victim_view(map: &FieldMap) -> Option<u32> {
+    let free = |p: IVec2| map.kind(p) == Some(CellKind::Free);
+    let sees_victim = |p: IVec2| {
+        map.victims().iter().flat_map(|&v| victim_cells(v)).any(|c| NEIGHBOURS_8.iter().any(|&d| p + d == c))
+    };
+    let mut dist = vec![u32::MAX; map.cell_count()];
+    let mut queue = VecDeque::from([map.entrance()]);
+    dist[map.index(map.entrance()).unwrap()] = 0;
+    while let Some(p) = queue.pop_front() {
+        let d = dist[map.index(p).unwrap()];
+        if sees_victim(p) {
+            return Some(d);
+        }
+        for (k, &step) in NEIGHBOURS_8.iter().enumerate() {
+            let q = p + step;
+            let corner_ok = k % 2 == 0 || (free(p + NEIGHBOURS_8[(k + 7) % 8]) && free(p + NEIGHBOURS_8[(k + 1) % 8]));
+            if free(q) && corner_ok && dist[map.index(q).unwrap()] == u32::MAX {
+                dist[map.index(q).unwrap()] = d + 1;
+                queue.push_back(q);
+            }
+        }
+    }
+    None
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(40))]
+
+    /// TREE alone is a depth-first search: it stands on every reachable cell, moving along
+    /// each spanning-tree edge twice at most, and ends back at the entrance, docked.
+    #[test]
+    fn tree_alone_covers_every_reachable_cell_and_stops(size in 8u32..40, generators in 1u32..3, seed in 0u64..10_000) {
+        let map = field(size, generators, seed);
+        let mut sim = Sim::new(map, config(Algorithm::Tree, 1, StopRule::TeamDone, 1_000_000), seed).unwrap();
+        let o = sim.run();
+        prop_assert_eq!(o.stop_reason, Some(StopReason::TeamDone));
+        prop_assert_eq!(o.covered_cells, o.reachable_cells);
+        prop_assert!(o.steps <= 2 * o.reachable_cells as u64, "{} steps for {} cells", o.steps, o.reachable_cells);
+        prop_assert_eq!(states(&mut sim), vec![AgentState::Docked]);
+    }
+
+    /// Brick & Mortar alone stands on every reachable cell and stops with its memory complete.
+    #[test]
+    fn brick_and_mortar_alone_covers_every_reachable_cell_and_stops_complete(size in 8u32..40, generators in 1u32..3, seed in 0u64..10_000) {
+        let map = field(size, generators, seed);
+        let mut sim = Sim::new(map, config(Algorithm::BrickMortar, 1, StopRule::TeamDone, 1_000_000), seed).unwrap();
+        let o = sim.run();
+        prop_assert_eq!(o.stop_reason, Some(StopReason::TeamDone));
+        prop_assert_eq!(o.covered_cells, o.reachable_cells);
+        let memory = &sim.world().resource::<Memories>().0[0];
+        prop_assert!(memory.is_complete());
+        prop_assert_eq!(memory.unresolved(), memory.count_unresolved());
+    }
+
+    /// Oracle's discovery step is the BFS distance to the nearest cell that sees a victim.
+    #[test]
+    fn oracle_discovers_at_the_bfs_distance(size in 8u32..50, victims in 1u32..3, seed in 0u64..10_000) {
+        let victims = victims.min(usar::field::max_victims(size, size));
+        let map = Arc::new(generate(&GeneratorParams { victims, ..GeneratorParams::new(size, size) }, seed).unwrap().field);
+        let expected = bfs_to_victim_view(&map).expect("AllVictims fields see their victims");
+        let o = Sim::new(map, config(Algorithm::Oracle, 1, StopRule::FirstVictim, 100_000), seed).unwrap().run();
+        prop_assert_eq!(o.first_discovery_step, Some(expected as u64));
+    }
+
+    /// ANT stands on every reachable cell within a step budget.
+    #[test]
+    fn ant_covers_every_reachable_cell_within_a_budget(size in 8u32..40, generators in 1u32..3, seed in 0u64..10_000) {
+        let map = field(size, generators, seed);
+        let budget = 50 * map.reachable_cells() as u64;
+        let o = Sim::new(map, config(Algorithm::Ant, 1, StopRule::Coverage(1.0), budget), seed).unwrap().run();
+        prop_assert_eq!(o.stop_reason, Some(StopReason::Coverage), "not covered in {} steps", budget);
+    }
+
+    /// Frontier finishes when nothing reachable is left unknown: every reachable cell is in
+    /// its memory as free. (It need not stand on each: it sees eight around it.)
+    #[test]
+    fn frontier_alone_knows_every_reachable_cell_when_done(size in 8u32..40, seed in 0u64..10_000) {
+        let map = field(size, 2, seed);
+        let mut sim = Sim::new(map.clone(), config(Algorithm::Frontier, 1, StopRule::TeamDone, 1_000_000), seed).unwrap();
+        let o = sim.run();
+        prop_assert_eq!(o.stop_reason, Some(StopReason::TeamDone));
+        let memory = &sim.world().resource::<Memories>().0[0];
+        let reachable = map.reachable();
+        for (i, &r) in reachable.iter().enumerate() {
+            prop_assert!(!r || memory.is_free(map.pos(i)), "reachable cell {:?} unknown", map.pos(i));
+        }
+    }
+
+    /// EANT stops with its memory complete, so every reachable cell has been stood on.
+    #[test]
+    fn eant_stops_with_the_field_covered(size in 8u32..34, seed in 0u64..10_000) {
+        let map = field(size, 2, seed);
+        let o = Sim::new(map, config(Algorithm::Eant, 1, StopRule::TeamDone, 1_000_000), seed).unwrap().run();
+        prop_assert_eq!(o.stop_reason, Some(StopReason::TeamDone));
+        prop_assert_eq!(o.covered_cells, o.reachable_cells);
+    }
+}
+
+/// Teams of three cover every reachable cell, with own or shared memories, and nearly
+/// always all make it home. (Agents of separate memories, each wanting the cells the other
+/// stands on, can jam a corridor: that congestion is real, and is what TeSLiSMA's chains are
+/// for, §7.1.)
+#[test]
+fn teams_of_every_memory_strategy_cover_fields_and_go_home() {
+    for algorithm in [Algorithm::Tree, Algorithm::BrickMortar, Algorithm::HybridBrickMortar, Algorithm::Eant] {
+        for memory in [MemoryMode::Own, MemoryMode::Shared] {
+            let mut home = 0;
+            for f in 0..6 {
+                let mut c = config(algorithm, 3, StopRule::TeamDone, 100_000);
+                c.memory = memory;
+                let mut sim = Sim::new(field(33, 2, 500 + f), c, f).unwrap();
+                let o = sim.run();
+                assert_eq!(o.covered_cells, o.reachable_cells, "{algorithm} {memory:?} field {f}");
+                home += states(&mut sim).iter().all(|s| *s == AgentState::Docked) as u32;
+            }
+            assert!(home >= 5, "{algorithm} {memory:?}: all home on {home} of 6 fields");
+        }
+    }
+}
+
+/// Without errors a memory records exactly the arrivals of the agents using it: one shared
+/// grid holds the team's visit counts cell by cell, and own grids add up to them.
+#[test]
+fn memories_count_the_arrivals_of_their_agents() {
+    let map = field(33, 2, 5);
+    for memory in [MemoryMode::Shared, MemoryMode::Own] {
+        let mut c = config(Algorithm::Ant, 4, StopRule::MaxSteps, 300);
+        c.memory = memory;
+        let mut sim = Sim::new(map.clone(), c, 1).unwrap();
+        sim.run();
+        let grids = &sim.world().resource::<Memories>().0;
+        assert_eq!(grids.len(), if memory == MemoryMode::Shared { 1 } else { 4 });
+        let field = sim.world().resource::<usar::field::Field>();
+        for i in 0..map.cell_count() {
+            let p = map.pos(i);
+            let recorded: u32 = grids.iter().map(|g| g.visits(p)).sum();
+            assert_eq!(recorded, field.visits(p), "{memory:?} at {p:?}");
+        }
+    }
+}
+
+/// Fraction of `fields` 30×30 fields (the size of Fig 5.4) a single agent covers entirely.
+fn completion(algorithm: Algorithm, stop: StopRule, errors: ErrorModels, fields: u64) -> (u64, Vec<RunOutcome>) {
+    let mut complete = 0;
+    let mut outcomes = Vec::new();
+    for f in 0..fields {
+        let map = field(30, 2, 1000 + f);
+        let mut c = config(algorithm, 1, stop, 60_000);
+        c.errors = errors;
+        let o = Sim::new(map, c, f).unwrap().run();
+        complete += (o.covered_cells == o.reachable_cells) as u64;
+        outcomes.push(o);
+    }
+    (complete, outcomes)
+}
+
+/// §5.3: with the 6.6 % odometry error B&M completes only 17 of 100 fields, its wrongly laid
+/// walls shutting off part of the field; Hybrid B&M and ANT still cover everything.
+#[test]
+fn periodic_odometry_error_defeats_brick_and_mortar_but_not_hybrid_or_ant() {
+    let error = ErrorModels { odometry: Some(Odometry::Periodic { every: 15 }), ..Default::default() };
+    let fields = 30;
+    let (clean, _) = completion(Algorithm::BrickMortar, StopRule::TeamDone, ErrorModels::default(), fields);
+    assert_eq!(clean, fields, "B&M without error completes every field");
+    let (bm, outcomes) = completion(Algorithm::BrickMortar, StopRule::TeamDone, error, fields);
+    assert!(outcomes.iter().all(|o| o.stop_reason == Some(StopReason::TeamDone)), "B&M still stops");
+    assert!(bm * 2 <= fields, "B&M with error completed {bm} of {fields}");
+    let (hybrid, _) = completion(Algorithm::HybridBrickMortar, StopRule::TeamDone, error, fields);
+    let (ant, _) = completion(Algorithm::Ant, StopRule::Coverage(1.0), error, fields);
+    assert!(hybrid * 10 >= fields * 9, "Hybrid B&M completed {hybrid} of {fields}");
+    assert!(ant * 10 >= fields * 9, "ANT completed {ant} of {fields}");
+}
+
+/// A lone Hybrid B&M without error is never trapped, so it runs exactly as B&M.
+#[test]
+fn hybrid_brick_and_mortar_without_error_is_brick_and_mortar() {
+    for seed in 0..10 {
+        let map = field(33, 2, 21 + seed);
+        let run = |a| Sim::new(map.clone(), config(a, 1, StopRule::TeamDone, 100_000), seed).unwrap().run();
+        assert_eq!(run(Algorithm::BrickMortar), run(Algorithm::HybridBrickMortar), "seed {seed}");
+    }
+}
+
+fn pose_errors(sim: &mut Sim) -> Vec<i32> {
+    let w = sim.world_mut();
+    let mut v: Vec<(u16, i32)> = w
+        .query::<(&Agent, &Pose, &BelievedPose)>()
+        .iter(w)
+        .map(|(a, p, b)| (a.id, (p.0 - b.0).abs().max_element()))
+        .collect();
+    v.sort_unstable();
+    v.into_iter().map(|e| e.1).collect()
+}
+
+/// With slip the agents' dead reckoning drifts from their true pose; without it, it never does.
+#[test]
+fn slip_makes_believed_poses_drift() {
+    let map = field(50, 2, 8);
+    let mut drifted = 0;
+    for seed in 0..5 {
+        let mut clean = config(Algorithm::Ant, 3, StopRule::MaxSteps, 2000);
+        let mut sim = Sim::new(map.clone(), clean.clone(), seed).unwrap();
+        sim.run();
+        assert!(pose_errors(&mut sim).iter().all(|&e| e == 0));
+        clean.errors.slip = Some(0.15);
+        let mut sim = Sim::new(map.clone(), clean, seed).unwrap();
+        sim.run();
+        drifted += pose_errors(&mut sim).iter().filter(|&&e| e > 0).count();
+    }
+    assert!(drifted >= 10, "only {drifted} of 15 agents drifted");
+}
+
+/// A kidnap takes back the agent's last records and sends its belief back to where it was
+/// before them.
+#[test]
+fn a_kidnap_sends_the_belief_back_ten_records() {
+    let map = Arc::new(files::from_rows(&["....................", "...................."]).unwrap());
+    let mut c = config(Algorithm::Tree, 1, StopRule::MaxSteps, 15);
+    c.errors.kidnap = Some(Kidnap { step: 15, agent: 0, records: 10 });
+    let mut sim = Sim::new(map, c, 0).unwrap();
+    sim.run();
+    let w = sim.world_mut();
+    let (pose, believed) = w.query::<(&Pose, &BelievedPose)>().single(w).map(|(p, b)| (p.0, b.0)).unwrap();
+    // TREE sweeps east along the south row: 15 moves, then the belief is 10 records back.
+    assert_eq!(pose, IVec2::new(15, 0));
+    assert_eq!(believed, IVec2::new(5, 0));
+    let grid = &sim.world().resource::<Memories>().0[0];
+    assert_eq!(grid.visits(IVec2::new(6, 0)), 0, "the lost records are forgotten");
+    assert_eq!(grid.visits(IVec2::new(5, 0)), 1);
+}
+
+/// Under every error model the incremental completeness count stays exact.
+#[test]
+fn the_memory_completeness_count_stays_exact_under_errors() {
+    let map = field(33, 2, 4);
+    for errors in [
+        ErrorModels { odometry: Some(Odometry::Periodic { every: 5 }), ..Default::default() },
+        ErrorModels { slip: Some(0.2), kidnap: Some(Kidnap { step: 150, agent: 1, records: 10 }), ..Default::default() },
+    ] {
+        let mut c = config(Algorithm::HybridBrickMortar, 3, StopRule::MaxSteps, 400);
+        c.errors = errors;
+        let mut sim = Sim::new(map.clone(), c, 9).unwrap();
+        for _ in 0..40 {
+            for _ in 0..10 {
+                sim.step();
+            }
+            for grid in &sim.world().resource::<Memories>().0 {
+                assert_eq!(grid.unresolved(), grid.count_unresolved());
+            }
+        }
+    }
+}
