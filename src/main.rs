@@ -300,9 +300,10 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             }
             let s = &file.scenario;
             println!(
-                "ok: scenario '{}': {} fields x {} runs x {} teams = {} runs",
+                "ok: scenario '{}': {} fields x {} goals x {} runs x {} teams = {} runs",
                 s.name,
                 s.field_count(),
+                s.goals,
                 s.runs,
                 s.teams.len(),
                 s.run_count()

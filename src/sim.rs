@@ -57,7 +57,8 @@ pub enum ResetSet {
     Record,
 }
 
-/// When a run ends (SPEC §10 `--stop`); `max_steps` always applies as well.
+/// When a run ends (SPEC §10 `--stop`); `max_steps` always applies as well, and so does a
+/// team that has nothing left to do (every agent released and finished or docked).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub enum StopRule {
     /// The first victim is discovered.
@@ -69,7 +70,7 @@ pub enum StopRule {
     Coverage(f64),
     /// Every agent has been released and is finished (battery spent, strategy done) or docked.
     TeamDone,
-    /// Only the step cap: for fixed workloads.
+    /// Only the step cap (and a team with nothing left to do): for fixed workloads.
     MaxSteps,
 }
 

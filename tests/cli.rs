@@ -145,7 +145,7 @@ fn malformed_scenarios_name_file_line_and_column() {
     assert_bad_input(&out, "colour");
     let out = usar(&["validate", write(&dir.join("ok.ron"), SMALL).to_str().unwrap()]);
     assert!(out.status.success());
-    assert!(String::from_utf8_lossy(&out.stdout).contains("3 fields x 7 runs x 2 teams = 42 runs"));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("3 fields x 1 goals x 7 runs x 2 teams = 42 runs"));
 }
 
 #[test]
@@ -182,4 +182,41 @@ fn no_arguments_runs_the_quickstart_headless() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("scenario quickstart"), "{stdout}");
     assert!(stdout.contains("brw-3"));
+}
+
+#[test]
+fn every_scene_validates_and_the_documented_example_parses() {
+    let scenes = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
+    let mut count = 0;
+    for entry in std::fs::read_dir(&scenes).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "ron") {
+            let out = usar(&["validate", path.to_str().unwrap()]);
+            assert!(out.status.success(), "{}: {}", path.display(), String::from_utf8_lossy(&out.stderr));
+            count += 1;
+        }
+    }
+    assert!(count >= 9, "{count} scenes");
+    let docs = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/scenarios.md")).unwrap();
+    let example = docs.split("```ron\n").nth(1).and_then(|s| s.split("```").next()).expect("a RON example");
+    usar::scenario::ScenarioFile::parse(example.as_bytes(), Path::new("docs/scenarios.md")).expect("the example parses");
+}
+
+#[test]
+fn sim_runs_every_strategy_with_each_error_model() {
+    for algorithm in ["ant", "tree", "oracle", "brick-mortar", "hybrid-brick-mortar", "frontier", "eant"] {
+        for errors in [&[][..], &["--odometry", "15"][..], &["--slip", "0.15", "--kidnap", "50"][..]] {
+            let mut args = vec!["sim", "--size", "30x30", "--algorithm", algorithm, "--agents", "3", "--seed", "4"];
+            args.extend_from_slice(&["--stop", "team-done", "--max-steps", "5000", "--json"]);
+            args.extend_from_slice(errors);
+            let out = usar(&args);
+            assert!(out.status.success(), "{algorithm} {errors:?}: {}", String::from_utf8_lossy(&out.stderr));
+            let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+            assert_eq!(json["algorithm"], algorithm);
+            assert!(json["steps"].as_u64().unwrap() <= 5000);
+        }
+    }
+    assert_bad_input(&usar(&["sim", "--size", "30x30", "--algorithm", "tree", "--slip", "0.9"]), "slip");
+    assert_bad_input(&usar(&["sim", "--size", "30x30", "--algorithm", "tree", "--odometry", "0"]), "odometry");
+    assert_bad_input(&usar(&["sim", "--size", "30x30", "--algorithm", "ant", "--neighbourhood", "6"]), "neighbourhood");
 }

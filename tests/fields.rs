@@ -83,6 +83,25 @@ proptest! {
     }
 
     #[test]
+    fn relocated_victims_keep_the_pathways_and_stay_discoverable(params in params(), seed in any::<u64>(), goal in any::<u64>()) {
+        let field = generate(&params, seed).unwrap().field;
+        let Ok(moved) = usar::field::relocate_victims(&field, goal) else { return Ok(()) };
+        prop_assert_eq!(moved.victims().len(), field.victims().len());
+        let free = |f: &FieldMap| (0..f.cell_count()).filter(|&i| f.kinds()[i] == CellKind::Free).collect::<Vec<_>>();
+        prop_assert_eq!(free(&moved), free(&field), "pathways unchanged, so FDP is");
+        let reachable = moved.reachable();
+        for &v in moved.victims() {
+            prop_assert!(v.x.max(v.y) > 2);
+            let cells = victim_cells(v);
+            prop_assert!(cells.iter().all(|&c| moved.kind(c) == Some(CellKind::Victim)));
+            let seen = cells.iter().any(|&c| NEIGHBOURS_8.iter().any(|&d| moved.index(c + d).is_some_and(|i| reachable[i])));
+            prop_assert!(seen, "victim at {:?} cannot be discovered", v);
+        }
+        let victim_cells = moved.kinds().iter().filter(|&&k| k == CellKind::Victim).count();
+        prop_assert_eq!(victim_cells, 4 * moved.victims().len());
+    }
+
+    #[test]
     fn same_seed_same_field(params in params(), seed in any::<u64>()) {
         prop_assert_eq!(generate(&params, seed).unwrap().field, generate(&params, seed).unwrap().field);
     }

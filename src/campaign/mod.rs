@@ -13,7 +13,7 @@ pub use output::{Results, write_results};
 pub use progress::Progress;
 
 use crate::error::{Error, Result};
-use crate::field::{Complexity, FieldMap, files, generate};
+use crate::field::{Complexity, FieldMap, files, generate, relocate_victims};
 use crate::metrics::RunOutcome;
 use crate::rng::{derive_seed, stream};
 use crate::scenario::{FieldSource, ScenarioFile};
@@ -26,6 +26,8 @@ pub struct CampaignField {
     /// `generated` or the file path.
     pub source: String,
     pub map: Arc<FieldMap>,
+    /// The field with each victim placement: `[0]` is `map` itself, then the relocations.
+    pub goals: Vec<Arc<FieldMap>>,
     pub complexity: Complexity,
     /// Generator attempts it took (1 for files).
     pub attempts: u32,
@@ -35,7 +37,7 @@ pub struct CampaignField {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct RunKey {
     pub field: usize,
-    /// Victim placement index (one placement per field for now).
+    /// Victim placement index: 0 the field's own, then relocations (§3.3).
     pub goal: usize,
     pub run: usize,
     pub team: usize,
@@ -68,7 +70,16 @@ impl Campaign {
         let fields = jobs
             .par_iter()
             .enumerate()
-            .map(|(index, &(group, k, source))| make_field(&file, index, group, k, source))
+            .map(|(index, &(group, k, source))| {
+                let mut field = make_field(&file, index, group, k, source)?;
+                for g in 1..scenario.goals as u64 {
+                    let seed = derive_seed(scenario.seed, &[stream::VICTIMS, index as u64, g]);
+                    let moved = relocate_victims(&field.map, seed)
+                        .map_err(|e| e.context(format!("{}: field {index}, goal {g}", file.path.display())))?;
+                    field.goals.push(Arc::new(moved));
+                }
+                Ok(field)
+            })
             .collect::<Result<Vec<_>>>()?;
         for field in &fields {
             for (t, team) in scenario.teams.iter().enumerate() {
@@ -88,7 +99,7 @@ impl Campaign {
     }
 
     pub fn run_count(&self) -> usize {
-        self.fields.len() * self.file.scenario.runs as usize * self.file.scenario.teams.len()
+        self.file.scenario.run_count()
     }
 
     /// Runs every run, `threads` at a time, and returns them in key order.
@@ -99,9 +110,11 @@ impl Campaign {
         const RUNS_PER_UNIT: usize = 16;
         let mut units = Vec::new();
         for field in 0..self.fields.len() {
-            for team in 0..scenario.teams.len() {
-                for first in (0..scenario.runs as usize).step_by(RUNS_PER_UNIT) {
-                    units.push((field, team, first..(first + RUNS_PER_UNIT).min(scenario.runs as usize)));
+            for goal in 0..scenario.goals as usize {
+                for team in 0..scenario.teams.len() {
+                    for first in (0..scenario.runs as usize).step_by(RUNS_PER_UNIT) {
+                        units.push((field, goal, team, first..(first + RUNS_PER_UNIT).min(scenario.runs as usize)));
+                    }
                 }
             }
         }
@@ -113,12 +126,12 @@ impl Campaign {
         let chunks: Vec<Vec<RunRecord>> = pool.install(|| {
             units
                 .par_iter()
-                .map(|(field, team, runs)| {
+                .map(|(field, goal, team, runs)| {
                     let config = scenario.run_config(&scenario.teams[*team]);
                     let mut sim: Option<Sim> = None;
                     runs.clone()
                         .map(|run| {
-                            let key = RunKey { field: *field, goal: 0, run, team: *team };
+                            let key = RunKey { field: *field, goal: *goal, run, team: *team };
                             let seed = self.run_seed(key);
                             let sim = match sim.as_mut() {
                                 Some(sim) => {
@@ -126,7 +139,7 @@ impl Campaign {
                                     sim
                                 }
                                 None => sim.insert(
-                                    Sim::new(self.fields[*field].map.clone(), config.clone(), seed)
+                                    Sim::new(self.fields[*field].goals[*goal].clone(), config.clone(), seed)
                                         .expect("configurations are validated in prepare"),
                                 ),
                             };
@@ -152,10 +165,12 @@ fn make_field(file: &ScenarioFile, index: usize, group: usize, k: u32, source: &
             let params = source.generator_params().expect("a generator source");
             let seed = derive_seed(file.scenario.seed, &[stream::FIELD, group as u64, k as u64]);
             let generated = generate(&params, seed).map_err(|e| e.context(place()))?;
+            let map = Arc::new(generated.field);
             Ok(CampaignField {
                 index,
                 source: "generated".into(),
-                map: Arc::new(generated.field),
+                goals: vec![map.clone()],
+                map,
                 complexity: generated.complexity,
                 attempts: generated.attempts,
             })
@@ -164,7 +179,8 @@ fn make_field(file: &ScenarioFile, index: usize, group: usize, k: u32, source: &
             let resolved = file.resolve(path);
             let map = files::load(&resolved).map_err(|e| e.context(place()))?;
             let complexity = Complexity::of(&map);
-            Ok(CampaignField { index, source: path.clone(), map: Arc::new(map), complexity, attempts: 1 })
+            let map = Arc::new(map);
+            Ok(CampaignField { index, source: path.clone(), goals: vec![map.clone()], map, complexity, attempts: 1 })
         }
     }
 }

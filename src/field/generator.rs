@@ -141,6 +141,52 @@ fn place_victims(field: &mut FieldMap, count: u32, rng: &mut SimRng) -> Result<(
     Ok(())
 }
 
+/// §3.3: the same field with its victims placed elsewhere ("for each field we perform 20
+/// experiments with the trapped victim placed in different, randomly selected, positions").
+/// The pathways stay as dug, so FDP is unchanged: the old victims become rubble and each
+/// victim is put, uniformly at random, on a 2×2 block of rubble that a reachable pathway
+/// touches (so it can be discovered), away from the entrance and from the other victims as
+/// the generator places them.
+pub fn relocate_victims(field: &FieldMap, seed: u64) -> Result<FieldMap> {
+    let mut moved = field.clone();
+    for &sw in field.victims() {
+        for c in victim_cells(sw) {
+            moved.set_kind(c, CellKind::Obstacle);
+        }
+    }
+    moved.clear_victims();
+    let reachable = moved.reachable();
+    let rubble = |p: Pos| moved.kind(p) == Some(CellKind::Obstacle);
+    let touched = |sw: Pos| {
+        victim_cells(sw).iter().any(|&c| {
+            NEIGHBOURS_8.iter().any(|&d| moved.index(c + d).is_some_and(|i| reachable[i]))
+        })
+    };
+    let (w, h) = (field.width() as i32, field.height() as i32);
+    let candidates: Vec<Pos> = (0..h - 1)
+        .flat_map(|y| (0..w - 1).map(move |x| IVec2::new(x, y)))
+        .filter(|&p| p.x.max(p.y) > 2 && victim_cells(p).iter().all(|&c| rubble(c)) && touched(p))
+        .collect();
+    let mut rng = rng_from(seed);
+    let mut placed: Vec<Pos> = Vec::new();
+    for _ in 0..field.victims().len() {
+        let free: Vec<Pos> =
+            candidates.iter().copied().filter(|c| placed.iter().all(|p| (*c - *p).abs().max_element() > 2)).collect();
+        if free.is_empty() {
+            return Err(Error::input(format!(
+                "no room to place {} victims elsewhere on this {w}x{h} field",
+                field.victims().len()
+            )));
+        }
+        placed.push(free[rng.random_range(0..free.len() as u32) as usize]);
+    }
+    placed.sort_by_key(|v| (v.y, v.x));
+    for sw in placed {
+        moved.push_victim(sw);
+    }
+    Ok(moved)
+}
+
 /// Alg 1 lines 3–7: the generator agents walk the Brownian walk of eq 3.1 from the entrance
 /// (4 directions; a new random free direction when the segment runs out or the next cell is
 /// a border or a victim) until the stop rule holds; every cell stood on becomes a pathway.

@@ -166,6 +166,10 @@ impl FieldMap {
         }
     }
 
+    pub(crate) fn clear_victims(&mut self) {
+        self.victims.clear();
+    }
+
     pub(crate) fn push_victim(&mut self, sw: Pos) {
         for c in victim_cells(sw) {
             self.set_kind(c, CellKind::Victim);

@@ -10,7 +10,7 @@ mod index;
 use bevy::prelude::*;
 
 pub use complexity::Complexity;
-pub use generator::{GeneratorParams, GeneratorStop, generate, max_victims};
+pub use generator::{GeneratorParams, GeneratorStop, generate, max_victims, relocate_victims};
 pub use grid::{CellKind, FieldMap, NEIGHBOURS_4, NEIGHBOURS_8, Pos, victim_cells};
 pub use index::{CellCode, Field, MAX_AGENTS, MAX_VICTIMS_PER_FIELD, Seen, spawn_field};
 

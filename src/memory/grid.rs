@@ -1,6 +1,8 @@
 //! The occupancy grid memory of §5.2 (SPEC §5), in believed coordinates over a predefined
 //! frame (§3.3: its size is known from outside, so an agent can tell when it is complete).
 
+use bevy::math::IVec2;
+
 use crate::agent::Window;
 use crate::field::{NEIGHBOURS_8, Pos, Seen};
 
@@ -27,6 +29,8 @@ pub struct MemoryGrid {
     visits: Vec<u32>,
     walls: Vec<bool>,
     unresolved: u32,
+    /// Bounding box of the visited cells (min, max), to scan only where error cells can be.
+    visited_box: Option<(Pos, Pos)>,
 }
 
 impl MemoryGrid {
@@ -40,6 +44,7 @@ impl MemoryGrid {
             visits: vec![0; cells],
             walls: vec![false; cells],
             unresolved: 0,
+            visited_box: None,
         }
     }
 
@@ -49,6 +54,7 @@ impl MemoryGrid {
         self.visits.fill(0);
         self.walls.fill(false);
         self.unresolved = 0;
+        self.visited_box = None;
     }
 
     pub fn width(&self) -> u32 {
@@ -170,6 +176,7 @@ impl MemoryGrid {
         let Some(i) = self.index(p) else { return false };
         let first = self.visits[i] == 0;
         if first {
+            self.visited_box = Some(self.visited_box.map_or((p, p), |(lo, hi)| (lo.min(p), hi.max(p))));
             self.update(p, |m, i| m.visits[i] = 1);
         } else {
             self.visits[i] += 1;
@@ -209,8 +216,12 @@ impl MemoryGrid {
     /// The error cells §5.4.4 draws from: not visited, 8-adjacent to a visited cell, free,
     /// unknown or occupied alike. Calls `each` for every one, in a fixed order.
     pub fn for_each_error_cell(&self, mut each: impl FnMut(Pos)) {
-        for y in 0..self.height {
-            for x in 0..self.width {
+        // Every error cell touches a visited one, so it lies within one cell of their box
+        // (the box only grows: a kidnap's forgotten cells leave it as it was).
+        let Some((lo, hi)) = self.visited_box else { return };
+        let (lo, hi) = (self.clamp(lo - IVec2::ONE), self.clamp(hi + IVec2::ONE));
+        for y in lo.y..=hi.y {
+            for x in lo.x..=hi.x {
                 let p = Pos::new(x, y);
                 if self.visits(p) == 0 && NEIGHBOURS_8.iter().any(|&d| self.visits(p + d) > 0) {
                     each(p);

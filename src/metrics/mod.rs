@@ -119,7 +119,8 @@ fn record_arrivals(
     }
 }
 
-/// Ends the run when its stop rule holds, or at the step cap.
+/// Ends the run when its stop rule holds, when the whole team is done (nothing can change
+/// any more), or at the step cap.
 fn check_stop(
     mut clock: ResMut<RunClock>,
     config: Res<RunConfig>,
@@ -129,16 +130,15 @@ fn check_stop(
     agents: Query<&AgentState>,
 ) {
     let victims = field.map().victims().len();
+    // With every agent released and done nothing can change any more, whatever the rule.
+    let team_done = || mothers.iter().all(Mother::all_released) && agents.iter().all(|s| s.is_done());
     let reason = match config.stop {
         StopRule::FirstVictim => (metrics.discovered >= 1).then_some(StopReason::FirstVictim),
         StopRule::AllVictims => (victims > 0 && metrics.discovered == victims).then_some(StopReason::AllVictims),
         StopRule::Coverage(f) => (metrics.covered as f64 >= (f * field.reachable_count() as f64).ceil())
             .then_some(StopReason::Coverage),
-        StopRule::TeamDone => {
-            let released = mothers.iter().all(Mother::all_released);
-            (released && agents.iter().all(|s| s.is_done())).then_some(StopReason::TeamDone)
-        }
-        StopRule::MaxSteps => None,
+        StopRule::TeamDone | StopRule::MaxSteps => None,
     };
+    let reason = reason.or_else(|| team_done().then_some(StopReason::TeamDone));
     clock.stopped = reason.or_else(|| (clock.step >= config.max_steps).then_some(StopReason::MaxSteps));
 }

@@ -24,7 +24,10 @@ pub struct Scenario {
     pub seed: u64,
     /// Field groups, expanded in order into the campaign's numbered fields.
     pub fields: Vec<FieldSource>,
-    /// Independent runs per field and team.
+    /// Victim placements per field: the field's own and `goals - 1` relocations (§3.3).
+    #[serde(default = "defaults::runs")]
+    pub goals: u32,
+    /// Independent runs per field, placement and team.
     #[serde(default = "defaults::runs")]
     pub runs: u32,
     /// The teams compared; every team runs on every field.
@@ -192,6 +195,9 @@ impl Scenario {
         if self.runs == 0 {
             return Err(Error::input("runs: must be at least 1"));
         }
+        if self.goals == 0 {
+            return Err(Error::input("goals: must be at least 1"));
+        }
         for (i, source) in self.fields.iter().enumerate() {
             if source.count() == 0 {
                 return Err(Error::input(format!("fields[{i}]: count must be at least 1")));
@@ -228,9 +234,9 @@ impl Scenario {
         self.fields.iter().map(|f| f.count() as usize).sum()
     }
 
-    /// Runs in the campaign: fields × runs × teams.
+    /// Runs in the campaign: fields × goals × runs × teams.
     pub fn run_count(&self) -> usize {
-        self.field_count() * self.runs as usize * self.teams.len()
+        self.field_count() * self.goals as usize * self.runs as usize * self.teams.len()
     }
 }
 

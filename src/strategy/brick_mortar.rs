@@ -17,7 +17,7 @@ use bevy::prelude::*;
 
 use super::ant::least_visited;
 use super::{Decider, Traffic, done};
-use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, Waiting, Window};
+use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, StepsTaken, Waiting, Window};
 use crate::field::{NEIGHBOURS_4, NEIGHBOURS_8, Pos};
 use crate::memory::{Marks, Memories, MemoryGrid, MemorySlot, PathSearch};
 use crate::sim::{RunConfig, SimStep};
@@ -33,6 +33,9 @@ pub struct BrickMortar {
     /// The hybrid is walking by ANT counting.
     pub trapped: bool,
 }
+
+/// How often a trapped hybrid looks for a way back to unexplored cells (steps).
+const RETRY: u32 = 16;
 
 /// The marking rule: `at` may become a virtual wall if the accessible cells of its 8-ring
 /// that touch it (its 4-neighbours) stay connected through the ring without it — i.e. at
@@ -74,6 +77,7 @@ fn decide(
         &BelievedPose,
         &Window,
         &MemorySlot,
+        &StepsTaken,
         &mut AgentState,
         &mut Intent,
         &mut Waiting,
@@ -83,7 +87,7 @@ fn decide(
     )>,
 ) {
     let params = &config.params;
-    for (agent, pose, believed, window, slot, mut state, mut intent, mut waiting, mut rng, mut marks, mut bm) in &mut agents {
+    for (agent, pose, believed, window, slot, steps, mut state, mut intent, mut waiting, mut rng, mut marks, mut bm) in &mut agents {
         if *state != AgentState::Active {
             continue;
         }
@@ -112,10 +116,13 @@ fn decide(
             search.nearest(memory, here, Moves::FOUR, through, unexplored, None, &mut rng.rng).map(|r| r.first)
         };
         // An agent that gave way onto one of its virtual walls may stand in a walled pocket:
-        // it may then cross walls to get back to what is left.
-        let route = pick.or_else(|| walk(&explored)).or_else(|| {
+        // it may then cross walls to get back to what is left. A trapped hybrid searches its
+        // memory again only every `RETRY` steps (the search would find nothing most steps
+        // and costs the whole explored area); an unexplored neighbour frees it at once.
+        let search_now = !bm.trapped || steps.0.is_multiple_of(RETRY);
+        let route = pick.or_else(|| search_now.then(|| walk(&explored)).flatten()).or_else(|| {
             let on_wall = !memory.is_accessible(here);
-            on_wall.then(|| walk(&|p| memory.is_free(p))).flatten()
+            (on_wall && search_now).then(|| walk(&|p| memory.is_free(p))).flatten()
         });
         let (k, moves, trapped) = if let Some(k) = route {
             (k, Moves::FOUR, false)
