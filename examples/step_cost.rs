@@ -1,6 +1,6 @@
-//! Prints the cost of one BRW agent-step in the ECS on a 100×100 field (10 agents unless
-//! the second argument says otherwise):
-//! a quick probe beside `cargo bench --bench brw`. `cargo run --release --example step_cost`.
+//! Prints the cost of one agent-step in the ECS on a 100×100 field: `STEPS AGENTS ALGORITHM`
+//! (default 200000 steps, 10 BRW agents). A quick probe beside `cargo bench`, and the
+//! workload to profile: `cargo run --profile profiling --example step_cost -- 20000 10 ant`.
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -12,15 +12,16 @@ use usar::{RunConfig, Sim, StopRule};
 fn main() {
     let arg = |n: usize, default: u64| std::env::args().nth(n).and_then(|s| s.parse().ok()).unwrap_or(default);
     let (steps, agents) = (arg(1, 200_000), arg(2, 10) as usize);
-    let ns = measure(steps, agents);
-    println!("{agents} agents: {:.0} ns per step, {ns:.1} ns per agent-step, {:.2} M agent-steps/s", ns * agents as f64, 1e3 / ns);
+    let algorithm: Algorithm = std::env::args().nth(3).map_or(Algorithm::Brw, |s| s.parse().expect("an algorithm"));
+    let ns = measure(steps, agents, algorithm);
+    println!("{algorithm} x{agents}: {:.0} ns per step, {ns:.1} ns per agent-step, {:.2} M agent-steps/s", ns * agents as f64, 1e3 / ns);
 }
 
 /// Prints the world's build and reset times; returns ns per agent-step over `steps` steps.
-fn measure(steps: u64, agents: usize) -> f64 {
+fn measure(steps: u64, agents: usize, algorithm: Algorithm) -> f64 {
     let params = GeneratorParams { victims: 7, generators: 3, ..GeneratorParams::new(100, 100) };
     let field = Arc::new(generate(&params, 1).unwrap().field);
-    let mut config = RunConfig::new(vec![Algorithm::Brw; agents]);
+    let mut config = RunConfig::new(vec![algorithm; agents]);
     config.stop = StopRule::MaxSteps;
     config.max_steps = u64::MAX;
     let t = Instant::now();
@@ -44,5 +45,6 @@ fn measure(steps: u64, agents: usize) -> f64 {
 
 #[test]
 fn the_probe_measures_a_short_run() {
-    assert!(measure(50, 3) > 0.0);
+    assert!(measure(50, 3, Algorithm::Brw) > 0.0);
+    assert!(measure(50, 3, Algorithm::Ant) > 0.0);
 }

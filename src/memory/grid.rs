@@ -28,6 +28,11 @@ pub struct MemoryGrid {
     occupancy: Vec<f32>,
     visits: Vec<u32>,
     walls: Vec<bool>,
+    /// Per cell, how many of its in-frame 8-neighbours are still unknown: frontier tests and
+    /// the unresolved count stay O(1) per cell (they run for every cell a step senses anew).
+    unknown_around: Vec<u8>,
+    /// `unknown_around` of the empty memory, to start again from at a reset.
+    unknown_around_empty: Vec<u8>,
     unresolved: u32,
     /// Bounding box of the visited cells (min, max), to scan only where error cells can be.
     visited_box: Option<(Pos, Pos)>,
@@ -37,12 +42,22 @@ impl MemoryGrid {
     /// An empty memory of a `width` × `height` frame: every cell unknown, nothing visited.
     pub fn new(width: u32, height: u32) -> Self {
         let cells = width as usize * height as usize;
+        let (w, h) = (width as i32, height as i32);
+        let inside = |p: Pos| p.x >= 0 && p.y >= 0 && p.x < w && p.y < h;
+        let unknown_around: Vec<u8> = (0..cells)
+            .map(|i| {
+                let p = Pos::new((i % width as usize) as i32, (i / width as usize) as i32);
+                NEIGHBOURS_8.iter().filter(|&&d| inside(p + d)).count() as u8
+            })
+            .collect();
         Self {
-            width: width as i32,
-            height: height as i32,
+            width: w,
+            height: h,
             occupancy: vec![UNKNOWN; cells],
             visits: vec![0; cells],
             walls: vec![false; cells],
+            unknown_around_empty: unknown_around.clone(),
+            unknown_around,
             unresolved: 0,
             visited_box: None,
         }
@@ -53,6 +68,7 @@ impl MemoryGrid {
         self.occupancy.fill(UNKNOWN);
         self.visits.fill(0);
         self.walls.fill(false);
+        self.unknown_around.copy_from_slice(&self.unknown_around_empty);
         self.unresolved = 0;
         self.visited_box = None;
     }
@@ -117,7 +133,7 @@ impl MemoryGrid {
 
     /// Known free and next to an unknown cell of the frame: Yamauchi's frontier (§5.2).
     pub fn is_frontier(&self, p: Pos) -> bool {
-        self.is_free(p) && NEIGHBOURS_8.iter().any(|&d| self.is_unknown(p + d))
+        self.index(p).is_some_and(|i| self.occupancy[i] == FREE && self.unknown_around[i] > 0)
     }
 
     /// Cells still to resolve before the memory is complete (see the type's docs).
@@ -137,7 +153,8 @@ impl MemoryGrid {
     }
 
     fn is_unresolved(&self, p: Pos) -> bool {
-        self.index(p).is_some_and(|i| self.occupancy[i] == FREE && (self.visits[i] == 0 || self.is_frontier(p)))
+        self.index(p)
+            .is_some_and(|i| self.occupancy[i] == FREE && (self.visits[i] == 0 || self.unknown_around[i] > 0))
     }
 
     /// Applies `change` to cell `p` and keeps the unresolved count: a cell's state touches
@@ -154,19 +171,41 @@ impl MemoryGrid {
 
     fn set_occupancy(&mut self, p: Pos, value: f32) {
         if self.index(p).is_some_and(|i| self.occupancy[i] != value) {
-            self.update(p, |m, i| m.occupancy[i] = value);
+            self.update(p, |m, i| {
+                if m.occupancy[i] == UNKNOWN {
+                    for d in NEIGHBOURS_8 {
+                        if let Some(j) = m.index(p + d) {
+                            m.unknown_around[j] -= 1;
+                        }
+                    }
+                }
+                m.occupancy[i] = value;
+            });
         }
     }
 
     /// Records what the agent senses (§3.1.1) around the cell it believes it stands on: that
     /// cell is free, and each window cell is free (pathway or teammate) or occupied.
     pub fn sense(&mut self, at: Pos, window: &Window) {
+        let sensed: [f32; 8] = std::array::from_fn(|k| match window.seen(k) {
+            Seen::Free | Seen::Agent(_) => FREE,
+            Seen::Obstacle | Seen::Victim | Seen::Outside => OCCUPIED,
+        });
+        // Most steps sense nothing new: an interior cell's nine values are compared in place
+        // before anything is written (the hot path of every memory-based agent-step).
+        if at.x > 0 && at.y > 0 && at.x < self.width - 1 && at.y < self.height - 1 {
+            let base = at.y as isize * self.width as isize + at.x as isize;
+            let w = self.width as isize;
+            let same = self.occupancy[base as usize] == FREE
+                && NEIGHBOURS_8.iter().zip(&sensed).all(|(d, &v)| {
+                    self.occupancy[(base + d.y as isize * w + d.x as isize) as usize] == v
+                });
+            if same {
+                return;
+            }
+        }
         self.set_occupancy(at, FREE);
-        for (k, d) in NEIGHBOURS_8.iter().enumerate() {
-            let value = match window.seen(k) {
-                Seen::Free | Seen::Agent(_) => FREE,
-                Seen::Obstacle | Seen::Victim | Seen::Outside => OCCUPIED,
-            };
+        for (d, &value) in NEIGHBOURS_8.iter().zip(&sensed) {
             self.set_occupancy(at + *d, value);
         }
     }
@@ -230,11 +269,12 @@ impl MemoryGrid {
         }
     }
 
-    /// Recomputes the unresolved count from scratch (for tests of the incremental one).
+    /// Recomputes the unresolved count from the occupancies and visits alone (for tests of
+    /// the incremental bookkeeping).
     pub fn count_unresolved(&self) -> u32 {
         (0..self.height)
             .flat_map(|y| (0..self.width).map(move |x| Pos::new(x, y)))
-            .filter(|&p| self.is_unresolved(p))
+            .filter(|&p| self.is_free(p) && (self.visits(p) == 0 || NEIGHBOURS_8.iter().any(|&d| self.is_unknown(p + d))))
             .count() as u32
     }
 }
