@@ -173,7 +173,8 @@ impl Campaign {
                 }
             }
             let means: Vec<f64> = per_field.iter().map(|p| p.1).collect();
-            let indices: [(&'static str, fn(&Complexity) -> f64); 2] = [("fdp", |c| c.fdp), ("fdo", |c| c.fdo)];
+            type Index = (&'static str, fn(&Complexity) -> f64);
+            let indices: [Index; 2] = [("fdp", |c| c.fdp), ("fdo", |c| c.fdo)];
             for (against, index) in indices {
                 let xs: Vec<f64> = per_field.iter().map(|p| index(&p.0)).collect();
                 if let Some((r, p)) = pearson(&xs, &means) {
@@ -273,16 +274,17 @@ impl Campaign {
         let mut out = String::new();
         let _ = writeln!(
             out,
-            "scenario {}: {} fields x {} runs x {} teams = {} runs in {:.2} s ({} threads)",
+            "scenario {}: {} fields x {} goals x {} runs x {} teams = {} runs in {:.2} s ({} threads)",
             s.name,
             self.fields.len(),
+            s.goals,
             s.runs,
             s.teams.len(),
             results.runs.len(),
             results.wall_seconds,
             results.threads
         );
-        let _ = writeln!(out, "{:<16} {:>6} {:>22} {:>12} {:>9} {:>8} {:>8}", "team", "runs", "first discovery (sd)", "steps", "coverage", "p_EA", "Q_EE");
+        let _ = writeln!(out, "{:<21} {:>6} {:>22} {:>12} {:>9} {:>8} {:>8}", "team", "runs", "first discovery (sd)", "steps", "coverage", "p_EA", "Q_EE");
         for (t, team) in s.teams.iter().enumerate() {
             let g = self.group(results, t, None);
             let stat = |name: &str| {
@@ -295,7 +297,7 @@ impl Campaign {
             let mean = |name: &str| stat(name).map_or(f64::NAN, |d| d.mean);
             let _ = writeln!(
                 out,
-                "{:<16} {:>6} {:>22} {:>12.1} {:>9.3} {:>8.2} {:>8.2}",
+                "{:<21} {:>6} {:>22} {:>12.1} {:>9.3} {:>8.2} {:>8.2}",
                 team.label(),
                 g.len(),
                 disc,
@@ -311,7 +313,7 @@ impl Campaign {
             for c in corr {
                 let _ = writeln!(
                     out,
-                    "  {:<16} vs {}: pearson r = {:+.3} (p = {:.2e}, {} fields)",
+                    "  {:<21} vs {}: pearson r = {:+.3} (p = {:.2e}, {} fields)",
                     s.teams[c.team].label(),
                     c.against.to_uppercase(),
                     c.r,

@@ -4,10 +4,10 @@
 
 use bevy::prelude::*;
 
-use super::{Decider, Traffic};
-use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, Waiting, Window, terrain_free};
+use super::{Decider, Explorer};
+use crate::agent::{Moves, Window, terrain_free};
 use crate::field::{NEIGHBOURS_8, Pos};
-use crate::memory::{Memories, MemoryGrid, MemorySlot};
+use crate::memory::{Memories, MemoryGrid};
 use crate::rng::SimRng;
 use crate::sim::{RunConfig, SimStep};
 use crate::strategy::TieBreak;
@@ -44,23 +44,16 @@ pub(crate) fn least_visited(
     choice
 }
 
-fn decide(
-    config: Res<RunConfig>,
-    memories: Res<Memories>,
-    mut agents: Query<
-        (&Agent, &Pose, &BelievedPose, &Window, &MemorySlot, &AgentState, &mut Intent, &mut Waiting, &mut AgentRng),
-        With<Ant>,
-    >,
-) {
+fn decide(config: Res<RunConfig>, memories: Res<Memories>, mut agents: Query<Explorer, With<Ant>>) {
     let params = &config.params;
     let moves = params.moves();
-    for (agent, pose, believed, window, slot, state, mut intent, mut waiting, mut rng) in &mut agents {
-        if *state != AgentState::Active {
+    for mut a in &mut agents {
+        if !a.is_active() {
             continue;
         }
-        let rng = &mut rng.rng;
-        let k = least_visited(&memories.0[slot.0], believed.0, window, moves, params.ties, rng)
-            .and_then(|k| Traffic::new(agent.id, params).step(k, window, moves, &mut waiting, rng, |_| true));
-        intent.0 = k.map(|k| pose.0 + NEIGHBOURS_8[k]);
+        a.intent.0 = None;
+        if let Some(k) = least_visited(&memories.0[a.slot.0], a.believed.0, a.window, moves, params.ties, &mut a.rng.rng) {
+            a.head(k, moves, params, |_| true);
+        }
     }
 }

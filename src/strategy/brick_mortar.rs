@@ -16,10 +16,10 @@
 use bevy::prelude::*;
 
 use super::ant::least_visited;
-use super::{Decider, Traffic, done};
-use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, StepsTaken, Waiting, Window};
+use super::{Decider, Explorer};
+use crate::agent::Moves;
 use crate::field::{NEIGHBOURS_4, NEIGHBOURS_8, Pos};
-use crate::memory::{Marks, Memories, MemoryGrid, MemorySlot, PathSearch};
+use crate::memory::{Marks, Memories, MemoryGrid, PathSearch};
 use crate::sim::{RunConfig, SimStep};
 
 pub(super) fn plugin(app: &mut App) {
@@ -66,34 +66,20 @@ fn walls_around(memory: &MemoryGrid, cell: Pos, bricked: Option<Pos>) -> u32 {
     NEIGHBOURS_4.iter().filter(|&&d| Some(cell + d) == bricked || !memory.is_accessible(cell + d)).count() as u32
 }
 
-#[allow(clippy::type_complexity)]
 fn decide(
     config: Res<RunConfig>,
     memories: Res<Memories>,
     mut search: Local<PathSearch>,
-    mut agents: Query<(
-        &Agent,
-        &Pose,
-        &BelievedPose,
-        &Window,
-        &MemorySlot,
-        &StepsTaken,
-        &mut AgentState,
-        &mut Intent,
-        &mut Waiting,
-        &mut AgentRng,
-        &mut Marks,
-        &mut BrickMortar,
-    )>,
+    mut agents: Query<(Explorer, &mut Marks, &mut BrickMortar)>,
 ) {
     let params = &config.params;
-    for (agent, pose, believed, window, slot, steps, mut state, mut intent, mut waiting, mut rng, mut marks, mut bm) in &mut agents {
-        if *state != AgentState::Active {
+    for (mut a, mut marks, mut bm) in &mut agents {
+        if !a.is_active() {
             continue;
         }
-        intent.0 = None;
-        let here = believed.0;
-        let memory = &memories.0[slot.0];
+        a.intent.0 = None;
+        let (here, window) = (a.believed.0, a.window);
+        let memory = &memories.0[a.slot.0];
         // 1. Marking.
         let bricked = (!memory.is_wall(here) && can_brick(memory, here)).then_some(here);
         marks.wall = bricked;
@@ -106,20 +92,21 @@ fn decide(
         let mut pick = None;
         for k in Moves::FOUR.directions().filter(|&k| unexplored_next(k)) {
             let score = -(walls_around(memory, here + NEIGHBOURS_8[k], bricked) as f64);
-            if params.ties.offer(&mut best, score, &mut rng.rng) {
+            if params.ties.offer(&mut best, score, &mut a.rng.rng) {
                 pick = Some(k);
             }
         }
         let explored = |p: Pos| memory.is_accessible(p) && memory.visits(p) > 0;
         let unexplored = |p: Pos| memory.is_accessible(p) && memory.visits(p) == 0;
+        let rng = &mut a.rng.rng;
         let mut walk = |through: &dyn Fn(Pos) -> bool| {
-            search.nearest(memory, here, Moves::FOUR, through, unexplored, None, &mut rng.rng).map(|r| r.first)
+            search.nearest(memory, here, Moves::FOUR, through, unexplored, None, rng).map(|r| r.first)
         };
         // An agent that gave way onto one of its virtual walls may stand in a walled pocket:
         // it may then cross walls to get back to what is left. A trapped hybrid searches its
         // memory again only every `RETRY` steps (the search would find nothing most steps
         // and costs the whole explored area); an unexplored neighbour frees it at once.
-        let search_now = !bm.trapped || steps.0.is_multiple_of(RETRY);
+        let search_now = !bm.trapped || a.steps.0.is_multiple_of(RETRY);
         let route = pick.or_else(|| search_now.then(|| walk(&explored)).flatten()).or_else(|| {
             let on_wall = !memory.is_accessible(here);
             (on_wall && search_now).then(|| walk(&|p| memory.is_free(p))).flatten()
@@ -128,12 +115,12 @@ fn decide(
             (k, Moves::FOUR, false)
         } else if bm.hybrid && !memory.is_complete() {
             let moves = params.moves();
-            match least_visited(memory, here, window, moves, params.ties, &mut rng.rng) {
+            match least_visited(memory, here, window, moves, params.ties, &mut a.rng.rng) {
                 Some(k) => (k, moves, true),
                 None => continue,
             }
         } else {
-            done(&mut state, params, true);
+            a.done(params);
             continue;
         };
         bm.trapped = trapped;
@@ -145,9 +132,7 @@ fn decide(
             marks.ceded = Some(next);
             continue;
         }
-        if let Some(moved) = Traffic::new(agent.id, params).step(k, window, moves, &mut waiting, &mut rng.rng, |_| true) {
-            intent.0 = Some(pose.0 + NEIGHBOURS_8[moved]);
-        }
+        a.head(k, moves, params, |_| true);
     }
 }
 

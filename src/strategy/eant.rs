@@ -12,11 +12,11 @@
 
 use bevy::prelude::*;
 
-use super::{Decider, Traffic, done};
-use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, StepsTaken, Waiting, Window, terrain_free};
+use super::{Decider, Explorer};
+use crate::agent::{AgentRng, Moves, terrain_free};
 use crate::brownian::Segment;
 use crate::field::{Field, NEIGHBOURS_8};
-use crate::memory::{Memories, MemorySlot};
+use crate::memory::Memories;
 use crate::sim::{RunConfig, SimStep};
 
 pub(super) fn plugin(app: &mut App) {
@@ -79,59 +79,47 @@ impl Eant {
     }
 }
 
-#[allow(clippy::type_complexity)]
 fn decide(
     config: Res<RunConfig>,
     field: Res<Field>,
     memories: Res<Memories>,
-    mut agents: Query<(
-        &Agent,
-        &Pose,
-        &BelievedPose,
-        &Window,
-        &MemorySlot,
-        &StepsTaken,
-        &mut AgentState,
-        &mut Intent,
-        &mut Waiting,
-        &mut AgentRng,
-        &mut Eant,
-    )>,
+    mut agents: Query<(Explorer, &mut Eant)>,
 ) {
     let params = &config.params;
     let eight = Moves { eight: true, corner_cutting: params.corner_cutting };
     let cap = field.map().width().max(field.map().height());
-    for (agent, pose, believed, window, slot, steps, mut state, mut intent, mut waiting, mut rng, mut eant) in &mut agents {
-        if *state != AgentState::Active {
+    for (mut a, mut eant) in &mut agents {
+        if !a.is_active() {
             continue;
         }
-        intent.0 = None;
-        let memory = &memories.0[slot.0];
+        a.intent.0 = None;
+        let memory = &memories.0[a.slot.0];
         if memory.is_complete() {
-            done(&mut state, params, true);
+            a.done(params);
             continue;
         }
-        let AgentRng { rng, normal } = &mut *rng;
-        let k = if eant.np < params.eant_scatter_steps {
+        let window = a.window;
+        if eant.np < params.eant_scatter_steps {
             eant.np += 1;
             let k = eant.default_angle;
-            if eight.can_move(window, k) {
+            let AgentRng { rng, normal } = &mut *a.rng;
+            let k = if eight.can_move(window, k) {
                 Some(k)
             } else {
                 eant.walk.next(|h| window.orthogonal(h as usize).is_open(), normal, rng, cap).map(|h| 2 * h as usize)
-            }
-        } else {
-            let mut best = None;
-            // Free segments, teammates or not: see `ant::least_visited`.
-            let free = eight.directions().filter(|&k| terrain_free(window.0[k]) && eight.corner_ok(k, |j| terrain_free(window.0[j])));
-            let visits = |k: usize| memory.visits(believed.0 + NEIGHBOURS_8[k]);
-            let k = eant.weigh(free, visits, steps.0, params.eant_lambda, |w| params.ties.offer(&mut best, w, rng));
-            if let Some(k) = k {
-                eant.chosen[k] += 1;
-                eant.np += 1;
-            }
-            k.and_then(|k| Traffic::new(agent.id, params).step(k, window, eight, &mut waiting, rng, |_| true))
-        };
-        intent.0 = k.map(|k| pose.0 + NEIGHBOURS_8[k]);
+            };
+            a.intent.0 = k.map(|k| a.pose.0 + NEIGHBOURS_8[k]);
+            continue;
+        }
+        let mut best = None;
+        // Free segments, teammates or not: see `ant::least_visited`.
+        let free = eight.directions().filter(|&k| terrain_free(window.0[k]) && eight.corner_ok(k, |j| terrain_free(window.0[j])));
+        let visits = |k: usize| memory.visits(a.believed.0 + NEIGHBOURS_8[k]);
+        let rng = &mut a.rng.rng;
+        if let Some(k) = eant.weigh(free, visits, a.steps.0, params.eant_lambda, |w| params.ties.offer(&mut best, w, rng)) {
+            eant.chosen[k] += 1;
+            eant.np += 1;
+            a.head(k, eight, params, |_| true);
+        }
     }
 }

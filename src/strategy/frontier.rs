@@ -6,10 +6,9 @@
 
 use bevy::prelude::*;
 
-use super::{Decider, Traffic, done};
-use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Pose, Waiting, Window};
-use crate::field::{NEIGHBOURS_8, Pos};
-use crate::memory::{Memories, MemorySlot, PathSearch};
+use super::{Decider, Explorer};
+use crate::field::Pos;
+use crate::memory::{Memories, PathSearch};
 use crate::sim::{RunConfig, SimStep};
 
 pub(super) fn plugin(app: &mut App) {
@@ -26,44 +25,32 @@ pub struct Frontier {
     pub abandoned: Vec<Pos>,
 }
 
-#[allow(clippy::type_complexity)]
 fn decide(
     config: Res<RunConfig>,
     memories: Res<Memories>,
     mut search: Local<PathSearch>,
-    mut agents: Query<(
-        &Agent,
-        &Pose,
-        &BelievedPose,
-        &Window,
-        &MemorySlot,
-        &mut AgentState,
-        &mut Intent,
-        &mut Waiting,
-        &mut AgentRng,
-        &mut Frontier,
-    )>,
+    mut agents: Query<(Explorer, &mut Frontier)>,
 ) {
     let params = &config.params;
     let moves = params.moves();
-    for (agent, pose, believed, window, slot, mut state, mut intent, mut waiting, mut rng, mut frontier) in &mut agents {
-        if *state != AgentState::Active {
+    for (mut a, mut frontier) in &mut agents {
+        if !a.is_active() {
             continue;
         }
-        intent.0 = None;
-        let memory = &memories.0[slot.0];
+        a.intent.0 = None;
+        let memory = &memories.0[a.slot.0];
         let abandoned = &frontier.abandoned;
         let route = search.nearest(
             memory,
-            believed.0,
+            a.believed.0,
             moves,
             |p| memory.is_free(p),
             |p| memory.is_frontier(p) && !abandoned.contains(&p),
             frontier.target,
-            &mut rng.rng,
+            &mut a.rng.rng,
         );
         let Some(route) = route else {
-            done(&mut state, params, true);
+            a.done(params);
             continue;
         };
         if frontier.target != Some(route.target) {
@@ -75,14 +62,12 @@ fn decide(
             frontier.stalled += 1;
         }
         // A frontier a teammate stands on is the teammate's to resolve (see Brick & Mortar).
-        let taken = route.length == 1 && window.0[route.first].agent_id().is_some();
+        let taken = route.length == 1 && a.window.0[route.first].agent_id().is_some();
         if taken || frontier.stalled > params.frontier_timeout {
             frontier.abandoned.push(route.target);
             frontier.target = None;
             continue;
         }
-        if let Some(k) = Traffic::new(agent.id, params).step(route.first, window, moves, &mut waiting, &mut rng.rng, |_| true) {
-            intent.0 = Some(pose.0 + NEIGHBOURS_8[k]);
-        }
+        a.head(route.first, moves, params, |_| true);
     }
 }

@@ -3,10 +3,10 @@
 
 use bevy::prelude::*;
 
-use super::{Decider, Traffic};
-use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Pose, Waiting, Window};
-use crate::field::{Field, NEIGHBOURS_8};
-use crate::memory::{Memories, MemorySlot, PathSearch};
+use super::{Decider, Explorer};
+use crate::agent::AgentState;
+use crate::field::Field;
+use crate::memory::{Memories, PathSearch};
 use crate::sim::{RunConfig, SimStep};
 
 pub(super) fn plugin(app: &mut App) {
@@ -16,49 +16,36 @@ pub(super) fn plugin(app: &mut App) {
 /// On the entrance the agent docks; elsewhere it heads for where it believes the entrance
 /// is. An agent that believes it is home but is not (its pose drifted), or finds no way home
 /// in its memory, is lost and stops.
-#[allow(clippy::type_complexity)]
 fn walk_home(
     config: Res<RunConfig>,
     mut field: ResMut<Field>,
     memories: Res<Memories>,
     mut search: Local<PathSearch>,
-    mut agents: Query<(
-        &Agent,
-        &Pose,
-        &BelievedPose,
-        &Window,
-        &MemorySlot,
-        &mut AgentState,
-        &mut Intent,
-        &mut Waiting,
-        &mut AgentRng,
-    )>,
+    mut agents: Query<Explorer>,
 ) {
     let entrance = field.map().entrance();
-    let moves = config.params.moves();
-    for (agent, pose, believed, window, slot, mut state, mut intent, mut waiting, mut rng) in &mut agents {
-        if *state != AgentState::Returning {
+    let params = &config.params;
+    let moves = params.moves();
+    for mut a in &mut agents {
+        if *a.state != AgentState::Returning {
             continue;
         }
-        intent.0 = None;
-        if pose.0 == entrance {
-            field.remove_agent(pose.0, agent.id);
-            *state = AgentState::Docked;
+        a.intent.0 = None;
+        if a.pose.0 == entrance {
+            field.remove_agent(a.pose.0, a.agent.id);
+            *a.state = AgentState::Docked;
             continue;
         }
-        let memory = &memories.0[slot.0];
-        let here = believed.0;
+        let memory = &memories.0[a.slot.0];
+        let here = a.believed.0;
         let route = (here != entrance)
-            .then(|| {
-                search.nearest(memory, here, moves, |p| memory.is_free(p), |p| p == entrance, None, &mut rng.rng)
-            })
+            .then(|| search.nearest(memory, here, moves, |p| memory.is_free(p), |p| p == entrance, None, &mut a.rng.rng))
             .flatten();
-        let Some(route) = route else {
-            *state = AgentState::Finished;
-            continue;
-        };
-        if let Some(k) = Traffic::new(agent.id, &config.params).step(route.first, window, moves, &mut waiting, &mut rng.rng, |_| true) {
-            intent.0 = Some(pose.0 + NEIGHBOURS_8[k]);
+        match route {
+            Some(route) => {
+                a.head(route.first, moves, params, |_| true);
+            }
+            None => *a.state = AgentState::Finished,
         }
     }
 }

@@ -21,7 +21,11 @@ pub use params::{StrategyParams, TieBreak};
 
 use rand::RngExt;
 
-use crate::agent::{AgentState, Moves, Waiting, Window};
+use bevy::ecs::query::QueryData;
+
+use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, StepsTaken, Waiting, Window};
+use crate::field::NEIGHBOURS_8;
+use crate::memory::MemorySlot;
 use crate::error::Error;
 use crate::rng::SimRng;
 use crate::memory::{Marks, Recall, Slip, slot_for};
@@ -176,6 +180,43 @@ pub(crate) fn done(state: &mut AgentState, params: &StrategyParams, has_memory: 
     *state = if has_memory && params.return_home { AgentState::Returning } else { AgentState::Finished };
 }
 
+/// What every memory-based strategy reads and writes of each of its agents.
+#[derive(QueryData)]
+#[query_data(mutable)]
+pub(crate) struct Explorer {
+    pub agent: &'static Agent,
+    pub pose: &'static Pose,
+    pub believed: &'static BelievedPose,
+    pub window: &'static Window,
+    pub slot: &'static MemorySlot,
+    pub steps: &'static StepsTaken,
+    pub state: &'static mut AgentState,
+    pub intent: &'static mut Intent,
+    pub waiting: &'static mut Waiting,
+    pub rng: &'static mut AgentRng,
+}
+
+impl ExplorerItem<'_, '_> {
+    /// Deciding this step: in the field and not done.
+    pub fn is_active(&self) -> bool {
+        *self.state == AgentState::Active
+    }
+
+    /// Heads in direction `k` by the [`Traffic`] rules (giving way to a cell `aside` allows)
+    /// and sets the intent; returns the direction it will move in, if any.
+    pub fn head(&mut self, k: usize, moves: Moves, params: &StrategyParams, aside: impl Fn(usize) -> bool) -> Option<usize> {
+        let moved = Traffic::new(self.agent.id, params).step(k, self.window, moves, &mut self.waiting, &mut self.rng.rng, aside);
+        self.intent.0 = moved.map(|m| self.pose.0 + NEIGHBOURS_8[m]);
+        moved
+    }
+
+    /// The strategy has nothing left to do.
+    pub fn done(&mut self, params: &StrategyParams) {
+        self.intent.0 = None;
+        done(&mut self.state, params, true);
+    }
+}
+
 /// How an agent moves among teammates: the right of way goes to the lower id, and a
 /// blocked agent waits only so long.
 #[derive(Debug, Clone, Copy)]
@@ -185,7 +226,7 @@ pub(crate) struct Traffic {
 }
 
 impl Traffic {
-    pub fn new(id: u16, params: &StrategyParams) -> Self {
+    fn new(id: u16, params: &StrategyParams) -> Self {
         Self { id, patience: params.patience }
     }
 
@@ -218,7 +259,7 @@ impl Traffic {
             waiting.blocked = 0;
             return Some(k);
         }
-        let Some(other) = window.0[k].agent_id() else { return None };
+        let other = window.0[k].agent_id()?;
         waiting.blocked += 1;
         let give_way = other < self.id || (waiting.blocked > self.patience && rng.random::<bool>());
         if !give_way {

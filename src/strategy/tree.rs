@@ -7,10 +7,10 @@
 
 use bevy::prelude::*;
 
-use super::{Decider, Traffic, done};
-use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, Waiting, Window, direction_of, terrain_free};
+use super::{Decider, Explorer};
+use crate::agent::{Moves, direction_of, terrain_free};
 use crate::field::{NEIGHBOURS_8, Pos};
-use crate::memory::{Memories, MemorySlot};
+use crate::memory::Memories;
 use crate::sim::{RunConfig, SimStep};
 
 pub(super) fn plugin(app: &mut App) {
@@ -34,19 +34,14 @@ enum Pending {
     Back { to: Pos },
 }
 
-fn decide(
-    config: Res<RunConfig>,
-    memories: Res<Memories>,
-    mut agents: Query<
-        (&Agent, &Pose, &BelievedPose, &Window, &MemorySlot, &mut AgentState, &mut Intent, &mut Waiting, &mut AgentRng, &mut Tree),
-    >,
-) {
-    for (agent, pose, believed, window, slot, mut state, mut intent, mut waiting, mut rng, mut tree) in &mut agents {
-        if *state != AgentState::Active {
+fn decide(config: Res<RunConfig>, memories: Res<Memories>, mut agents: Query<(Explorer, &mut Tree)>) {
+    let params = &config.params;
+    for (mut a, mut tree) in &mut agents {
+        if !a.is_active() {
             continue;
         }
-        intent.0 = None;
-        let here = believed.0;
+        a.intent.0 = None;
+        let (here, window) = (a.believed.0, a.window);
         match tree.pending.take() {
             Some(Pending::Forward { from, to }) if here == to => tree.stack.push(from),
             Some(Pending::Back { to }) if here == to => {
@@ -54,7 +49,7 @@ fn decide(
             }
             _ => {}
         }
-        let memory = &memories.0[slot.0];
+        let memory = &memories.0[a.slot.0];
         // Alg 3 line 6: the first CCW unvisited free neighbour. One a teammate stands on is
         // left to that teammate: waiting for it can lock a corridor (each wanting the
         // other's cell), and the team covers it anyway.
@@ -64,7 +59,7 @@ fn decide(
             None => {
                 // Lines 11–12: back to the parent; an empty stack means the tree is done.
                 let Some(&parent) = tree.stack.last() else {
-                    done(&mut state, &config.params, true);
+                    a.done(params);
                     continue;
                 };
                 match direction_of(parent - here).filter(|k| k % 2 == 0) {
@@ -77,9 +72,8 @@ fn decide(
                 }
             }
         };
-        let Some(moved) = Traffic::new(agent.id, &config.params).step(k, window, Moves::FOUR, &mut waiting, &mut rng.rng, |_| true) else { continue };
+        let Some(moved) = a.head(k, Moves::FOUR, params, |_| true) else { continue };
         let to = here + NEIGHBOURS_8[moved];
         tree.pending = Some(if back && moved == k { Pending::Back { to } } else { Pending::Forward { from: here, to } });
-        intent.0 = Some(pose.0 + NEIGHBOURS_8[moved]);
     }
 }
