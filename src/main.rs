@@ -6,6 +6,8 @@ use std::process::ExitCode;
 use std::sync::Arc;
 
 use clap::{Parser, Subcommand};
+
+mod cli;
 use serde_json::json;
 
 use usar::campaign::{Campaign, Progress, write_results};
@@ -32,6 +34,11 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Import a map (MovingAI .map, ROS map_server .yaml, PNG) as a search field: crop, resample
+    /// to robot-sized cells, choose the entrance and the victims.
+    Import(cli::maps::ImportArgs),
+    /// Export a field as PNG, MovingAI .map, ROS map_server YAML + PGM, or a Player/Stage world.
+    Export(cli::maps::ExportArgs),
     /// Generate a search field by Brownian walks (Alg 1) and save it.
     Generate {
         /// Field size, e.g. 33x33.
@@ -194,6 +201,8 @@ fn main() -> ExitCode {
 fn dispatch(command: Option<Command>) -> Result<()> {
     match command {
         None => quickstart(),
+        Some(Command::Import(args)) => cli::maps::import(&args),
+        Some(Command::Export(args)) => cli::maps::export(&args),
         Some(Command::Generate { size, victims, generators, seed, fdp_band, stop, out, json }) => {
             let params = GeneratorParams { victims, generators, stop, fdp_band, ..GeneratorParams::new(size.0, size.1) };
             files::FieldFormat::of_path(&out)?;

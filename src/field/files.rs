@@ -1,5 +1,7 @@
-//! Field files (SPEC §3, §10): canonical RON, PNG (white pathway, black obstacle, red victim)
-//! and MovingAI `.map`, chosen by extension. Every format lists the north edge first.
+//! Field files (SPEC §3, §10), chosen by extension: canonical RON, PNG (white pathway, black
+//! obstacle, red victim), MovingAI `.map`, ROS map_server `.yaml` (+ `.pgm`), and — for
+//! export only — a Player/Stage `.world`. Every format lists the north edge first. Maps from
+//! elsewhere go through [`import`] with [`ImportOptions`] (crop, resample, entrance, victims).
 
 use std::collections::VecDeque;
 use std::path::Path;
@@ -8,6 +10,8 @@ use bevy::math::IVec2;
 use serde::{Deserialize, Serialize};
 
 use super::grid::{CellKind, FieldMap, NEIGHBOURS_4, Pos};
+use super::import::{ImportOptions, Raster, nearest_free_to_origin};
+use super::{ros, stage};
 use crate::error::{Error, Result, read_input, write_atomically};
 
 /// The formats a field can be kept in.
@@ -16,6 +20,10 @@ pub enum FieldFormat {
     Ron,
     Png,
     MovingAi,
+    /// ROS map_server: the YAML, with its image beside it.
+    Ros,
+    /// Player/Stage `.world` with its bitmap (export only).
+    Stage,
 }
 
 impl FieldFormat {
@@ -24,8 +32,10 @@ impl FieldFormat {
             Some("ron") => Ok(Self::Ron),
             Some("png") => Ok(Self::Png),
             Some("map") => Ok(Self::MovingAi),
+            Some("yaml" | "yml") => Ok(Self::Ros),
+            Some("world") => Ok(Self::Stage),
             other => Err(Error::input(format!(
-                "{}: unsupported field format {} (supported: .ron, .png, .map)",
+                "{}: unsupported field format {} (supported: .ron, .png, .map, .yaml; .world to export)",
                 path.display(),
                 other.map_or("without an extension".to_string(), |e| format!("'.{e}'"))
             ))),
@@ -33,32 +43,62 @@ impl FieldFormat {
     }
 }
 
-/// Reads a field; errors name the file (and line:col where the format has lines).
+/// Reads a field as the file has it; errors name the file (and line:col where the format
+/// has lines). A ROS map is resampled from its resolution to 0.1 m cells.
 pub fn load(path: &Path) -> Result<FieldMap> {
-    let format = FieldFormat::of_path(path)?;
-    let bytes = read_input(path)?;
-    decode(&bytes, format).map_err(|e| e.in_file(path))
+    import(path, &ImportOptions::default())
 }
 
-/// Writes a field atomically in the format its extension names.
+/// Reads any map as a field under `options`.
+pub fn import(path: &Path, options: &ImportOptions) -> Result<FieldMap> {
+    let raster = match FieldFormat::of_path(path)? {
+        FieldFormat::Ros => ros::read(path)?,
+        FieldFormat::Stage => return Err(Error::input(format!("{}: Stage worlds are written, not read", path.display()))),
+        format => {
+            let bytes = read_input(path)?;
+            let field = decode(&bytes, format).map_err(|e| e.in_file(path))?;
+            if *options == ImportOptions::default() {
+                return Ok(field);
+            }
+            Raster {
+                width: field.width(),
+                height: field.height(),
+                kinds: field.kinds().to_vec(),
+                resolution: None,
+                entrance: Some(field.entrance()),
+            }
+        }
+    };
+    raster.into_field(options).map_err(|e| e.context(path.display()))
+}
+
+/// Writes a field atomically in the format its extension names (a Stage world with one agent;
+/// see [`stage::write`] for a team).
 pub fn save(field: &FieldMap, path: &Path) -> Result<()> {
-    let format = FieldFormat::of_path(path)?;
-    write_atomically(path, &encode(field, format)?)
+    match FieldFormat::of_path(path)? {
+        FieldFormat::Ros => ros::write(field, path),
+        FieldFormat::Stage => stage::write(field, path, 1),
+        format => write_atomically(path, &encode(field, format)?),
+    }
 }
 
+/// A field from the bytes of a single-file format (RON, PNG, `.map`).
 pub fn decode(bytes: &[u8], format: FieldFormat) -> Result<FieldMap> {
     match format {
         FieldFormat::Ron => from_ron(bytes),
         FieldFormat::Png => from_png(bytes),
         FieldFormat::MovingAi => from_moving_ai(bytes),
+        FieldFormat::Ros | FieldFormat::Stage => Err(Error::input("this format spans several files: use load or import")),
     }
 }
 
+/// The bytes of a single-file format (RON, PNG, `.map`).
 pub fn encode(field: &FieldMap, format: FieldFormat) -> Result<Vec<u8>> {
     match format {
         FieldFormat::Ron => Ok(to_ron(field).into_bytes()),
         FieldFormat::Png => to_png(field),
         FieldFormat::MovingAi => Ok(to_moving_ai(field).into_bytes()),
+        FieldFormat::Ros | FieldFormat::Stage => Err(Error::input("this format spans several files: use save")),
     }
 }
 
@@ -133,7 +173,7 @@ fn parse_rows(rows: &[impl AsRef<str>], width: u32) -> Result<Vec<CellKind>> {
 
 /// Groups victim cells into 2×2 blocks (formats without a victim list), south-west cells in
 /// row-major order from the south.
-fn victims_from_cells(width: u32, height: u32, kinds: &[CellKind]) -> Result<Vec<Pos>> {
+pub(super) fn victims_from_cells(width: u32, height: u32, kinds: &[CellKind]) -> Result<Vec<Pos>> {
     let w = width as i32;
     let at = |p: Pos| (p.x >= 0 && p.y >= 0 && p.x < w && p.y < height as i32).then(|| (p.y * w + p.x) as usize);
     let mut seen = vec![false; kinds.len()];
@@ -184,12 +224,7 @@ pub fn from_rows(rows: &[&str]) -> Result<FieldMap> {
 /// the south-west corner (SPEC §3).
 fn from_terrain(width: u32, height: u32, kinds: Vec<CellKind>) -> Result<FieldMap> {
     let victims = victims_from_cells(width, height, &kinds)?;
-    let w = width as usize;
-    let entrance = (0..kinds.len())
-        .filter(|&i| kinds[i] == CellKind::Free)
-        .map(|i| IVec2::new((i % w) as i32, (i / w) as i32))
-        .min_by_key(|p| (p.length_squared(), p.y, p.x))
-        .ok_or_else(|| Error::input("the field has no free cell"))?;
+    let entrance = nearest_free_to_origin(width, &kinds)?;
     FieldMap::from_kinds(width, height, kinds, victims, entrance)
 }
 

@@ -155,36 +155,56 @@ pub fn relocate_victims(field: &FieldMap, seed: u64) -> Result<FieldMap> {
         }
     }
     moved.clear_victims();
-    let reachable = moved.reachable();
-    let rubble = |p: Pos| moved.kind(p) == Some(CellKind::Obstacle);
+    place_on_rubble(&mut moved, field.victims().len(), seed)?;
+    Ok(moved)
+}
+
+/// Puts `count` victims, uniformly at random from `seed`, on 2×2 blocks of rubble that a
+/// pathway reachable from the entrance touches, away from the entrance and from each other
+/// as the generator places them: victims for a field that has none (an imported map). A map
+/// without such rubble (thin walls, as in MovingAI mazes) gets them on the floor instead, on
+/// blocks whose loss leaves every other reachable cell reachable.
+pub fn place_on_rubble(field: &mut FieldMap, count: usize, seed: u64) -> Result<()> {
+    let reachable = field.reachable();
+    let reachable_count = reachable.iter().filter(|&&r| r).count();
+    let rubble = |p: Pos| field.kind(p) == Some(CellKind::Obstacle);
+    let floor = |p: Pos| field.index(p).is_some_and(|i| reachable[i]) && p != field.entrance();
     let touched = |sw: Pos| {
-        victim_cells(sw).iter().any(|&c| {
-            NEIGHBOURS_8.iter().any(|&d| moved.index(c + d).is_some_and(|i| reachable[i]))
-        })
+        victim_cells(sw).iter().any(|&c| NEIGHBOURS_8.iter().any(|&d| field.index(c + d).is_some_and(|i| reachable[i])))
     };
     let (w, h) = (field.width() as i32, field.height() as i32);
-    let candidates: Vec<Pos> = (0..h - 1)
-        .flat_map(|y| (0..w - 1).map(move |x| IVec2::new(x, y)))
-        .filter(|&p| p.x.max(p.y) > 2 && victim_cells(p).iter().all(|&c| rubble(c)) && touched(p))
-        .collect();
+    let blocks = || (0..h - 1).flat_map(|y| (0..w - 1).map(move |x| IVec2::new(x, y))).filter(|p| p.x.max(p.y) > 2);
+    let mut candidates: Vec<Pos> = blocks().filter(|&p| victim_cells(p).iter().all(|&c| rubble(c)) && touched(p)).collect();
+    let on_floor = candidates.is_empty();
+    if on_floor {
+        candidates = blocks().filter(|&p| victim_cells(p).iter().all(|&c| floor(c))).collect();
+    }
+    let taken: Vec<Pos> = field.victims().to_vec();
     let mut rng = rng_from(seed);
     let mut placed: Vec<Pos> = Vec::new();
-    for _ in 0..field.victims().len() {
-        let free: Vec<Pos> =
-            candidates.iter().copied().filter(|c| placed.iter().all(|p| (*c - *p).abs().max_element() > 2)).collect();
+    while placed.len() < count {
+        let apart = |c: &Pos| taken.iter().chain(&placed).all(|p| (*c - *p).abs().max_element() > 2);
+        let free: Vec<Pos> = candidates.iter().copied().filter(apart).collect();
         if free.is_empty() {
-            return Err(Error::input(format!(
-                "no room to place {} victims elsewhere on this {w}x{h} field",
-                field.victims().len()
-            )));
+            return Err(Error::input(format!("no room for {count} victims next to the pathways of this {w}x{h} field")));
         }
-        placed.push(free[rng.random_range(0..free.len() as u32) as usize]);
+        let sw = free[rng.random_range(0..free.len() as u32) as usize];
+        candidates.retain(|&c| c != sw);
+        if on_floor {
+            let mut trial = field.clone();
+            for c in victim_cells(sw) {
+                trial.set_kind(c, CellKind::Victim);
+            }
+            let lost = reachable_count - trial.reachable_cells() - 4 * (placed.len() + 1);
+            if lost != 0 {
+                continue; // it would cut the field
+            }
+        }
+        field.push_victim(sw);
+        placed.push(sw);
     }
-    placed.sort_by_key(|v| (v.y, v.x));
-    for sw in placed {
-        moved.push_victim(sw);
-    }
-    Ok(moved)
+    field.sort_victims();
+    Ok(())
 }
 
 /// Alg 1 lines 3–7: the generator agents walk the Brownian walk of eq 3.1 from the entrance

@@ -166,6 +166,10 @@ impl FieldMap {
         }
     }
 
+    pub(crate) fn sort_victims(&mut self) {
+        self.victims.sort_by_key(|v| (v.y, v.x));
+    }
+
     pub(crate) fn clear_victims(&mut self) {
         self.victims.clear();
     }

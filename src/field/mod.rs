@@ -5,12 +5,15 @@ pub mod complexity;
 pub mod files;
 pub mod generator;
 mod grid;
+pub mod import;
 mod index;
+pub mod ros;
+pub mod stage;
 
 use bevy::prelude::*;
 
 pub use complexity::Complexity;
-pub use generator::{GeneratorParams, GeneratorStop, generate, max_victims, relocate_victims};
+pub use generator::{GeneratorParams, GeneratorStop, generate, max_victims, place_on_rubble, relocate_victims};
 pub use grid::{CellKind, FieldMap, NEIGHBOURS_4, NEIGHBOURS_8, Pos, victim_cells};
 pub use index::{CellCode, Field, MAX_AGENTS, MAX_VICTIMS_PER_FIELD, Seen, spawn_field};
 

@@ -1,0 +1,3 @@
+//! Subcommands of the `usar` binary that live in their own files.
+
+pub mod maps;
