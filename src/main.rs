@@ -104,6 +104,9 @@ enum Command {
         trace_every: Option<u32>,
         #[command(flatten)]
         memory: MemoryArgs,
+        /// After the run, write the team's memories, merged, as a ROS map_server map (.yaml + .pgm).
+        #[arg(long, value_name = "YAML")]
+        memory_map: Option<PathBuf>,
         #[arg(long)]
         json: bool,
     },
@@ -255,6 +258,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             battery,
             trace_every,
             memory,
+            memory_map,
             json,
         }) => {
             let map = match (field, size) {
@@ -269,7 +273,16 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             memory.apply(&mut config);
             let complexity = Complexity::of(&map);
             let map = Arc::new(map);
-            let outcome = Sim::new(map.clone(), config, seed)?.run();
+            if let Some(path) = &memory_map
+                && files::FieldFormat::of_path(path)? != files::FieldFormat::Ros
+            {
+                return Err(Error::input(format!("--memory-map {}: a ROS map is a .yaml file", path.display())));
+            }
+            let mut sim = Sim::new(map.clone(), config, seed)?;
+            let outcome = sim.run();
+            if let Some(path) = &memory_map {
+                sim.world().get_resource::<usar::memory::Memories>().ok_or_else(|| Error::input("this team keeps no memory"))?.write_ros(path)?;
+            }
             if json {
                 println!("{}", sim_json(&map, complexity, algorithm, agents, seed, &outcome));
             } else {
@@ -303,9 +316,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
         Some(Command::Validate { scenario }) => {
             let file = ScenarioFile::load(&scenario)?;
             for source in &file.scenario.fields {
-                if let usar::scenario::FieldSource::File(path) = source {
-                    files::load(&file.resolve(path)).map_err(|e| e.context(scenario.display()))?;
-                }
+                file.load_field(source).map_err(|e| e.context(scenario.display()))?;
             }
             let s = &file.scenario;
             println!(

@@ -13,7 +13,7 @@ pub use output::{Results, write_results};
 pub use progress::Progress;
 
 use crate::error::{Error, Result};
-use crate::field::{Complexity, FieldMap, files, generate, relocate_victims};
+use crate::field::{Complexity, FieldMap, generate, relocate_victims};
 use crate::metrics::RunOutcome;
 use crate::rng::{derive_seed, stream};
 use crate::scenario::{FieldSource, ScenarioFile};
@@ -175,12 +175,12 @@ fn make_field(file: &ScenarioFile, index: usize, group: usize, k: u32, source: &
                 attempts: generated.attempts,
             })
         }
-        FieldSource::File(path) => {
-            let resolved = file.resolve(path);
-            let map = files::load(&resolved).map_err(|e| e.context(place()))?;
+        FieldSource::File(_) | FieldSource::Import { .. } => {
+            let map = file.load_field(source).map_err(|e| e.context(place()))?.expect("a file source");
             let complexity = Complexity::of(&map);
             let map = Arc::new(map);
-            Ok(CampaignField { index, source: path.clone(), goals: vec![map.clone()], map, complexity, attempts: 1 })
+            let source = ScenarioFile::source_name(source);
+            Ok(CampaignField { index, source, goals: vec![map.clone()], map, complexity, attempts: 1 })
         }
     }
 }

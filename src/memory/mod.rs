@@ -145,3 +145,25 @@ fn record(
         }
     }
 }
+
+impl Memories {
+    /// What the team's memories say of `p` together: free, occupied, or unknown (`None`) —
+    /// the mean of the occupancies known, a tie counting as unknown. (A stand-in for the
+    /// mother's log-odds merge of eq 6.6, which comes with TeSLiSMA.)
+    pub fn merged(&self, p: Pos) -> Option<bool> {
+        let known: Vec<f32> = self.0.iter().map(|m| m.occupancy(p)).filter(|&o| o != UNKNOWN).collect();
+        if known.is_empty() {
+            return None;
+        }
+        let mean = known.iter().sum::<f32>() / known.len() as f32;
+        (mean != 0.5).then_some(mean < 0.5)
+    }
+
+    /// Writes the merged memories as a ROS map_server map (what a rescue team would load).
+    pub fn write_ros(&self, path: &std::path::Path) -> crate::Result<()> {
+        let Some(first) = self.0.first() else {
+            return Err(crate::Error::input("this run's team keeps no memory to export"));
+        };
+        crate::field::ros::write_grid(first.width(), first.height(), |p| self.merged(p), path, "")
+    }
+}

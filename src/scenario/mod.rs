@@ -7,6 +7,7 @@ use ron::extensions::Extensions;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, read_input};
+use crate::field::import::ImportOptions;
 use crate::field::{GeneratorParams, GeneratorStop};
 use crate::memory::{ErrorModels, Kidnap, MemoryMode, Odometry};
 use crate::sim::{RunConfig, StopRule};
@@ -107,8 +108,14 @@ pub enum FieldSource {
         #[serde(default = "defaults::max_attempts")]
         max_attempts: u32,
     },
-    /// A field file (.ron, .png, .map), relative to the scenario file.
+    /// A field file (.ron, .png, .map, ROS .yaml), relative to the scenario file.
     File(String),
+    /// A map from elsewhere, cropped, resampled and given victims by `options`.
+    Import {
+        path: String,
+        #[serde(default)]
+        options: ImportOptions,
+    },
 }
 
 impl FieldSource {
@@ -116,7 +123,7 @@ impl FieldSource {
     pub fn count(&self) -> u32 {
         match self {
             Self::Generate { count, .. } => *count,
-            Self::File(_) => 1,
+            Self::File(_) | Self::Import { .. } => 1,
         }
     }
 
@@ -131,7 +138,7 @@ impl FieldSource {
                 fdp_band,
                 max_attempts,
             }),
-            Self::File(_) => None,
+            Self::File(_) | Self::Import { .. } => None,
         }
     }
 }
@@ -174,6 +181,23 @@ impl ScenarioFile {
         let scenario: Scenario = options.from_str(text).map_err(|e| Error::from(e).in_file(path))?;
         scenario.validate().map_err(|e| e.in_file(path))?;
         Ok(Self { scenario, path: path.to_path_buf(), hash: fnv1a(bytes) })
+    }
+
+    /// Loads the field of a file or import source.
+    pub fn load_field(&self, source: &FieldSource) -> Result<Option<crate::field::FieldMap>> {
+        match source {
+            FieldSource::Generate { .. } => Ok(None),
+            FieldSource::File(path) => crate::field::files::load(&self.resolve(path)).map(Some),
+            FieldSource::Import { path, options } => crate::field::files::import(&self.resolve(path), options).map(Some),
+        }
+    }
+
+    /// The file a source names, as written in the scenario.
+    pub fn source_name(source: &FieldSource) -> String {
+        match source {
+            FieldSource::Generate { .. } => "generated".into(),
+            FieldSource::File(path) | FieldSource::Import { path, .. } => path.clone(),
+        }
     }
 
     /// A field file path as written in the scenario, resolved against its folder.
