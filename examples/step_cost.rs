@@ -1,5 +1,5 @@
-//! Prints the cost of one agent-step in the ECS on a 100×100 field: `STEPS AGENTS ALGORITHM`
-//! (default 200000 steps, 10 BRW agents). A quick probe beside `cargo bench`, and the
+//! Prints the cost of one agent-step in the ECS on a 100×100 field: `STEPS AGENTS ALGORITHM
+//! [MAP]` (default 200000 steps, 10 BRW agents; MAP any field or map file instead). A quick probe beside `cargo bench`, and the
 //! workload to profile: `cargo run --profile profiling --example step_cost -- 20000 10 ant`.
 
 use std::sync::Arc;
@@ -13,14 +13,15 @@ fn main() {
     let arg = |n: usize, default: u64| std::env::args().nth(n).and_then(|s| s.parse().ok()).unwrap_or(default);
     let (steps, agents) = (arg(1, 200_000), arg(2, 10) as usize);
     let algorithm: Algorithm = std::env::args().nth(3).map_or(Algorithm::Brw, |s| s.parse().expect("an algorithm"));
-    let ns = measure(steps, agents, algorithm);
+    let map = std::env::args().nth(4).map(|p| Arc::new(usar::field::files::load(std::path::Path::new(&p)).expect("a field file")));
+    let ns = measure(steps, agents, algorithm, map);
     println!("{algorithm} x{agents}: {:.0} ns per step, {ns:.1} ns per agent-step, {:.2} M agent-steps/s", ns * agents as f64, 1e3 / ns);
 }
 
 /// Prints the world's build and reset times; returns ns per agent-step over `steps` steps.
-fn measure(steps: u64, agents: usize, algorithm: Algorithm) -> f64 {
+fn measure(steps: u64, agents: usize, algorithm: Algorithm, map: Option<Arc<usar::field::FieldMap>>) -> f64 {
     let params = GeneratorParams { victims: 7, generators: 3, ..GeneratorParams::new(100, 100) };
-    let field = Arc::new(generate(&params, 1).unwrap().field);
+    let field = map.unwrap_or_else(|| Arc::new(generate(&params, 1).unwrap().field));
     let mut config = RunConfig::new(vec![algorithm; agents]);
     config.stop = StopRule::MaxSteps;
     config.max_steps = u64::MAX;
@@ -28,11 +29,11 @@ fn measure(steps: u64, agents: usize, algorithm: Algorithm) -> f64 {
     let mut sim = Sim::new(field.clone(), config.clone(), 1).unwrap();
     let build = t.elapsed();
     let t = Instant::now();
-    for seed in 0..1000 {
+    for seed in 0..100 {
         sim.reset(seed);
     }
-    let reset = t.elapsed() / 1000;
-    println!("world for 100x100 and {agents} agents: built in {build:?}, reset in {reset:?}");
+    let reset = t.elapsed() / 100;
+    println!("world for {}x{} and {agents} agents: built in {build:?}, reset in {reset:?}", field.width(), field.height());
     for _ in 0..20 * agents {
         sim.step();
     }
@@ -45,6 +46,6 @@ fn measure(steps: u64, agents: usize, algorithm: Algorithm) -> f64 {
 
 #[test]
 fn the_probe_measures_a_short_run() {
-    assert!(measure(50, 3, Algorithm::Brw) > 0.0);
-    assert!(measure(50, 3, Algorithm::Ant) > 0.0);
+    assert!(measure(50, 3, Algorithm::Brw, None) > 0.0);
+    assert!(measure(50, 3, Algorithm::Ant, None) > 0.0);
 }

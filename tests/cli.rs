@@ -220,3 +220,30 @@ fn sim_runs_every_strategy_with_each_error_model() {
     assert_bad_input(&usar(&["sim", "--size", "30x30", "--algorithm", "tree", "--odometry", "0"]), "odometry");
     assert_bad_input(&usar(&["sim", "--size", "30x30", "--algorithm", "ant", "--neighbourhood", "6"]), "neighbourhood");
 }
+
+#[test]
+fn import_and_export_convert_maps_and_refuse_bad_input() {
+    let dir = tmp("maps");
+    let map = write(&dir.join("room.map"), "type octile\nheight 6\nwidth 8\nmap\n@@@@@@@@\n@......@\n@..@@..@\n@..@@..@\n@......@\n@@@@@@@@\n");
+    let field = dir.join("room.ron");
+    let out = usar(&["import", map.to_str().unwrap(), "--out", field.to_str().unwrap(), "--victim", "3,2"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("8x6 cells"), "{}", String::from_utf8_lossy(&out.stdout));
+    for (format, name) in [("ros", "room.yaml"), ("stage", "room.world"), ("png", "back.png"), ("map", "back.map")] {
+        let target = dir.join(name);
+        let out = usar(&["export", field.to_str().unwrap(), "--format", format, "--out", target.to_str().unwrap()]);
+        assert!(out.status.success(), "{format}: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(target.exists());
+    }
+    assert!(dir.join("room.pgm").exists() && dir.join("room.png").exists(), "images beside the YAML and the world");
+    let json = usar(&["sim", "--field", dir.join("room.yaml").to_str().unwrap(), "--algorithm", "oracle", "--agents", "1", "--json"]);
+    let json: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert_eq!(json["field"]["victims"], serde_json::json!([[3, 2]]), "the ROS export keeps the victim");
+
+    assert_bad_input(&usar(&["export", field.to_str().unwrap(), "--format", "gif", "--out", "x.gif"]), "unknown export format");
+    assert_bad_input(&usar(&["export", field.to_str().unwrap(), "--format", "ros", "--out", "x.png"]), ".yaml");
+    let crop = usar(&["import", map.to_str().unwrap(), "--out", dir.join("c.ron").to_str().unwrap(), "--crop", "0,0,20,2"]);
+    assert_bad_input(&crop, "does not fit");
+    assert!(!dir.join("c.ron").exists(), "nothing written on bad input");
+    assert_bad_input(&usar(&["import", dir.join("none.map").to_str().unwrap(), "--out", "x.ron"]), "none.map");
+}

@@ -167,7 +167,7 @@ fn parse_yaml(text: &str) -> Result<MapYaml> {
     if !has_image || !has_resolution {
         return Err(Error::input("a map_server YAML needs 'image' and 'resolution'"));
     }
-    if !(yaml.resolution > 0.0) {
+    if yaml.resolution.is_nan() || yaml.resolution <= 0.0 {
         return Err(Error::input(format!("resolution {} must be positive", yaml.resolution)));
     }
     Ok(yaml)
@@ -176,7 +176,7 @@ fn parse_yaml(text: &str) -> Result<MapYaml> {
 /// The numbers of a (possibly nested) flow list such as `[[1, 2], [3, 4]]`.
 fn numbers(value: &str) -> std::result::Result<Vec<f64>, String> {
     value
-        .split(|c: char| c == '[' || c == ']' || c == ',')
+        .split(['[', ']', ','])
         .map(str::trim)
         .filter(|s| !s.is_empty())
         .map(|s| s.parse::<f64>().map_err(|_| format!("'{s}' is not a number")))
