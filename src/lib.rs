@@ -8,6 +8,8 @@ pub mod brownian;
 pub mod campaign;
 pub mod error;
 pub mod field;
+#[cfg(feature = "gui")]
+pub mod gui;
 pub mod memory;
 pub mod metrics;
 pub mod mother;

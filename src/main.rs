@@ -34,6 +34,19 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Open the desktop app on a scenario (default scenes/quickstart.ron): watch and steer a run.
+    #[cfg(feature = "gui")]
+    Gui {
+        scenario: Option<PathBuf>,
+        /// Render --frames frames, save a screenshot to this PNG and exit.
+        #[arg(long, requires = "frames")]
+        screenshot: Option<PathBuf>,
+        #[arg(long, requires = "screenshot")]
+        frames: Option<u32>,
+        /// Start playing at once.
+        #[arg(long)]
+        play: bool,
+    },
     /// Import a map (MovingAI .map, ROS map_server .yaml, PNG) as a search field: crop, resample
     /// to robot-sized cells, choose the entrance and the victims.
     Import(cli::maps::ImportArgs),
@@ -203,7 +216,13 @@ fn main() -> ExitCode {
 
 fn dispatch(command: Option<Command>) -> Result<()> {
     match command {
-        None => quickstart(),
+        None => default_command(),
+        #[cfg(feature = "gui")]
+        Some(Command::Gui { scenario, screenshot, frames, play }) => {
+            let file = quickstart_or(scenario.as_deref())?;
+            let options = usar::gui::GuiOptions { screenshot: screenshot.zip(frames), play };
+            usar::gui::run(usar::gui::Settings::from_scenario(&file), options)
+        }
         Some(Command::Import(args)) => cli::maps::import(&args),
         Some(Command::Export(args)) => cli::maps::export(&args),
         Some(Command::Generate { size, victims, generators, seed, fdp_band, stop, out, json }) => {
@@ -335,9 +354,30 @@ fn dispatch(command: Option<Command>) -> Result<()> {
 
 /// `usar` with no arguments: the quickstart campaign, headless, summary only — from
 /// scenes/quickstart.ron when run in the repository, else the copy built into the binary.
+/// `usar` alone: the desktop app where there is a display to open it on, else the
+/// quickstart campaign headless.
+fn default_command() -> Result<()> {
+    #[cfg(feature = "gui")]
+    if std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some() {
+        let file = quickstart_or(None)?;
+        return usar::gui::run(usar::gui::Settings::from_scenario(&file), Default::default());
+    }
+    quickstart()
+}
+
+/// The scenario asked for, or scenes/quickstart.ron (the copy built in if there is no file).
+fn quickstart_or(path: Option<&Path>) -> Result<ScenarioFile> {
+    match path {
+        Some(p) => ScenarioFile::load(p),
+        None => {
+            let path = Path::new("scenes/quickstart.ron");
+            if path.exists() { ScenarioFile::load(path) } else { ScenarioFile::parse(QUICKSTART.as_bytes(), path) }
+        }
+    }
+}
+
 fn quickstart() -> Result<()> {
-    let path = Path::new("scenes/quickstart.ron");
-    let file = if path.exists() { ScenarioFile::load(path)? } else { ScenarioFile::parse(QUICKSTART.as_bytes(), path)? };
+    let file = quickstart_or(None)?;
     let campaign = Campaign::prepare(file)?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let results = campaign.run(threads, &Progress::new(campaign.run_count() as u64, false))?;

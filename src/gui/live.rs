@@ -1,0 +1,278 @@
+//! The run on screen: its settings, the headless [`Sim`] it steps, the player's controls
+//! and the traces the charts draw.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use bevy::prelude::*;
+
+use crate::error::Result;
+use crate::field::{FieldMap, GeneratorParams, files, generate};
+use crate::memory::{ErrorModels, MemoryMode, Odometry};
+use crate::metrics::RunMetrics;
+use crate::rng::{derive_seed, stream};
+use crate::scenario::{FieldSource, Scenario, ScenarioFile, Team};
+use crate::sim::{RunConfig, Sim, StopRule};
+use crate::strategy::Algorithm;
+
+/// Everything the side panel can set: one field, one team, the error models, the rules.
+/// A seed gives the same run here as `usar sim` with the same options.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    pub size: (u32, u32),
+    pub victims: u32,
+    pub generators: u32,
+    pub fdp_band: Option<(f64, f64)>,
+    /// A field file instead of a generated field.
+    pub field_file: Option<PathBuf>,
+    pub seed: u64,
+    pub algorithm: Algorithm,
+    pub agents: u32,
+    pub odometry: Option<u32>,
+    pub slip: Option<f64>,
+    pub memory: MemoryMode,
+    pub stop: StopRule,
+    pub max_steps: u64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            size: (33, 33),
+            victims: 1,
+            generators: 2,
+            fdp_band: None,
+            field_file: None,
+            seed: 0,
+            algorithm: Algorithm::Brw,
+            agents: 3,
+            odometry: None,
+            slip: None,
+            memory: MemoryMode::Own,
+            stop: StopRule::FirstVictim,
+            max_steps: 1_000_000,
+        }
+    }
+}
+
+impl Settings {
+    /// A scenario's first field source and first team, with its seed, rules and errors.
+    pub fn from_scenario(file: &ScenarioFile) -> Self {
+        let s = &file.scenario;
+        let mut settings = Self {
+            seed: s.seed,
+            stop: s.stop,
+            max_steps: s.max_steps,
+            odometry: s.odometry.map(|Odometry::Periodic { every }| every),
+            slip: s.slip,
+            memory: s.memory,
+            ..Self::default()
+        };
+        if let Some(team) = s.teams.first() {
+            (settings.algorithm, settings.agents) = (team.algorithm, team.agents);
+        }
+        match s.fields.first() {
+            Some(FieldSource::Generate { size, victims, generators, fdp_band, .. }) => {
+                (settings.size, settings.victims, settings.generators, settings.fdp_band) = (*size, *victims, *generators, *fdp_band);
+            }
+            Some(FieldSource::File(path) | FieldSource::Import { path, .. }) => settings.field_file = Some(file.resolve(path)),
+            None => {}
+        }
+        settings
+    }
+
+    /// These settings as a scenario file of one run.
+    pub fn to_scenario(&self) -> Scenario {
+        let field = match &self.field_file {
+            Some(path) => FieldSource::File(path.display().to_string()),
+            None => FieldSource::Generate {
+                size: self.size,
+                count: 1,
+                victims: self.victims,
+                generators: self.generators,
+                stop: Default::default(),
+                fdp_band: self.fdp_band,
+                max_attempts: 2000,
+            },
+        };
+        let defaults: Scenario = ron::from_str("Scenario(name: \"\", fields: [], teams: [])").expect("defaults parse");
+        Scenario {
+            name: "from-the-app".into(),
+            description: "Saved from the usar desktop app".into(),
+            seed: self.seed,
+            fields: vec![field],
+            teams: vec![Team { algorithm: self.algorithm, agents: self.agents, name: None }],
+            stop: self.stop,
+            max_steps: self.max_steps,
+            odometry: self.odometry.map(|every| Odometry::Periodic { every }),
+            slip: self.slip,
+            memory: self.memory,
+            ..defaults
+        }
+    }
+
+    /// The field: the file, or generated from the seed as `usar sim --size` does.
+    pub fn field(&self) -> Result<FieldMap> {
+        match &self.field_file {
+            Some(path) => files::load(path),
+            None => {
+                let params = GeneratorParams {
+                    victims: self.victims,
+                    generators: self.generators,
+                    fdp_band: self.fdp_band,
+                    ..GeneratorParams::new(self.size.0, self.size.1)
+                };
+                Ok(generate(&params, derive_seed(self.seed, &[stream::FIELD]))?.field)
+            }
+        }
+    }
+
+    pub fn config(&self) -> RunConfig {
+        let mut config = RunConfig {
+            stop: self.stop,
+            max_steps: self.max_steps,
+            memory: self.memory,
+            ..RunConfig::new(vec![self.algorithm; self.agents as usize])
+        };
+        config.errors = ErrorModels { odometry: self.odometry.map(|every| Odometry::Periodic { every }), slip: self.slip, kidnap: None };
+        config
+    }
+}
+
+/// One point of the live charts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    pub step: u64,
+    pub coverage: f64,
+    pub victims_found: usize,
+}
+
+/// The run in the window.
+#[derive(Resource)]
+pub struct Live {
+    pub settings: Settings,
+    pub map: Arc<FieldMap>,
+    pub sim: Sim,
+    pub playing: bool,
+    /// Steps per second; `None`: as fast as the frame allows.
+    pub speed: Option<f32>,
+    pub trace: Vec<Sample>,
+    pub selected: Option<u16>,
+    pub heat_map: bool,
+    pub memory_overlay: bool,
+    /// The last error (bad settings, a file that did not load), shown in the panel.
+    pub message: Option<String>,
+    owed: f32,
+}
+
+impl Live {
+    pub fn new(settings: Settings) -> Result<Self> {
+        let map = Arc::new(settings.field()?);
+        let sim = Sim::new(map.clone(), settings.config(), settings.seed)?;
+        let mut live = Self {
+            settings,
+            map,
+            sim,
+            playing: false,
+            speed: Some(30.0),
+            trace: Vec::new(),
+            selected: None,
+            heat_map: false,
+            memory_overlay: false,
+            message: None,
+            owed: 0.0,
+        };
+        live.sample();
+        Ok(live)
+    }
+
+    /// Builds the run anew from the settings (a new field if they changed it); on bad
+    /// settings the old run stays and the message says why.
+    pub fn rebuild(&mut self) {
+        match Live::new(self.settings.clone()) {
+            Ok(mut fresh) => {
+                (fresh.playing, fresh.speed, fresh.heat_map, fresh.memory_overlay) =
+                    (false, self.speed, self.heat_map, self.memory_overlay);
+                *self = fresh;
+            }
+            Err(e) => self.message = Some(e.to_string()),
+        }
+    }
+
+    /// Back to step 0 with the same field and seed.
+    pub fn reset(&mut self) {
+        self.sim.reset(self.settings.seed);
+        self.trace.clear();
+        self.selected = None;
+        self.sample();
+    }
+
+    pub fn step(&mut self) {
+        if self.sim.stopped().is_none() {
+            self.sim.step();
+            let step = self.sim.steps();
+            // Keep the traces a few thousand points long, however long the run.
+            if step.is_multiple_of((step / 2000).max(1)) {
+                self.sample();
+            }
+        }
+    }
+
+    /// Steps until the stop rule (or `budget` runs out; the rest waits for the next frame).
+    pub fn run_for(&mut self, budget: Duration) {
+        let start = Instant::now();
+        while self.sim.stopped().is_none() && start.elapsed() < budget {
+            for _ in 0..64 {
+                self.step();
+            }
+        }
+    }
+
+    fn sample(&mut self) {
+        let metrics = self.sim.world().resource::<RunMetrics>();
+        let reachable = self.map.reachable_cells().max(1);
+        self.trace.push(Sample {
+            step: self.sim.steps(),
+            coverage: 100.0 * metrics.covered as f64 / reachable as f64,
+            victims_found: metrics.discovered,
+        });
+    }
+}
+
+/// Plays the run at the chosen speed.
+pub fn advance(mut live: ResMut<Live>, time: Res<Time>) {
+    if !live.playing {
+        return;
+    }
+    match live.speed {
+        None => live.run_for(Duration::from_millis(12)),
+        Some(rate) => {
+            live.owed = (live.owed + rate * time.delta_secs()).min(rate.max(1.0));
+            while live.owed >= 1.0 {
+                live.owed -= 1.0;
+                live.step();
+            }
+        }
+    }
+    if live.sim.stopped().is_some() {
+        live.playing = false;
+    }
+}
+
+/// Space plays or pauses, → steps once, R resets.
+pub fn keyboard(keys: Res<ButtonInput<KeyCode>>, mut live: ResMut<Live>, mut egui: bevy_egui::EguiContexts) {
+    if egui.ctx_mut().is_ok_and(|ctx| ctx.egui_wants_keyboard_input()) {
+        return;
+    }
+    if keys.just_pressed(KeyCode::Space) {
+        live.playing = !live.playing;
+    }
+    if keys.just_pressed(KeyCode::ArrowRight) {
+        live.playing = false;
+        live.step();
+    }
+    if keys.just_pressed(KeyCode::KeyR) {
+        live.reset();
+    }
+}

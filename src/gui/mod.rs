@@ -1,0 +1,92 @@
+//! The desktop app (feature `gui`): the same simulation plugins as headless runs — the window
+//! holds a [`crate::Sim`] and steps it — drawn in a Bevy window and steered from an egui side
+//! panel, so a seed gives the same run here as in `usar sim`.
+
+mod draw;
+mod live;
+mod panel;
+
+use std::path::PathBuf;
+
+use bevy::prelude::*;
+use bevy::render::view::screenshot::{Screenshot, ScreenshotCaptured};
+use bevy::window::WindowResolution;
+use bevy_egui::{EguiPlugin, EguiPrimaryContextPass};
+
+pub use live::{Live, Settings};
+
+use crate::error::{Error, Result};
+
+/// What `usar gui` was asked for.
+#[derive(Debug, Clone, Default)]
+pub struct GuiOptions {
+    /// Render this many frames, save a screenshot here and exit.
+    pub screenshot: Option<(PathBuf, u32)>,
+    /// Start playing at once.
+    pub play: bool,
+}
+
+/// Opens the app on `settings`; returns when the window closes (or the screenshot is saved).
+pub fn run(settings: Settings, options: GuiOptions) -> Result<()> {
+    let mut live = Live::new(settings)?;
+    live.playing = options.play;
+    let mut app = App::new();
+    app.add_plugins(DefaultPlugins.set(WindowPlugin {
+        primary_window: Some(Window {
+            title: "usar — search and rescue teams".into(),
+            resolution: WindowResolution::new(1280, 800),
+            ..default()
+        }),
+        ..default()
+    }))
+    .add_plugins(EguiPlugin::default())
+    .insert_resource(ClearColor(Color::srgb(0.12, 0.12, 0.14)))
+    .insert_resource(live)
+    .add_systems(Startup, draw::setup)
+    .add_systems(Update, (live::keyboard, draw::select, live::advance, draw::draw).chain())
+    .add_systems(EguiPrimaryContextPass, panel::panel);
+    if let Some((path, frames)) = options.screenshot {
+        app.insert_resource(ScreenshotAfter { path, frames, taken: false }).add_systems(Update, screenshot);
+    }
+    match app.run() {
+        AppExit::Success => Ok(()),
+        AppExit::Error(code) => Err(Error::internal(format!("the app exited with code {code}"))),
+    }
+}
+
+#[derive(Resource)]
+struct ScreenshotAfter {
+    path: PathBuf,
+    frames: u32,
+    taken: bool,
+}
+
+/// After the given number of frames, captures the window, saves it and exits.
+fn screenshot(mut commands: Commands, mut after: ResMut<ScreenshotAfter>) {
+    if after.taken {
+        return;
+    }
+    if after.frames > 0 {
+        after.frames -= 1;
+        return;
+    }
+    after.taken = true;
+    let path = after.path.clone();
+    commands.spawn(Screenshot::primary_window()).observe(move |captured: On<ScreenshotCaptured>, mut exit: MessageWriter<AppExit>| {
+        let saved = captured
+            .image
+            .clone()
+            .try_into_dynamic()
+            .map_err(|e| e.to_string())
+            .and_then(|img| img.to_rgb8().save(&path).map_err(|e| e.to_string()));
+        match saved {
+            Ok(()) => {
+                exit.write(AppExit::Success);
+            }
+            Err(e) => {
+                error!("cannot save the screenshot {}: {e}", path.display());
+                exit.write(AppExit::error());
+            }
+        }
+    });
+}

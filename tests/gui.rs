@@ -1,0 +1,53 @@
+//! The desktop app under Xvfb (Mesa's llvmpipe Vulkan): it opens on the quickstart scene with
+//! a fixed seed, plays, saves a screenshot and exits; the image shows the field, an agent
+//! and the side panel. `scripts/test` installs Xvfb and Mesa on a fresh machine.
+#![cfg(feature = "gui")]
+
+use std::process::Command;
+
+/// Pixels of `img` within `x0..x1` equal to `rgb` (within a small tolerance).
+fn count(img: &image::RgbImage, x0: u32, x1: u32, rgb: [u8; 3]) -> usize {
+    img.enumerate_pixels()
+        .filter(|(x, _, p)| *x >= x0 && *x < x1 && p.0.iter().zip(rgb).all(|(&a, b)| a.abs_diff(b) <= 6))
+        .count()
+}
+
+#[test]
+fn the_app_draws_the_field_an_agent_and_the_side_panel() {
+    let dir = std::env::temp_dir().join(format!("usar-gui-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let shot = dir.join("shot.png");
+    let out = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1280x800x24"])
+        .arg(env!("CARGO_BIN_EXE_usar"))
+        .args(["gui", "scenes/quickstart.ron", "--play", "--frames", "40", "--screenshot"])
+        .arg(&shot)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("xvfb-run is installed (scripts/test installs it: Debian packages xvfb, mesa-vulkan-drivers)");
+    assert!(out.status.success(), "the app failed under Xvfb:\n{}", String::from_utf8_lossy(&out.stderr));
+    let img = image::open(&shot).expect("a screenshot").to_rgb8();
+    let (w, h) = img.dimensions();
+    assert!(w >= 1000 && h >= 600, "screenshot {w}x{h}");
+    let panel_end = 330;
+    // The field, right of the panel: rubble, pathways, explored pathways.
+    let obstacles = count(&img, panel_end, w, [48, 48, 52]);
+    let unexplored = count(&img, panel_end, w, [255, 255, 255]);
+    let explored = count(&img, panel_end, w, [178, 178, 178]);
+    assert!(obstacles > 10_000, "rubble drawn: {obstacles} px");
+    assert!(unexplored + explored > 2_000, "pathways drawn: {unexplored} + {explored} px");
+    assert!(explored > 0, "the team has walked: the run plays");
+    // At least one agent, in its colour (orange: BRW shows no LED).
+    assert!(count(&img, panel_end, w, [255, 140, 0]) > 0, "an agent drawn");
+    // The side panel: egui's panel fill over most of the left strip, with text on it.
+    let left = img.enumerate_pixels().filter(|(x, _, _)| *x < panel_end - 10);
+    let mut colours = std::collections::HashMap::new();
+    for (_, _, p) in left {
+        *colours.entry(p.0).or_insert(0usize) += 1;
+    }
+    let (fill, n) = colours.iter().max_by_key(|(_, n)| **n).map(|(c, n)| (*c, *n)).unwrap();
+    assert!(n > (panel_end as usize - 10) * h as usize / 2, "a uniform panel fill {fill:?} over the left strip");
+    assert!(colours.len() > 20, "text and widgets on the panel ({} colours)", colours.len());
+    assert_ne!(fill, [30, 30, 36], "the panel is not the window's clear colour");
+    std::fs::remove_dir_all(&dir).ok();
+}
