@@ -129,6 +129,7 @@ fn cell_colours(live: &mut Live) -> Vec<u8> {
         world.get_resource::<Memories>()?.0.get(slot.0).cloned()
     });
     let memory = memory.flatten();
+    let merged = live.merged_overlay.then(|| world.get_resource::<Memories>()).flatten();
     let mut pixels = vec![0u8; (w * h * 4) as usize];
     for y in 0..h {
         for x in 0..w {
@@ -151,6 +152,13 @@ fn cell_colours(live: &mut Live) -> Vec<u8> {
                     colour = colour.map(|c| c / 3);
                 } else if o == OCCUPIED && map.kind(p) == Some(CellKind::Free) {
                     colour = [90, 110, 230, 255];
+                }
+            }
+            if let Some(memories) = merged {
+                match memories.merged(p) {
+                    None => colour = colour.map(|c| c / 3),
+                    Some(false) if map.kind(p) == Some(CellKind::Free) => colour = [90, 110, 230, 255],
+                    _ => {}
                 }
             }
             if let Some(id) = code.agent_id() {

@@ -161,6 +161,8 @@ pub struct Live {
     pub selected: Option<u16>,
     pub heat_map: bool,
     pub memory_overlay: bool,
+    /// What the team's memories know together (the mother's map until she merges reports).
+    pub merged_overlay: bool,
     /// The last error (bad settings, a file that did not load), shown in the panel.
     pub message: Option<String>,
     owed: f32,
@@ -180,6 +182,7 @@ impl Live {
             selected: None,
             heat_map: false,
             memory_overlay: false,
+            merged_overlay: false,
             message: None,
             owed: 0.0,
         };
@@ -192,8 +195,8 @@ impl Live {
     pub fn rebuild(&mut self) {
         match Live::new(self.settings.clone()) {
             Ok(mut fresh) => {
-                (fresh.playing, fresh.speed, fresh.heat_map, fresh.memory_overlay) =
-                    (false, self.speed, self.heat_map, self.memory_overlay);
+                (fresh.speed, fresh.heat_map, fresh.memory_overlay, fresh.merged_overlay) =
+                    (self.speed, self.heat_map, self.memory_overlay, self.merged_overlay);
                 *self = fresh;
             }
             Err(e) => self.message = Some(e.to_string()),

@@ -61,16 +61,39 @@ struct ScreenshotAfter {
     taken: bool,
 }
 
+/// Frame timing in screenshot mode, printed at exit (docs/performance.md).
+#[derive(Resource, Default)]
+struct FrameClock {
+    first: Option<std::time::Instant>,
+    frames: u32,
+}
+
 /// After the given number of frames, captures the window, saves it and exits.
-fn screenshot(mut commands: Commands, mut after: ResMut<ScreenshotAfter>) {
+fn screenshot(mut commands: Commands, mut after: ResMut<ScreenshotAfter>, mut clock: Local<FrameClock>, live: Res<Live>) {
     if after.taken {
         return;
+    }
+    // The first frames open the window and compile shaders: time from the fifth on.
+    clock.frames += 1;
+    if clock.frames == 5 {
+        clock.first = Some(std::time::Instant::now());
     }
     if after.frames > 0 {
         after.frames -= 1;
         return;
     }
     after.taken = true;
+    if let Some(first) = clock.first.filter(|_| clock.frames > 5) {
+        let per_frame = first.elapsed().as_secs_f64() * 1e3 / (clock.frames - 5) as f64;
+        println!(
+            "{} frames, {per_frame:.2} ms per frame ({}x{} field, {} agents, step {})",
+            clock.frames - 5,
+            live.map.width(),
+            live.map.height(),
+            live.settings.agents,
+            live.sim.steps()
+        );
+    }
     let path = after.path.clone();
     commands.spawn(Screenshot::primary_window()).observe(move |captured: On<ScreenshotCaptured>, mut exit: MessageWriter<AppExit>| {
         let saved = captured

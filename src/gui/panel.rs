@@ -266,6 +266,7 @@ fn overlay_section(ui: &mut Ui, live: &mut Live) {
     egui::CollapsingHeader::new("Overlays").default_open(false).show(ui, |ui| {
         ui.checkbox(&mut live.heat_map, "visit heat map");
         ui.checkbox(&mut live.memory_overlay, "selected agent's memory");
+        ui.checkbox(&mut live.merged_overlay, "the team's merged memory");
     });
 }
 
