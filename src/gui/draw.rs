@@ -62,13 +62,15 @@ fn field_image(live: &Live) -> Image {
     image
 }
 
+type SpriteAt = (&'static mut Sprite, &'static mut Transform);
+
 /// Rewrites the texture from the run's state and fits the field into the window beside the
 /// panel.
 pub fn draw(
     mut live: ResMut<Live>,
     mut images: ResMut<Assets<Image>>,
-    mut view: Query<(&mut Sprite, &mut Transform), (With<FieldView>, Without<MotherView>)>,
-    mut mother: Query<(&mut Sprite, &mut Transform), (With<MotherView>, Without<FieldView>)>,
+    mut view: Query<SpriteAt, (With<FieldView>, Without<MotherView>)>,
+    mut mother: Query<SpriteAt, (With<MotherView>, Without<FieldView>)>,
     window: Single<&Window, With<PrimaryWindow>>,
 ) {
     let Ok((mut sprite, mut transform)) = view.single_mut() else { return };
