@@ -26,7 +26,7 @@ const QUICKSTART: &str = include_str!("../scenes/quickstart.ron");
 #[derive(Parser)]
 #[command(name = "usar", version, about = "Search-and-rescue robot teams in collapsed buildings: fields, strategies, experiments.")]
 #[command(long_about = "usar simulates teams of small search-and-rescue robots exploring 2D search fields \
-    (after P. Saeedi, UCL 2010). With no command it runs scenes/quickstart.ron headless and prints its summary.")]
+    (after P. Saeedi, UCL 2010). With no command it opens the desktop app on scenes/quickstart.ron, or, with no display (or built without the gui feature), runs that campaign headless and prints its summary.")]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
@@ -352,10 +352,9 @@ fn dispatch(command: Option<Command>) -> Result<()> {
     }
 }
 
-/// `usar` with no arguments: the quickstart campaign, headless, summary only — from
-/// scenes/quickstart.ron when run in the repository, else the copy built into the binary.
 /// `usar` alone: the desktop app where there is a display to open it on, else the
-/// quickstart campaign headless.
+/// quickstart campaign headless, summary only — from scenes/quickstart.ron when run in the
+/// repository, else the copy built into the binary.
 fn default_command() -> Result<()> {
     #[cfg(feature = "gui")]
     if std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some() {

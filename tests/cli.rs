@@ -176,8 +176,8 @@ fn impossible_fields_and_teams_are_bad_input() {
 }
 
 #[test]
-fn no_arguments_runs_the_quickstart_headless() {
-    let out = usar(&[]);
+fn no_arguments_without_a_display_runs_the_quickstart_headless() {
+    let out = Command::new(env!("CARGO_BIN_EXE_usar")).env_remove("DISPLAY").env_remove("WAYLAND_DISPLAY").output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("scenario quickstart"), "{stdout}");

@@ -248,8 +248,9 @@ fn run_section(ui: &mut Ui, live: &mut Live) {
             if ui.button("Reset").on_hover_text("R").clicked() {
                 live.reset();
             }
-            if ui.button("To the stop").clicked() {
-                live.run_for(std::time::Duration::from_secs(5));
+            if ui.button("To the stop").on_hover_text("as fast as possible until the stop rule").clicked() {
+                live.speed = None;
+                live.playing = true;
             }
         });
         let mut fastest = live.speed.is_none();
