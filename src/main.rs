@@ -407,6 +407,9 @@ fn sim_json(map: &FieldMap, c: Complexity, algorithm: Algorithm, agents: u32, se
         "hours": o.hours, "area_m2": o.area_m2,
         "q_ee_m2_per_hour": o.q_ee_m2_per_hour, "r_sc_m2_per_hour": o.r_sc_m2_per_hour,
         "pmf": o.pmf,
+        "reward": o.reward, "effectiveness": o.effectiveness, "pose_error": o.pose_error,
+        "max_visits": o.max_visits,
+        "frontier_reach": o.frontier_reach.map(|(episodes, reached)| json!({"episodes": episodes, "reached": reached})),
         "coverage_trace": o.coverage_trace.iter().map(|&(step, cells)| json!({"step": step, "covered_cells": cells})).collect::<Vec<_>>(),
     })
 }

@@ -23,7 +23,7 @@ pub(super) fn plugin(app: &mut App) {
 
 /// A search agent: a millibot-sized robot with a unique id (§3.1), given in release order.
 #[derive(Component, Debug, Clone, Copy, PartialEq, Eq)]
-#[require(Pose, BelievedPose, Window, Intent, StepsTaken, Led, AgentState, Arrived, Waiting)]
+#[require(Pose, BelievedPose, Window, Intent, StepsTaken, Led, AgentState, Arrived, Waiting, crate::performance::Performance)]
 pub struct Agent {
     pub id: u16,
 }

@@ -152,7 +152,9 @@ impl MemoryGrid {
         self.occupancy.iter().filter(|&&o| o == FREE).count()
     }
 
-    fn is_unresolved(&self, p: Pos) -> bool {
+    /// Known free and never visited or next to an unknown cell: still to be stood on or
+    /// looked past before the memory is complete.
+    pub fn is_unresolved(&self, p: Pos) -> bool {
         self.index(p)
             .is_some_and(|i| self.occupancy[i] == FREE && (self.visits[i] == 0 || self.unknown_around[i] > 0))
     }

@@ -116,7 +116,7 @@ pub(crate) fn slot_for(mode: MemoryMode, id: u16) -> MemorySlot {
 }
 
 /// Each agent writes its window into its memory around the cell it believes it is on.
-fn memorise(mut memories: ResMut<Memories>, agents: Query<(&MemorySlot, &BelievedPose, &Window, &AgentState)>) {
+pub(crate) fn memorise(mut memories: ResMut<Memories>, agents: Query<(&MemorySlot, &BelievedPose, &Window, &AgentState)>) {
     for (slot, believed, window, state) in &agents {
         if state.is_in_field() {
             memories.0[slot.0].sense(believed.0, window);

@@ -4,7 +4,9 @@ use bevy::prelude::*;
 use serde::Serialize;
 
 use super::{CELL_AREA_M2, RunMetrics, STEP_SECONDS};
-use crate::agent::{Agent, StepsTaken};
+use crate::agent::{Agent, BelievedPose, Pose, StepsTaken};
+use crate::performance::Performance;
+use crate::strategy::edaea::Edaea;
 use crate::field::{Discovered, Field, Victim};
 use crate::sim::{RunClock, RunConfig, StopReason};
 
@@ -44,6 +46,22 @@ pub struct RunOutcome {
     pub pmf: Vec<f64>,
     /// (step, covered cells) samples, when the run asked for a trace.
     pub coverage_trace: Vec<(u64, usize)>,
+    /// Per agent, the reward it earned over its steps (eq 5.1, Fig 5.2).
+    pub reward: Vec<f64>,
+    /// Per agent, its effectiveness of coverage U^t at the end (eq 4.9).
+    pub effectiveness: Vec<f64>,
+    /// Per agent, how far its believed pose is from the true one at the end (cells,
+    /// Chebyshev): dead reckoning's drift, or what is left of it after EDAEA's corrections.
+    pub pose_error: Vec<u32>,
+    /// The most visits any agent gave one cell (§4.3.2's n).
+    pub max_visits: u32,
+    /// Summed over agents, how many cells each stood on exactly k times (k ≥ 1; index 0
+    /// unused): §4.3.2's revisit probability P.
+    pub visit_histogram: Vec<u32>,
+    /// EDAEA agents' information-mode episodes and those that reached new ground (§5.4.2).
+    pub frontier_reach: Option<(u32, u32)>,
+    /// (step, agent, U^t, earned reward) samples, when the run asked for a trace.
+    pub performance_trace: Vec<(u64, u16, f32, f32)>,
 }
 
 impl RunOutcome {
@@ -59,11 +77,32 @@ impl RunOutcome {
             .map(|(v, d)| (v.index, d.0.map(|d| d.step)))
             .collect();
         victims.sort_unstable_by_key(|v| v.0);
-        let mut agents: Vec<(u16, u32)> =
-            world.query::<(&Agent, &StepsTaken)>().iter(world).map(|(a, s)| (a.id, s.0)).collect();
+        let mut agents: Vec<(u16, u32, Performance, u32, Option<(u32, u32)>)> = world
+            .query::<(&Agent, &StepsTaken, &Performance, &Pose, &BelievedPose, Option<&Edaea>)>()
+            .iter(world)
+            .map(|(a, s, p, pose, believed, e)| {
+                let d = (pose.0 - believed.0).abs();
+                (a.id, s.0, p.clone(), d.x.max(d.y) as u32, e.map(|e| (e.episodes, e.reached)))
+            })
+            .collect();
         agents.sort_unstable_by_key(|a| a.0);
-        let mut agent_steps: Vec<u32> = agents.into_iter().map(|a| a.1).collect();
+        let mut agent_steps: Vec<u32> = agents.iter().map(|a| a.1).collect();
         agent_steps.resize(tna, 0);
+        let mut visit_histogram: Vec<u32> = Vec::new();
+        for a in &agents {
+            let h = a.2.visit_histogram();
+            visit_histogram.resize(visit_histogram.len().max(h.len()), 0);
+            visit_histogram.iter_mut().zip(&h).for_each(|(t, x)| *t += x);
+        }
+        let frontier_reach = agents
+            .iter()
+            .filter_map(|a| a.4)
+            .reduce(|x, y| (x.0 + y.0, x.1 + y.1));
+        let performance_trace = {
+            let mut t: Vec<_> = agents.iter().flat_map(|a| a.2.trace.iter().map(|&(s, u, r)| (s, a.0, u, r))).collect();
+            t.sort_unstable_by_key(|x| (x.0, x.1));
+            t
+        };
         let covered = metrics.covered;
         let total_steps: u64 = agent_steps.iter().map(|&s| s as u64).sum();
         let percent = |num: usize, den: u64| if den == 0 { 0.0 } else { 100.0 * num as f64 / den as f64 };
@@ -88,6 +127,13 @@ impl RunOutcome {
             r_sc_m2_per_hour: r_sc,
             pmf: metrics.pmf_with_open_slot(),
             coverage_trace: metrics.coverage_trace,
+            reward: agents.iter().map(|a| a.2.earned).collect(),
+            effectiveness: agents.iter().map(|a| a.2.coverage).collect(),
+            pose_error: agents.iter().map(|a| a.3).collect(),
+            max_visits: agents.iter().map(|a| a.2.max_visits as u32).max().unwrap_or(0),
+            visit_histogram,
+            frontier_reach,
+            performance_trace,
         }
     }
 }

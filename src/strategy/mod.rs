@@ -4,7 +4,9 @@
 pub mod ant;
 pub mod brick_mortar;
 pub mod brw;
+pub mod daea;
 pub mod eant;
+pub mod edaea;
 pub mod frontier;
 mod home;
 pub mod oracle;
@@ -38,7 +40,18 @@ pub(crate) fn plugin(app: &mut App, algorithms: Option<&[Algorithm]>) {
     // it keeps the ambiguity check meaningful for everything else they touch.
     app.configure_sets(
         SimStep,
-        (Decider::Brw, Decider::Ant, Decider::Tree, Decider::Oracle, Decider::BrickMortar, Decider::Frontier, Decider::Eant, Decider::Home)
+        (
+            Decider::Brw,
+            Decider::Ant,
+            Decider::Tree,
+            Decider::Oracle,
+            Decider::BrickMortar,
+            Decider::Frontier,
+            Decider::Daea,
+            Decider::Edaea,
+            Decider::Eant,
+            Decider::Home,
+        )
             .chain()
             .in_set(StepSet::Decide),
     );
@@ -60,6 +73,12 @@ pub(crate) fn plugin(app: &mut App, algorithms: Option<&[Algorithm]>) {
     if has(Algorithm::Frontier) {
         app.add_plugins(frontier::plugin);
     }
+    if has(Algorithm::Daea) {
+        app.add_plugins(daea::plugin);
+    }
+    if has(Algorithm::Edaea) {
+        app.add_plugins(edaea::plugin);
+    }
     if has(Algorithm::Eant) {
         app.add_plugins(eant::plugin);
     }
@@ -77,6 +96,8 @@ pub enum Decider {
     Oracle,
     BrickMortar,
     Frontier,
+    Daea,
+    Edaea,
     Eant,
     /// Agents whose strategy is done walk home (§5.5).
     Home,
@@ -100,12 +121,16 @@ pub enum Algorithm {
     HybridBrickMortar,
     /// Frontier-based exploration (Yamauchi), §5.2.
     Frontier,
+    /// Directed Ahead Exploration Agent: reward by effectiveness of coverage, §5.1–5.2, Alg 6.
+    Daea,
+    /// Extended DAEA: Bayes belief over its pose and a dual-mode controller, §5.4, Alg 8.
+    Edaea,
     /// Extended ANT, §7.1, Alg 9.
     Eant,
 }
 
 impl Algorithm {
-    pub const ALL: [Algorithm; 8] = [
+    pub const ALL: [Algorithm; 10] = [
         Algorithm::Brw,
         Algorithm::Ant,
         Algorithm::Tree,
@@ -113,6 +138,8 @@ impl Algorithm {
         Algorithm::BrickMortar,
         Algorithm::HybridBrickMortar,
         Algorithm::Frontier,
+        Algorithm::Daea,
+        Algorithm::Edaea,
         Algorithm::Eant,
     ];
 
@@ -126,6 +153,8 @@ impl Algorithm {
             Self::BrickMortar => "brick-mortar",
             Self::HybridBrickMortar => "hybrid-brick-mortar",
             Self::Frontier => "frontier",
+            Self::Daea => "daea",
+            Self::Edaea => "edaea",
             Self::Eant => "eant",
         }
     }
@@ -164,6 +193,8 @@ pub(crate) fn equip(algorithm: Algorithm, id: u16, config: &RunConfig, agent: &m
         Algorithm::BrickMortar => agent.insert(brick_mortar::BrickMortar::default()),
         Algorithm::HybridBrickMortar => agent.insert(brick_mortar::BrickMortar { hybrid: true, ..default() }),
         Algorithm::Frontier => agent.insert(frontier::Frontier::default()),
+        Algorithm::Daea => agent.insert(daea::Daea::default()),
+        Algorithm::Edaea => agent.insert(edaea::Edaea::default()),
         Algorithm::Eant => agent.insert(eant::Eant::new(id)),
     };
     if algorithm.uses_memory() {

@@ -58,6 +58,23 @@ pub struct StrategyParams {
     /// A memory-based agent whose strategy is done walks home to the mother and docks (§5.5);
     /// otherwise it stays where it is.
     pub return_home: bool,
+    /// n of eq 5.1: the visits a cell may have before a move onto it earns −1 (§4.3.2: 7).
+    pub revisit_limit: u32,
+    /// P of eq 4.9: the probability that a cell is revisited (§4.3.2: P̄ = 0.83).
+    pub revisit_probability: f64,
+    /// γ of EDAEA's discounted expected reward (§5.4.2: 0.95).
+    pub discount: f64,
+    /// T of EDAEA's transition model: the probability of landing on each of the two cells
+    /// beside the intended one, when free (§5.4: 0.15; the intended cell gets the rest).
+    pub transition_side: f64,
+    /// EDAEA's belief points, the cells of its localisation window around it: 24, 48 or 80
+    /// (a 5×5, 7×7 or 9×9 window; §5.4.2 uses 48).
+    pub edaea_points: u32,
+    /// EDAEA's action sequences in information mode: 2, 3 or 4 actions (§5.4.2: 4).
+    pub edaea_actions: u32,
+    /// EDAEA's observation model: the likelihood that a sensed cell disagrees with memory at
+    /// the true pose (a wrong memory or a mis-sensed cell); 0 < ε < 0.5.
+    pub edaea_mismatch: f64,
 }
 
 impl Default for StrategyParams {
@@ -71,11 +88,32 @@ impl Default for StrategyParams {
             eant_scatter_steps: 20,
             eant_lambda: 0.7,
             return_home: true,
+            revisit_limit: 7,
+            revisit_probability: 0.83,
+            discount: 0.95,
+            transition_side: 0.15,
+            edaea_points: 48,
+            edaea_actions: 4,
+            edaea_mismatch: 0.05,
         }
     }
 }
 
 impl StrategyParams {
+    /// The effectiveness of coverage and reward of eq 4.9 and 5.1 with this run's n and P.
+    pub fn effectiveness(&self) -> crate::performance::Effectiveness {
+        crate::performance::Effectiveness { p: self.revisit_probability, n: self.revisit_limit as f64 }
+    }
+
+    /// The radius of EDAEA's belief window: 2, 3 or 4 for 24, 48 or 80 points.
+    pub fn edaea_radius(&self) -> i32 {
+        match self.edaea_points {
+            24 => 2,
+            48 => 3,
+            _ => 4,
+        }
+    }
+
     pub fn moves(&self) -> Moves {
         Moves { eight: self.neighbourhood == 8, corner_cutting: self.corner_cutting }
     }
@@ -86,6 +124,24 @@ impl StrategyParams {
         }
         if !(self.eant_lambda > 0.0 && self.eant_lambda <= 1.0) {
             return Err(Error::input(format!("params: eant_lambda {} must be in (0, 1]", self.eant_lambda)));
+        }
+        if !(0.0..1.0).contains(&self.revisit_probability) {
+            return Err(Error::input(format!("params: revisit_probability {} must be in [0, 1)", self.revisit_probability)));
+        }
+        if !(0.0..1.0).contains(&self.discount) {
+            return Err(Error::input(format!("params: discount {} must be in [0, 1)", self.discount)));
+        }
+        if !(0.0..=0.5).contains(&self.transition_side) {
+            return Err(Error::input(format!("params: transition_side {} must be in [0, 0.5]", self.transition_side)));
+        }
+        if !matches!(self.edaea_points, 24 | 48 | 80) {
+            return Err(Error::input(format!("params: edaea_points {} must be 24, 48 or 80", self.edaea_points)));
+        }
+        if !(2..=4).contains(&self.edaea_actions) {
+            return Err(Error::input(format!("params: edaea_actions {} must be 2, 3 or 4", self.edaea_actions)));
+        }
+        if !(self.edaea_mismatch > 0.0 && self.edaea_mismatch < 0.5) {
+            return Err(Error::input(format!("params: edaea_mismatch {} must be in (0, 0.5)", self.edaea_mismatch)));
         }
         if self.frontier_timeout == 0 {
             return Err(Error::input("params: frontier_timeout must be at least 1"));

@@ -1,0 +1,128 @@
+//! Performance awareness (Ch 4–5, SPEC §8): every agent's own Ns, Nr and visit counts C
+//! in its believed coordinates, its effectiveness of coverage U (eq 4.9) after each step, and
+//! the reward (eq 5.1) it earns for each step — the on-line metric DAEA and EDAEA steer by,
+//! measured here for every strategy as in Fig 5.2 ("the search agent receives reward after
+//! taking each step").
+
+mod effectiveness;
+
+use bevy::prelude::*;
+
+pub use effectiveness::Effectiveness;
+
+use crate::agent::{Agent, AgentState, Arrived, BelievedPose, StepsTaken};
+use crate::field::{Field, Pos};
+use crate::sim::{ResetSet, RunClock, RunConfig, SimReset, SimStep, StepSet};
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(SimReset, track.in_set(ResetSet::Record));
+    app.add_systems(SimStep, track.in_set(StepSet::Record));
+}
+
+/// One agent's performance account: Ns, Nr and C (Table 4.1) as its odometry records them,
+/// and what eq 4.9 and 5.1 make of them.
+#[derive(Component, Debug, Clone, Default, PartialEq)]
+pub struct Performance {
+    /// Ns: steps taken.
+    pub steps: u32,
+    /// Nr: unique cells stood on.
+    pub unique_cells: u32,
+    /// C: visits of each believed cell of the frame, sized at release.
+    counts: FrameValues<u16>,
+    /// The largest entry of C.
+    pub max_visits: u16,
+    /// U^t after the latest step (eq 4.9).
+    pub coverage: f64,
+    /// Σ R over the steps taken (eq 5.1).
+    pub earned: f64,
+    /// (step, U^t, earned so far), every `trace_every` steps when the run traces.
+    pub trace: Vec<(u64, f32, f32)>,
+}
+
+impl Performance {
+    /// C of a believed cell (0 beyond the frame).
+    pub fn visits(&self, p: Pos) -> u32 {
+        self.counts.get(p) as u32
+    }
+
+    /// How many cells were stood on exactly k times, for k = 0 (unused) ..= max_visits.
+    pub fn visit_histogram(&self) -> Vec<u32> {
+        let mut h = vec![0; self.max_visits as usize + 1];
+        for &c in &self.counts.values {
+            h[c as usize] += 1;
+        }
+        h[0] = 0;
+        h
+    }
+
+    /// The reward (eq 5.1) of the step just taken, on cell `here`.
+    fn step_reward(&self, e: &Effectiveness, here: Pos) -> f64 {
+        e.reward(self.coverage, self.visits(here) as f64)
+    }
+}
+
+/// After the moves: arrivals count as visits of the believed cell, and each step spent in
+/// the field is scored by eq 4.9 and rewarded by eq 5.1.
+fn track(
+    field: Res<Field>,
+    clock: Res<RunClock>,
+    config: Res<RunConfig>,
+    mut agents: Query<(&BelievedPose, &Arrived, &StepsTaken, &AgentState, &mut Performance), With<Agent>>,
+) {
+    let e = config.params.effectiveness();
+    let map = field.map();
+    let trace = config.trace_every.is_some_and(|every| clock.step.is_multiple_of(every as u64));
+    for (believed, arrived, taken, state, mut perf) in &mut agents {
+        let perf = &mut *perf;
+        perf.counts.fit(map.width(), map.height());
+        let here = believed.0;
+        if arrived.0
+            && let Some(c) = perf.counts.get_mut(here)
+        {
+            *c = c.saturating_add(1);
+            perf.unique_cells += (*c == 1) as u32;
+            perf.max_visits = perf.max_visits.max(*c);
+        }
+        if taken.0 != perf.steps {
+            perf.steps = taken.0;
+            perf.coverage = e.coverage(perf.steps as f64, perf.unique_cells as f64);
+            perf.earned += perf.step_reward(&e, here);
+        }
+        if trace && perf.unique_cells > 0 && !state.is_done() {
+            perf.trace.push((clock.step, perf.coverage as f32, perf.earned as f32));
+        }
+    }
+}
+
+/// One value per cell of a frame (row-major), for per-agent tallies over believed cells.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct FrameValues<T> {
+    values: Vec<T>,
+    width: i32,
+    height: i32,
+}
+
+impl<T: Copy + Default> FrameValues<T> {
+    /// Sizes the tally for a `width` × `height` frame, all default, unless it already is.
+    pub fn fit(&mut self, width: u32, height: u32) {
+        if (self.width, self.height) != (width as i32, height as i32) {
+            *self = Self { values: vec![T::default(); width as usize * height as usize], width: width as i32, height: height as i32 };
+        }
+    }
+
+    #[inline]
+    fn index(&self, p: Pos) -> Option<usize> {
+        (p.x >= 0 && p.y >= 0 && p.x < self.width && p.y < self.height).then(|| (p.y * self.width + p.x) as usize)
+    }
+
+    /// The value of `p`; the default beyond the frame.
+    #[inline]
+    pub fn get(&self, p: Pos) -> T {
+        self.index(p).map_or_else(T::default, |i| self.values[i])
+    }
+
+    #[inline]
+    pub fn get_mut(&mut self, p: Pos) -> Option<&mut T> {
+        self.index(p).map(|i| &mut self.values[i])
+    }
+}

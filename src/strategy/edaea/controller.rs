@@ -1,0 +1,332 @@
+//! EDAEA's dual-mode controller (§5.4.2, eq 5.6–5.9): seek reward while the evidence is
+//! valid, seek information when it is not.
+//!
+//! - Λ (eq 5.6) of an action is the expected visit count of where it lands,
+//!   Σ Cr(s′) T(s′, a, s), over its outcomes; it is valid evidence while Λ ≤ n′ = n T
+//!   (§5.4.2), T the probability of landing where intended.
+//! - Reward mode (eq 5.9, first case): while some valid action leads onto a new cell (it
+//!   improves U, as in DAEA), take the valid action of largest V, the expected discounted
+//!   reward (γ = 0.95): the expected reward of eq 5.1 on landing plus γ times the best
+//!   reward one move further.
+//! - Information mode (eq 5.9, second case): take the action of least expected entropy
+//!   EE = H(b′) T (eq 5.7–5.8), the expectation over where the action lands of the entropy
+//!   of the best sequence of up to `edaea_actions` moves on from there, each move straight
+//!   on or 45° from the one before (§5.4.3: SW is followed by SW, S or W), scoring each
+//!   cell by its belief point as §5.4.3 does. Only sequences that reach new ground (a
+//!   cell known free and never stood on) are candidates, and each ends on the first new cell
+//!   it reaches, its end point; cells memory knows closed (belief point 2, "always avoided")
+//!   end a sequence unsuccessfully.
+//! - Frontier mode: no sequence reaches an unvisited cell — the DAEA fallback, a shortest
+//!   path through memory to the nearest cell still to resolve (chosen by the caller).
+
+use crate::agent::{Moves, Window};
+use crate::field::{NEIGHBOURS_8, Pos};
+use crate::memory::{MemoryGrid, OCCUPIED};
+use crate::performance::{Effectiveness, FrameValues};
+use crate::rng::SimRng;
+use crate::strategy::TieBreak;
+
+use super::transition::{Outcomes, Transition};
+
+/// The belief point of a cell memory knows closed (§5.4.3: 2).
+pub const OCCUPIED_POINT: f32 = 2.0;
+/// The belief point of a revisited cell of least entropy (§5.4.3: 1.5).
+pub const REVISITED_POINT: f32 = 1.5;
+/// The entropy of a landing cell from which no sequence reaches new ground: as if every
+/// move of the sequence were onto an occupied cell.
+pub const UNREACHED: f64 = 4.0 * 0.602_059_991_327_962_4;
+
+/// A cell's term of the belief entropy, |b log₁₀ b| (eq 5.7 as §5.4.3 evaluates it; 0 at 0).
+pub fn entropy_term(b: f64) -> f64 {
+    if b <= 0.0 { 0.0 } else { (b * b.log10()).abs() }
+}
+
+/// What the controller decides on: the agent's own view of itself.
+pub struct Situation<'a> {
+    pub here: Pos,
+    pub window: &'a Window,
+    pub memory: &'a MemoryGrid,
+    /// Cr: fractional visit counts (§5.4).
+    pub counts: &'a FrameValues<f32>,
+    /// T: the belief points, the largest transition probability each cell was reached with.
+    pub points: &'a FrameValues<f32>,
+    /// Ns and the fractional Nr.
+    pub steps: f64,
+    pub unique: f64,
+    pub moves: Moves,
+    pub transition: Transition,
+    pub effectiveness: Effectiveness,
+    pub discount: f64,
+    pub actions: u32,
+    pub ties: TieBreak,
+}
+
+/// The controller's choice.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Choice {
+    Reward(usize),
+    /// The first action of the chosen sequence, and whether its cell is a revisit.
+    Information { first: usize, revisit: bool },
+    Frontier,
+}
+
+impl Situation<'_> {
+    fn visited(&self, p: Pos) -> f64 {
+        self.counts.get(p) as f64
+    }
+
+    /// How new a cell is: 1 − Cr, at least 0 (a fractional unique cell).
+    fn newness(&self, p: Pos) -> f64 {
+        (1.0 - self.visited(p)).max(0.0)
+    }
+
+    /// A cell known free and never recorded as stood on: new ground, as in DAEA.
+    fn is_new(&self, p: Pos) -> bool {
+        self.memory.is_free(p) && self.memory.visits(p) == 0
+    }
+
+    fn outcomes(&self, k: usize) -> Outcomes {
+        self.transition.outcomes(k, |j| self.moves.can_move(self.window, j))
+    }
+
+    /// The expected reward (eq 5.1) of landing by `outcomes` after `ns` steps over `nr`.
+    fn expected_reward(&self, from: Pos, outcomes: &Outcomes, ns: f64, nr: f64) -> f64 {
+        outcomes
+            .iter()
+            .filter(|o| o.1 > 0.0)
+            .map(|&(j, q)| {
+                let c = from + NEIGHBOURS_8[j];
+                q * self.effectiveness.reward_of_move(ns, nr, self.newness(c), self.visited(c) + 1.0)
+            })
+            .sum()
+    }
+
+    /// V of eq 5.9: the expected reward of the action plus γ times the best expected reward
+    /// of a move from where it lands (moves through cells memory knows free).
+    pub fn value(&self, k: usize) -> f64 {
+        let (ns, nr) = (self.steps, self.unique);
+        let first = self.outcomes(k);
+        let mut v = self.expected_reward(self.here, &first, ns, nr);
+        for &(j, q) in first.iter().filter(|o| o.1 > 0.0) {
+            let at = self.here + NEIGHBOURS_8[j];
+            let nr_then = nr + self.newness(at);
+            let best = self
+                .moves
+                .directions()
+                .filter(|&m| self.memory.is_free(at + NEIGHBOURS_8[m]))
+                .map(|m| {
+                    let open = |i: usize| self.memory.is_free(at + NEIGHBOURS_8[i]);
+                    self.expected_reward(at, &self.transition.outcomes(m, open), ns + 1.0, nr_then)
+                })
+                .fold(f64::NEG_INFINITY, f64::max);
+            if best.is_finite() {
+                v += self.discount * q * best;
+            }
+        }
+        v
+    }
+
+    /// Λ of eq 5.6 for action `k`, and its threshold n′ = n T.
+    pub fn evidence(&self, k: usize) -> (f64, f64) {
+        let outcomes = self.outcomes(k);
+        let lambda = outcomes.iter().map(|&(j, q)| q * self.visited(self.here + NEIGHBOURS_8[j])).sum();
+        (lambda, self.effectiveness.n * outcomes[0].1)
+    }
+
+    /// The belief point a sequence scores a cell by: 2 for a cell memory knows closed, else
+    /// the stored T (0 for a cell never reached).
+    pub fn point(&self, p: Pos) -> f64 {
+        if self.memory.occupancy(p) == OCCUPIED { OCCUPIED_POINT as f64 } else { self.points.get(p) as f64 }
+    }
+
+    /// eq 5.9.
+    pub fn choose(&self, rng: &mut SimRng) -> Choice {
+        let mut best = None;
+        let mut reward_choice = None;
+        for k in self.moves.directions().filter(|&k| self.moves.can_move(self.window, k)) {
+            let (lambda, threshold) = self.evidence(k);
+            let improves = self.is_new(self.here + NEIGHBOURS_8[k]);
+            if improves && lambda <= threshold && self.ties.offer(&mut best, -self.value(k), rng) {
+                reward_choice = Some(k);
+            }
+        }
+        if let Some(k) = reward_choice {
+            return Choice::Reward(k);
+        }
+        match self.least_entropy(rng) {
+            Some((first, _)) => {
+                Choice::Information { first, revisit: !self.is_new(self.here + NEIGHBOURS_8[first]) }
+            }
+            None => Choice::Frontier,
+        }
+    }
+
+    /// The term of EE (eq 5.8) for the action sequence `dirs` landing where intended, as
+    /// §5.4.3 works it: T′ of the first action's intended cell times H, the entropy terms of
+    /// the belief points of the cells the sequence passes.
+    pub fn expected_entropy(&self, dirs: &[usize]) -> f64 {
+        let Some(&first) = dirs.first() else { return 0.0 };
+        let mut at = self.here;
+        let h: f64 = dirs
+            .iter()
+            .map(|&k| {
+                at += NEIGHBOURS_8[k];
+                entropy_term(self.point(at))
+            })
+            .sum();
+        h * self.outcomes(first)[0].1
+    }
+
+    /// The first action of least expected entropy (eq 5.8) among those from which new ground
+    /// can be reached, with that entropy. EE is the expectation over where the action may
+    /// land, Σ T′(s′) H(s′): from each landing cell, the least entropy of a sequence on to
+    /// new ground (a landing from which none reaches scores [`UNREACHED`]).
+    pub fn least_entropy(&self, rng: &mut SimRng) -> Option<(usize, f64)> {
+        let mut best = None;
+        let mut choice = None;
+        for k in self.moves.directions().filter(|&k| self.moves.can_move(self.window, k)) {
+            let mut reaches = false;
+            let mut ee = 0.0;
+            for (j, q) in self.outcomes(k).into_iter().filter(|o| o.1 > 0.0) {
+                let mut least = f64::INFINITY;
+                self.sequences(self.here + NEIGHBOURS_8[j], j, 1, 0.0, &mut |h| least = least.min(h));
+                reaches |= j == k && least.is_finite();
+                ee += q * if least.is_finite() { least } else { UNREACHED };
+            }
+            if reaches && self.ties.offer(&mut best, ee, rng) {
+                choice = Some((k, ee));
+            }
+        }
+        choice
+    }
+
+    /// Walks the sequences on from `at` (entered by direction `k`, `len` moves so far, `h`
+    /// the entropy summed before `at`) and reports the entropy of each that reaches new
+    /// ground: a sequence ends on the first new cell it reaches (its end point, §5.4.3), or
+    /// unsuccessfully after `actions` moves or on a cell memory knows closed.
+    fn sequences(&self, at: Pos, k: usize, len: u32, h: f64, report: &mut impl FnMut(f64)) {
+        if self.memory.occupancy(at) == OCCUPIED {
+            return;
+        }
+        let h = h + entropy_term(self.point(at));
+        if self.is_new(at) {
+            report(h);
+            return;
+        }
+        if len == self.actions {
+            return;
+        }
+        for next in [k, (k + 1) % 8, (k + 7) % 8] {
+            if self.moves.has(next) {
+                self.sequences(at + NEIGHBOURS_8[next], next, len + 1, h, report);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::field::CellCode;
+    use crate::rng::rng_from;
+
+    /// §5.4.3's collected belief points around the agent (north row first; 2.00 marks the
+    /// cells observed occupied).
+    const POINTS: [[f32; 5]; 5] = [
+        [0.85, 1.50, 2.00, 0.85, 0.70],
+        [0.70, 0.70, 1.50, 0.85, 0.85],
+        [0.70, 0.70, 0.00, 2.00, 2.00],
+        [0.70, 0.70, 0.70, 0.85, 0.85],
+        [0.15, 0.70, 0.70, 0.70, 0.70],
+    ];
+
+    /// §5.4.3's worked example on its own 24 belief points: the sequence SW, SW passes the
+    /// points 0.7 and 0.15, so H = |0.7 log 0.7| + |0.15 log 0.15| = 0.108 + 0.123 = 0.231,
+    /// and with T′(SW) = 0.7 (both of its sides are free) E = 0.231 × 0.7 = 0.162.
+    #[test]
+    fn the_worked_example_of_section_5_4_3() {
+        let here = Pos::new(2, 2);
+        let cell = |p: Pos| POINTS[4 - p.y as usize][p.x as usize];
+        let seen = |at: Pos| {
+            Window(std::array::from_fn(|k| {
+                let p = at + NEIGHBOURS_8[k];
+                let inside = (0..5).contains(&p.x) && (0..5).contains(&p.y);
+                if !inside || cell(p) == 2.0 { CellCode::OBSTACLE } else { CellCode::FREE }
+            }))
+        };
+        let mut memory = MemoryGrid::new(5, 5);
+        let window = seen(here);
+        memory.sense(here, &window);
+        memory.sense(Pos::new(2, 3), &seen(Pos::new(2, 3)));
+        memory.sense(Pos::new(1, 1), &seen(Pos::new(1, 1)));
+        let fresh = memory.clone();
+        for y in 0..5 {
+            for x in 0..5 {
+                if memory.is_free(Pos::new(x, y)) {
+                    memory.visit(Pos::new(x, y));
+                }
+            }
+        }
+        let mut points = FrameValues::default();
+        points.fit(5, 5);
+        let mut counts = FrameValues::default();
+        counts.fit(5, 5);
+        for y in 0..5 {
+            for x in 0..5 {
+                let p = Pos::new(x, y);
+                *points.get_mut(p).unwrap() = if cell(p) == 2.0 { 0.0 } else { cell(p) };
+                *counts.get_mut(p).unwrap() = 1.0;
+            }
+        }
+        let s = Situation {
+            here,
+            window: &window,
+            memory: &memory,
+            counts: &counts,
+            points: &points,
+            steps: 10.0,
+            unique: 8.0,
+            moves: Moves { eight: true, corner_cutting: false },
+            transition: Transition { side: 0.15 },
+            effectiveness: Effectiveness::default(),
+            discount: 0.95,
+            actions: 2,
+            ties: TieBreak::Random,
+        };
+        let (sw, s_, w) = (5, 6, 4);
+        assert!((entropy_term(0.7) - 0.108).abs() < 5e-4);
+        assert!((entropy_term(0.15) - 0.123).abs() < 5e-4);
+        assert!((s.expected_entropy(&[sw, sw]) / 0.7 - 0.231).abs() < 5e-4);
+        assert!((s.expected_entropy(&[sw, sw]) - 0.162).abs() < 5e-4);
+        // Its neighbours in the enumeration: SW then S, SW then W.
+        assert!((s.expected_entropy(&[sw, s_]) - 0.7 * 2.0 * entropy_term(0.7)).abs() < 1e-9);
+        assert!((s.expected_entropy(&[sw, w]) - 0.7 * 2.0 * entropy_term(0.7)).abs() < 1e-9);
+        // Occupied cells score 2, more than a revisited minimum-entropy cell (1.5), which
+        // scores more than any transition probability below 1.
+        assert_eq!(s.point(Pos::new(3, 2)), 2.0);
+        let max_below_one = (1..100).map(|i| entropy_term(i as f64 / 100.0)).fold(0.0, f64::max);
+        assert!(entropy_term(REVISITED_POINT as f64) > max_below_one);
+        assert!(entropy_term(OCCUPIED_POINT as f64) > entropy_term(REVISITED_POINT as f64));
+        // Every known cell here is visited: no sequence reaches new ground, so the controller
+        // falls back to its frontier mode; leave the far corner unvisited and SW, SW is the
+        // way there.
+        let mut rng = rng_from(1);
+        assert_eq!(s.least_entropy(&mut rng), None);
+        assert_eq!(s.choose(&mut rng), Choice::Frontier);
+        let mut corner_new = fresh;
+        for y in 0..5 {
+            for x in 0..5 {
+                if corner_new.is_free(Pos::new(x, y)) && (x, y) != (0, 0) {
+                    corner_new.visit(Pos::new(x, y));
+                }
+            }
+        }
+        let s = Situation { memory: &corner_new, ..s };
+        let (first, e) = s.least_entropy(&mut rng).unwrap();
+        assert_eq!(first, sw);
+        // Landing where intended costs the worked 0.162; from the sides S and W (0.15 each)
+        // no sequence of 2 moves reaches the corner.
+        assert!((e - (0.162 + 2.0 * 0.15 * UNREACHED)).abs() < 5e-4);
+        assert_eq!(s.choose(&mut rng), Choice::Information { first: sw, revisit: true });
+    }
+}
