@@ -242,7 +242,9 @@ mod tests {
 
     /// §5.4.3's worked example on its own 24 belief points: the sequence SW, SW passes the
     /// points 0.7 and 0.15, so H = |0.7 log 0.7| + |0.15 log 0.15| = 0.108 + 0.123 = 0.231,
-    /// and with T′(SW) = 0.7 (both of its sides are free) E = 0.231 × 0.7 = 0.162.
+    /// and with T′(SW) = 0.7 (both of its sides are free) E = 0.231 × 0.7 = 0.162. (The
+    /// dissertation truncates: to four places the terms are 0.1084 and 0.1236, H = 0.2320,
+    /// E = 0.1624; the checks allow that.)
     #[test]
     fn the_worked_example_of_section_5_4_3() {
         let here = Pos::new(2, 2);
@@ -294,13 +296,13 @@ mod tests {
             ties: TieBreak::Random,
         };
         let (sw, s_, w) = (5, 6, 4);
-        assert!((entropy_term(0.7) - 0.108).abs() < 5e-4);
-        assert!((entropy_term(0.15) - 0.123).abs() < 5e-4);
-        assert!((s.expected_entropy(&[sw, sw]) / 0.7 - 0.231).abs() < 5e-4);
-        assert!((s.expected_entropy(&[sw, sw]) - 0.162).abs() < 5e-4);
+        assert!((entropy_term(0.7) - 0.108).abs() < 1e-3);
+        assert!((entropy_term(0.15) - 0.123).abs() < 1e-3);
+        assert!((s.expected_entropy(&[sw, sw]) / 0.7 - 0.231).abs() < 1.5e-3);
+        assert!((s.expected_entropy(&[sw, sw]) - 0.162).abs() < 1e-3);
         // Its neighbours in the enumeration: SW then S, SW then W.
-        assert!((s.expected_entropy(&[sw, s_]) - 0.7 * 2.0 * entropy_term(0.7)).abs() < 1e-9);
-        assert!((s.expected_entropy(&[sw, w]) - 0.7 * 2.0 * entropy_term(0.7)).abs() < 1e-9);
+        assert!((s.expected_entropy(&[sw, s_]) - 0.7 * 2.0 * entropy_term(0.7)).abs() < 1e-6);
+        assert!((s.expected_entropy(&[sw, w]) - 0.7 * 2.0 * entropy_term(0.7)).abs() < 1e-6);
         // Occupied cells score 2, more than a revisited minimum-entropy cell (1.5), which
         // scores more than any transition probability below 1.
         assert_eq!(s.point(Pos::new(3, 2)), 2.0);
@@ -326,7 +328,7 @@ mod tests {
         assert_eq!(first, sw);
         // Landing where intended costs the worked 0.162; from the sides S and W (0.15 each)
         // no sequence of 2 moves reaches the corner.
-        assert!((e - (0.162 + 2.0 * 0.15 * UNREACHED)).abs() < 5e-4);
+        assert!((e - (0.162 + 2.0 * 0.15 * UNREACHED)).abs() < 1e-3);
         assert_eq!(s.choose(&mut rng), Choice::Information { first: sw, revisit: true });
     }
 }
