@@ -1,5 +1,5 @@
 //! Summary statistics for campaign results: mean, standard deviation, 95 % confidence
-//! intervals (Student t) and Pearson correlation with its significance.
+//! intervals (Student t), Pearson correlation with its significance, and Welch's t-test.
 
 use statrs::distribution::{ContinuousCDF, StudentsT};
 
@@ -58,6 +58,24 @@ pub fn pearson(xs: &[f64], ys: &[f64]) -> Option<(f64, f64)> {
     Some((r, p))
 }
 
+/// Welch's t-test of equal means of two independent samples with unequal variances: t,
+/// the Welch–Satterthwaite degrees of freedom and the two-sided p-value. `None` below 2 values
+/// in either sample or without spread in both.
+pub fn welch(xs: &[f64], ys: &[f64]) -> Option<(f64, f64, f64)> {
+    let (a, b) = (Summary::of(xs)?, Summary::of(ys)?);
+    if a.n < 2 || b.n < 2 {
+        return None;
+    }
+    let (va, vb) = (a.std * a.std / a.n as f64, b.std * b.std / b.n as f64);
+    if va + vb == 0.0 {
+        return None;
+    }
+    let t = (a.mean - b.mean) / (va + vb).sqrt();
+    let df = (va + vb).powi(2) / (va * va / (a.n - 1) as f64 + vb * vb / (b.n - 1) as f64);
+    let p = 2.0 * (1.0 - StudentsT::new(0.0, 1.0, df).expect("df > 0").cdf(t.abs()));
+    Some((t, df, p))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -80,5 +98,19 @@ mod tests {
         let (r, _) = pearson(&[1.0, 2.0, 3.0], &[3.0, 2.0, 1.0]).unwrap();
         assert_eq!(r, -1.0);
         assert!(pearson(&[1.0, 1.0, 1.0], &[1.0, 2.0, 3.0]).is_none());
+    }
+
+    /// Welch's test on small samples, against t and df worked from the formulas and p from a
+    /// numerical integral of the t density (midpoint rule, 200 000 intervals).
+    #[test]
+    fn welch_matches_r() {
+        let x = [19.1, 21.4, 18.7, 22.0, 20.5];
+        let y = [25.3, 23.9, 27.1, 24.4, 26.0, 25.5];
+        let (t, df, p) = welch(&x, &y).unwrap();
+        assert!((t + 6.364_852_5).abs() < 1e-6, "t {t}");
+        assert!((df - 7.664_072_0).abs() < 1e-6, "df {df}");
+        assert!((p - 0.000_260_405).abs() < 1e-7, "p {p}");
+        assert!(welch(&[1.0], &y).is_none());
+        assert!(welch(&[1.0, 1.0], &[1.0, 1.0]).is_none());
     }
 }

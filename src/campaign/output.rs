@@ -1,5 +1,6 @@
 //! What `usar run` writes (SPEC §10): runs.csv, summary.csv, fields.csv, correlations.csv,
-//! pmf.csv, coverage.csv (with a trace), the fields themselves, and manifest.json.
+//! pmf.csv, comparisons.csv, coverage.csv and performance.csv (with a trace), the fields themselves, and
+//! manifest.json.
 //! Every file is written whole through a rename: a failed campaign leaves nothing half-done.
 
 use std::fmt::Write as _;
@@ -11,7 +12,7 @@ use super::{Campaign, RunRecord};
 use crate::error::{Error, Result, write_atomically};
 use crate::field::{Complexity, files};
 use crate::metrics::RunOutcome;
-use crate::stats::{Summary, pearson};
+use crate::stats::{Summary, pearson, welch};
 
 /// The finished runs of a campaign, in key order.
 pub struct Results {
@@ -41,13 +42,17 @@ fn csv_bytes(header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> Re
 /// A metric of a run as a number, where the run has it.
 type Metric = (&'static str, fn(&RunOutcome) -> Option<f64>);
 
-const METRICS: [Metric; 6] = [
+const METRICS: [Metric; 10] = [
     ("first_discovery_step", |o| o.first_discovery_step.map(|s| s as f64)),
     ("steps", |o| Some(o.steps as f64)),
     ("coverage", |o| Some(o.coverage)),
     ("p_ea", |o| Some(o.p_ea)),
     ("q_ee", |o| Some(o.q_ee)),
     ("r_sc_m2_per_hour", |o| o.r_sc_m2_per_hour),
+    ("reward", RunOutcome::mean_reward),
+    ("reward_per_step", RunOutcome::reward_per_step),
+    ("pose_error", RunOutcome::mean_pose_error),
+    ("frontier_reach", RunOutcome::frontier_reach_share),
 ];
 
 impl Campaign {
@@ -57,7 +62,8 @@ impl Campaign {
             "scenario", "field", "goal", "run", "team", "team_name", "algorithm", "agents", "seed", "steps",
             "stop_reason", "first_discovery_step", "victim_discovery_steps", "covered_cells", "reachable_cells",
             "coverage", "coverage_50", "coverage_60", "coverage_90", "coverage_95", "coverage_100", "agent_steps",
-            "p_ea", "q_ee", "hours", "area_m2", "q_ee_m2_per_hour", "r_sc_m2_per_hour", "pmf",
+            "p_ea", "q_ee", "hours", "area_m2", "q_ee_m2_per_hour", "r_sc_m2_per_hour", "pmf", "reward",
+            "reward_per_step", "effectiveness", "pose_error", "max_visits", "frontier_episodes", "frontier_reached",
         ];
         let rows = results.runs.iter().map(|r| {
             let team = &s.teams[r.key.team];
@@ -90,6 +96,13 @@ impl Campaign {
                 opt(o.q_ee_m2_per_hour),
                 opt(o.r_sc_m2_per_hour),
                 joined(&o.pmf, f64::to_string),
+                joined(&o.reward, f64::to_string),
+                opt(o.reward_per_step()),
+                joined(&o.effectiveness, f64::to_string),
+                joined(&o.pose_error, u32::to_string),
+                o.max_visits.to_string(),
+                opt(o.frontier_reach.map(|f| f.0)),
+                opt(o.frontier_reach.map(|f| f.1)),
             ]);
             row
         });
@@ -248,6 +261,65 @@ impl Campaign {
         csv_bytes(&header, rows)
     }
 
+    /// Every pair of teams compared on the first-discovery step (Fig 5.1): means, their ratio
+    /// and Welch's t-test.
+    pub fn comparisons(&self, results: &Results) -> Vec<Comparison> {
+        let teams = self.file.scenario.teams.len();
+        let discovery = |t: usize| -> Vec<f64> {
+            self.group(results, t, None).iter().filter_map(|o| o.first_discovery_step.map(|s| s as f64)).collect()
+        };
+        let samples: Vec<Vec<f64>> = (0..teams).map(discovery).collect();
+        let mut out = Vec::new();
+        for a in 0..teams {
+            for b in a + 1..teams {
+                let (Some(sa), Some(sb)) = (Summary::of(&samples[a]), Summary::of(&samples[b])) else { continue };
+                if let Some((t, df, p)) = welch(&samples[a], &samples[b]) {
+                    out.push(Comparison { a, b, mean_a: sa.mean, mean_b: sb.mean, t, df, p });
+                }
+            }
+        }
+        out
+    }
+
+    fn comparisons_csv(&self, results: &Results) -> Result<Vec<u8>> {
+        let header = ["metric", "team_a", "team_b", "mean_a", "mean_b", "ratio", "welch_t", "df", "p_value"];
+        let teams = &self.file.scenario.teams;
+        let rows = self.comparisons(results).into_iter().map(|c| {
+            vec![
+                "first_discovery_step".to_string(),
+                teams[c.a].label(),
+                teams[c.b].label(),
+                c.mean_a.to_string(),
+                c.mean_b.to_string(),
+                (c.mean_a / c.mean_b).to_string(),
+                c.t.to_string(),
+                c.df.to_string(),
+                c.p.to_string(),
+            ]
+        });
+        csv_bytes(&header, rows)
+    }
+
+    /// Per-agent U and earned-reward traces (eq 4.9, 5.1; Fig 5.2), with a trace.
+    fn performance_csv(&self, results: &Results) -> Result<Vec<u8>> {
+        let header = ["field", "goal", "run", "team", "step", "agent", "effectiveness", "reward"];
+        let rows = results.runs.iter().flat_map(|r| {
+            r.outcome.performance_trace.iter().map(move |&(step, agent, u, reward)| {
+                vec![
+                    r.key.field.to_string(),
+                    r.key.goal.to_string(),
+                    r.key.run.to_string(),
+                    r.key.team.to_string(),
+                    step.to_string(),
+                    agent.to_string(),
+                    u.to_string(),
+                    reward.to_string(),
+                ]
+            })
+        });
+        csv_bytes(&header, rows)
+    }
+
     fn manifest(&self, results: &Results) -> String {
         let s = &self.file.scenario;
         let m = json!({
@@ -284,7 +356,11 @@ impl Campaign {
             results.wall_seconds,
             results.threads
         );
-        let _ = writeln!(out, "{:<21} {:>6} {:>22} {:>12} {:>9} {:>8} {:>8}", "team", "runs", "first discovery (sd)", "steps", "coverage", "p_EA", "Q_EE");
+        let _ = writeln!(
+            out,
+            "{:<21} {:>6} {:>22} {:>12} {:>9} {:>8} {:>8} {:>8}",
+            "team", "runs", "first discovery (sd)", "steps", "coverage", "p_EA", "Q_EE", "R/step"
+        );
         for (t, team) in s.teams.iter().enumerate() {
             let g = self.group(results, t, None);
             let stat = |name: &str| {
@@ -297,15 +373,32 @@ impl Campaign {
             let mean = |name: &str| stat(name).map_or(f64::NAN, |d| d.mean);
             let _ = writeln!(
                 out,
-                "{:<21} {:>6} {:>22} {:>12.1} {:>9.3} {:>8.2} {:>8.2}",
+                "{:<21} {:>6} {:>22} {:>12.1} {:>9.3} {:>8.2} {:>8.2} {:>8.3}",
                 team.label(),
                 g.len(),
                 disc,
                 mean("steps"),
                 mean("coverage"),
                 mean("p_ea"),
-                mean("q_ee")
+                mean("q_ee"),
+                mean("reward_per_step")
             );
+        }
+        let pairs = self.comparisons(results);
+        if !pairs.is_empty() {
+            let _ = writeln!(out, "first-discovery step, team against team (Welch's t-test):");
+            for c in pairs {
+                let _ = writeln!(
+                    out,
+                    "  {:<21} vs {:<21} mean ratio {:.3}, t = {:+.2} (df {:.0}), p = {:.2e}",
+                    s.teams[c.a].label(),
+                    s.teams[c.b].label(),
+                    c.mean_a / c.mean_b,
+                    c.t,
+                    c.df,
+                    c.p
+                );
+            }
         }
         let corr = self.correlations(results);
         if !corr.is_empty() {
@@ -324,6 +417,18 @@ impl Campaign {
         }
         out
     }
+}
+
+/// Two teams' first-discovery steps compared by Welch's t-test.
+#[derive(Debug, Clone, Copy)]
+pub struct Comparison {
+    pub a: usize,
+    pub b: usize,
+    pub mean_a: f64,
+    pub mean_b: f64,
+    pub t: f64,
+    pub df: f64,
+    pub p: f64,
 }
 
 /// A correlation of the per-field mean discovery step with a complexity index.
@@ -348,8 +453,10 @@ pub fn write_results(campaign: &Campaign, results: &Results, dir: &Path) -> Resu
     write_atomically(&dir.join("summary.csv"), &campaign.summary_csv(results)?)?;
     write_atomically(&dir.join("correlations.csv"), &campaign.correlations_csv(results)?)?;
     write_atomically(&dir.join("pmf.csv"), &campaign.pmf_csv(results)?)?;
+    write_atomically(&dir.join("comparisons.csv"), &campaign.comparisons_csv(results)?)?;
     if campaign.file.scenario.trace_every.is_some() {
         write_atomically(&dir.join("coverage.csv"), &campaign.coverage_csv(results)?)?;
+        write_atomically(&dir.join("performance.csv"), &campaign.performance_csv(results)?)?;
     }
     write_atomically(&dir.join("manifest.json"), campaign.manifest(results).as_bytes())?;
     // runs.csv last: its presence marks a complete campaign directory.

@@ -137,3 +137,31 @@ impl RunOutcome {
         }
     }
 }
+
+fn mean(xs: impl ExactSizeIterator<Item = f64>) -> Option<f64> {
+    let n = xs.len();
+    (n > 0).then(|| xs.sum::<f64>() / n as f64)
+}
+
+impl RunOutcome {
+    /// The reward an agent earned in the run, averaged over the team (Fig 5.2).
+    pub fn mean_reward(&self) -> Option<f64> {
+        mean(self.reward.iter().copied())
+    }
+
+    /// The reward per step taken, over the whole team (eq 5.1 averages to 1 − U).
+    pub fn reward_per_step(&self) -> Option<f64> {
+        let steps: u64 = self.agent_steps.iter().map(|&s| s as u64).sum();
+        (steps > 0).then(|| self.reward.iter().sum::<f64>() / steps as f64)
+    }
+
+    /// The final believed-pose error, averaged over the team.
+    pub fn mean_pose_error(&self) -> Option<f64> {
+        mean(self.pose_error.iter().map(|&e| e as f64))
+    }
+
+    /// The share of EDAEA's information episodes that reached new ground (§5.4.2).
+    pub fn frontier_reach_share(&self) -> Option<f64> {
+        self.frontier_reach.and_then(|(episodes, reached)| (episodes > 0).then(|| reached as f64 / episodes as f64))
+    }
+}

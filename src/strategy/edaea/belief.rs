@@ -139,16 +139,20 @@ impl Belief {
         }
     }
 
-    /// The most probable cell; the centre keeps its place among equals.
-    pub fn most_probable(&self) -> Pos {
-        let c = self.slot(self.centre).expect("centre");
-        let mut best = (c, self.p[c]);
-        for (i, &x) in self.p.iter().enumerate() {
-            if x > best.1 {
-                best = (i, x);
+    /// The most probable cell within `reach` of the centre; the centre keeps its place among
+    /// equals.
+    pub fn most_probable(&self, reach: i32) -> Pos {
+        let mut best = (self.centre, self.at(self.centre));
+        for y in -reach..=reach {
+            for x in -reach..=reach {
+                let p = self.centre + Pos::new(x, y);
+                let b = self.at(p);
+                if b > best.1 {
+                    best = (p, b);
+                }
             }
         }
-        self.cell(best.0)
+        best.0
     }
 
     /// Moves the window to `to`, keeping the belief of the cells still in it.
@@ -220,7 +224,7 @@ mod tests {
         b.predict(2, Transition { side: 0.15 }, &m);
         assert_eq!(b.centre(), Pos::new(4, 5));
         b.observe(&window_at(Pos::new(5, 5)), &m, 0.05);
-        assert_eq!(b.most_probable(), Pos::new(5, 5));
+        assert_eq!(b.most_probable(1), Pos::new(5, 5));
         assert!(b.at(Pos::new(5, 5)) > 0.9);
         b.recentre(Pos::new(5, 5));
         assert_eq!(b.centre(), Pos::new(5, 5));

@@ -123,7 +123,7 @@ fn localise(
         // and another cell explains it better: in ambiguous open ground the belief spreads
         // by T, and a mode drifting there is no evidence.
         let contradicted = e.belief.observe(window, memory, params.edaea_mismatch) < 1.0;
-        let best = e.belief.most_probable();
+        let best = e.belief.most_probable(params.edaea_radius());
         if contradicted && best != believed.0 && memory.contains(best) {
             // The arrival was recorded at the dead-reckoned cell; it belongs to the corrected one.
             if arrived.0 {
