@@ -2,6 +2,7 @@
 //! runs, one single-threaded world per worker), with results that never depend on the thread
 //! count: every run's seed comes from its place in the campaign alone.
 
+mod estimate;
 mod output;
 mod progress;
 
@@ -9,6 +10,7 @@ use std::sync::Arc;
 
 use rayon::prelude::*;
 
+pub use estimate::{ParamEstimate, estimate_params};
 pub use output::{Results, write_results};
 pub use progress::Progress;
 

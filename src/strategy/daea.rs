@@ -9,16 +9,19 @@
 //!   reward is −1, the agent takes the shortest path through its memory to the nearest cell
 //!   it still has to resolve — known free and unvisited or next to the unknown (the boundary
 //!   between explored and unexplored space, §5.2's Basic Frontier-based mode), one at random
-//!   among equals. It returns to reward mode as soon as an unvisited neighbour appears.
+//!   among equals, given up after a timeout as Frontier does. It returns to reward mode as
+//!   soon as an unvisited neighbour appears.
 //!
-//! It is done when its memory is complete.
+//! It is done when its memory is complete or nothing is left to resolve that it has not
+//! given up.
 
 use bevy::prelude::*;
 
 use super::{Decider, Explorer};
 use crate::agent::terrain_free;
 use crate::field::{NEIGHBOURS_8, Pos};
-use crate::memory::{Marks, Memories, MemoryGrid, PathSearch};
+use crate::memory::{Memories, MemoryGrid, PathSearch};
+use crate::strategy::frontier::Frontier;
 use crate::performance::Performance;
 use crate::sim::{RunConfig, SimStep};
 
@@ -36,10 +39,11 @@ pub enum DaeaMode {
     Frontier,
 }
 
-/// Marks a DAEA agent, with its current mode.
-#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+/// Marks a DAEA agent, with its current mode and its frontier mode's pursuit.
+#[derive(Component, Debug, Clone, Default, PartialEq, Eq)]
 pub struct Daea {
     pub mode: DaeaMode,
+    pub frontier: Frontier,
 }
 
 /// The reward mode's choice: the direction with the highest reward of eq 5.1 among the moves
@@ -74,28 +78,35 @@ fn reward_mode(
     (improves && !all_penalised).then_some(choice).flatten()
 }
 
-/// The nearest cell left to resolve, by a shortest path through known-free memory: the
-/// first direction of the path and its target.
+/// The frontier mode's move (§5.2's Basic Frontier-based mode): a shortest path through
+/// known-free memory to the nearest cell left to resolve that the agent has not given up,
+/// pursued by Frontier's rules — a target it makes no progress towards for
+/// `frontier_timeout` steps, or one next to it with a teammate on it, is given up ("its
+/// location will be assigned to 0 probability"). `Some(None)`: a target was just given up;
+/// `None`: nothing is left to resolve.
 pub(crate) fn to_frontier(
     a: &mut super::ExplorerItem<'_, '_>,
     memory: &MemoryGrid,
     search: &mut PathSearch,
     params: &super::StrategyParams,
-) -> Option<(usize, Pos, u32)> {
-    search
-        .nearest(memory, a.believed.0, params.moves(), |p| memory.is_free(p), |p| memory.is_unresolved(p), None, &mut a.rng.rng)
-        .map(|r| (r.first, r.target, r.length))
+    frontier: &mut Frontier,
+) -> Option<Option<usize>> {
+    let abandoned = &frontier.abandoned;
+    let goal = |p: Pos| memory.is_unresolved(p) && !abandoned.contains(&p);
+    let route = search.nearest(memory, a.believed.0, params.moves(), |p| memory.is_free(p), goal, frontier.target, &mut a.rng.rng)?;
+    let taken = a.window.0[route.first].agent_id().is_some();
+    Some(frontier.pursue(&route, taken, params.frontier_timeout))
 }
 
 fn decide(
     config: Res<RunConfig>,
     memories: Res<Memories>,
     mut search: Local<PathSearch>,
-    mut agents: Query<(Explorer, &Performance, &mut Marks, &mut Daea)>,
+    mut agents: Query<(Explorer, &Performance, &mut Daea)>,
 ) {
     let params = &config.params;
     let moves = params.moves();
-    for (mut a, perf, mut marks, mut daea) in &mut agents {
+    for (mut a, perf, mut daea) in &mut agents {
         if !a.is_active() {
             continue;
         }
@@ -111,12 +122,11 @@ fn decide(
             continue;
         }
         daea.mode = DaeaMode::Frontier;
-        match to_frontier(&mut a, memory, &mut search, params) {
-            // A frontier a teammate stands on is the teammate's (see Brick & Mortar).
-            Some((k, target, 1)) if a.window.0[k].agent_id().is_some() => marks.ceded = Some(target),
-            Some((k, _, _)) => {
+        match to_frontier(&mut a, memory, &mut search, params, &mut daea.frontier) {
+            Some(Some(k)) => {
                 a.head(k, moves, params, |_| true);
             }
+            Some(None) => {}
             None => a.done(params),
         }
     }

@@ -8,7 +8,7 @@ use bevy::prelude::*;
 
 use super::{Decider, Explorer};
 use crate::field::Pos;
-use crate::memory::{Memories, PathSearch};
+use crate::memory::{Memories, PathSearch, Route};
 use crate::sim::{RunConfig, SimStep};
 
 pub(super) fn plugin(app: &mut App) {
@@ -23,6 +23,29 @@ pub struct Frontier {
     closest: u32,
     stalled: u32,
     pub abandoned: Vec<Pos>,
+}
+
+impl Frontier {
+    /// Follows `route` to its target, keeping count of progress: a target the agent has not
+    /// got closer to for `timeout` steps, or one next to it with a teammate on it (the
+    /// teammate's to resolve, as in Brick & Mortar), is given up. Returns the direction to
+    /// head in, or `None` when the target was just given up.
+    pub(crate) fn pursue(&mut self, route: &Route, teammate_on_target: bool, timeout: u32) -> Option<usize> {
+        if self.target != Some(route.target) {
+            self.target = Some(route.target);
+            (self.closest, self.stalled) = (route.length, 0);
+        } else if route.length < self.closest {
+            (self.closest, self.stalled) = (route.length, 0);
+        } else {
+            self.stalled += 1;
+        }
+        if (route.length == 1 && teammate_on_target) || self.stalled > timeout {
+            self.abandoned.push(route.target);
+            self.target = None;
+            return None;
+        }
+        Some(route.first)
+    }
 }
 
 fn decide(
@@ -53,21 +76,9 @@ fn decide(
             a.done(params);
             continue;
         };
-        if frontier.target != Some(route.target) {
-            frontier.target = Some(route.target);
-            (frontier.closest, frontier.stalled) = (route.length, 0);
-        } else if route.length < frontier.closest {
-            (frontier.closest, frontier.stalled) = (route.length, 0);
-        } else {
-            frontier.stalled += 1;
+        let taken = a.window.0[route.first].agent_id().is_some();
+        if let Some(k) = frontier.pursue(&route, taken, params.frontier_timeout) {
+            a.head(k, moves, params, |_| true);
         }
-        // A frontier a teammate stands on is the teammate's to resolve (see Brick & Mortar).
-        let taken = route.length == 1 && a.window.0[route.first].agent_id().is_some();
-        if taken || frontier.stalled > params.frontier_timeout {
-            frontier.abandoned.push(route.target);
-            frontier.target = None;
-            continue;
-        }
-        a.head(route.first, moves, params, |_| true);
     }
 }

@@ -29,7 +29,8 @@ use super::daea::to_frontier;
 use super::{Decider, Explorer};
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Window, direction_of};
 use crate::field::{Field, NEIGHBOURS_8, Pos};
-use crate::memory::{Marks, Memories, MemorySlot, OCCUPIED, PathSearch};
+use crate::memory::{Memories, MemorySlot, OCCUPIED, PathSearch};
+use crate::strategy::frontier::Frontier;
 use crate::performance::FrameValues;
 use crate::sim::{RunConfig, SimStep, StepSet};
 
@@ -76,6 +77,8 @@ pub struct Edaea {
     pub reached: u32,
     /// Steps of the current information-mode episode.
     seeking: u32,
+    /// The frontier mode's pursuit (DAEA's).
+    pub frontier: Frontier,
 }
 
 impl Edaea {
@@ -155,11 +158,11 @@ fn decide(
     config: Res<RunConfig>,
     memories: Res<Memories>,
     mut search: Local<PathSearch>,
-    mut agents: Query<(Explorer, &mut Marks, &mut Edaea)>,
+    mut agents: Query<(Explorer, &mut Edaea)>,
 ) {
     let params = &config.params;
     let moves = params.moves();
-    for (mut a, mut marks, mut e) in &mut agents {
+    for (mut a, mut e) in &mut agents {
         if !a.is_active() {
             continue;
         }
@@ -211,12 +214,8 @@ fn decide(
             }
             Choice::Frontier => {
                 e.mode = EdaeaMode::Frontier;
-                match to_frontier(&mut a, memory, &mut search, params) {
-                    Some((k, target, 1)) if a.window.0[k].agent_id().is_some() => {
-                        marks.ceded = Some(target);
-                        None
-                    }
-                    Some((k, _, _)) => Some(k),
+                match to_frontier(&mut a, memory, &mut search, params, &mut e.frontier) {
+                    Some(k) => k,
                     None => {
                         a.done(params);
                         None

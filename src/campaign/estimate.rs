@@ -1,0 +1,68 @@
+//! §4.3.2's parameter evaluation: n and P̄ of eq 4.9 and 5.1 re-derived from a campaign's
+//! runs (`usar estimate-params`, the dissertation's ANT runs on 70 fields of 50×50).
+//!
+//! - n: on each field, the run that found the victim soonest; its largest revisit count of
+//!   one cell (visits − 1); n is the largest of these over the fields.
+//! - P̄: in every run, the share of the field's reachable free cells an agent revisited
+//!   between 1 and n times; P̄ is their mean.
+
+use serde::Serialize;
+
+use super::{Campaign, Results};
+
+/// The estimate for one team of a campaign.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ParamEstimate {
+    pub team: String,
+    /// The revisit limit n.
+    pub n: u32,
+    /// The mean revisit probability P̄.
+    pub p_bar: f64,
+    /// Per field, the revisit count of its fastest run (n is their maximum).
+    pub fastest_revisits: Vec<u32>,
+    /// Runs that found the victim, and runs in all.
+    pub runs_found: usize,
+    pub runs: usize,
+}
+
+/// Estimates n and P̄ for every team of a finished campaign.
+pub fn estimate_params(campaign: &Campaign, results: &Results) -> Vec<ParamEstimate> {
+    let teams = &campaign.file.scenario.teams;
+    teams
+        .iter()
+        .enumerate()
+        .map(|(t, team)| {
+            let runs: Vec<_> = results.runs.iter().filter(|r| r.key.team == t).collect();
+            let fastest_revisits: Vec<u32> = campaign
+                .fields
+                .iter()
+                .filter_map(|f| {
+                    runs.iter()
+                        .filter(|r| r.key.field == f.index)
+                        .filter_map(|r| r.outcome.first_discovery_step.map(|s| (s, r)))
+                        .min_by_key(|(s, r)| (*s, r.key))
+                        .map(|(_, r)| r.outcome.max_visits.saturating_sub(1))
+                })
+                .collect();
+            let n = fastest_revisits.iter().copied().max().unwrap_or(0);
+            // Cells visited 2 ..= n + 1 times: revisited between 1 and n times.
+            let shares: Vec<f64> = runs
+                .iter()
+                .map(|r| {
+                    let h = &r.outcome.visit_histogram;
+                    let revisited: u32 = h.iter().skip(2).take(n as usize).sum();
+                    revisited as f64 / r.outcome.reachable_cells.max(1) as f64
+                })
+                .collect();
+            let p_bar = if shares.is_empty() { 0.0 } else { shares.iter().sum::<f64>() / shares.len() as f64 };
+            ParamEstimate {
+                team: team.label(),
+                n,
+                p_bar,
+                fastest_revisits,
+                runs_found: runs.iter().filter(|r| r.outcome.first_discovery_step.is_some()).count(),
+                runs: runs.len(),
+            }
+        })
+        .collect()
+}

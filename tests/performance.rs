@@ -1,0 +1,138 @@
+//! Performance-aware agents (Ch 4–5): the effectiveness of coverage and reward every agent
+//! is scored by, DAEA against the Oracle and BRW, and EDAEA under slip against the
+//! dead-reckoning explorers.
+
+use std::sync::Arc;
+
+use usar::agent::{BelievedPose, Pose};
+use usar::field::{FieldMap, GeneratorParams, generate};
+use usar::memory::Memories;
+use usar::metrics::RunOutcome;
+use usar::performance::Effectiveness;
+use usar::stats::welch;
+use usar::strategy::Algorithm;
+use usar::{RunConfig, Sim, StopRule};
+
+fn field(size: u32, seed: u64) -> Arc<FieldMap> {
+    Arc::new(generate(&GeneratorParams { generators: 2, ..GeneratorParams::new(size, size) }, seed).unwrap().field)
+}
+
+fn run(map: Arc<FieldMap>, team: Vec<Algorithm>, stop: StopRule, max_steps: u64, slip: Option<f64>, seed: u64) -> (Sim, RunOutcome) {
+    let mut config = RunConfig { stop, max_steps, ..RunConfig::new(team) };
+    config.errors.slip = slip;
+    let mut sim = Sim::new(map, config, seed).unwrap();
+    let outcome = sim.run();
+    (sim, outcome)
+}
+
+fn mean(xs: &[f64]) -> f64 {
+    xs.iter().sum::<f64>() / xs.len() as f64
+}
+
+/// A lone Oracle walks a shortest path: every step reaches a new cell, so after step t it
+/// has Ns = t and Nr = t + 1 (the entrance counts), U_t = t(1 − P) / ((t + 1)(9 − 8P)) and
+/// R_t = 1 − U_t (eq 4.9, 5.1). The run's earned reward is their sum.
+#[test]
+fn the_oracle_earns_the_reward_of_eq_5_1_step_by_step() {
+    let e = Effectiveness::default();
+    for seed in 0..5 {
+        let (_, o) = run(field(33, seed), vec![Algorithm::Oracle], StopRule::FirstVictim, 10_000, None, seed);
+        let steps = o.agent_steps[0] as u64;
+        assert!(steps > 0);
+        assert_eq!(o.max_visits, 1, "a shortest path revisits nothing");
+        let expected: f64 = (1..=steps).map(|t| 1.0 - e.coverage(t as f64, (t + 1) as f64)).sum();
+        assert!((o.reward[0] - expected).abs() < 1e-9, "earned {} expected {expected}", o.reward[0]);
+        assert!((o.effectiveness[0] - e.coverage(steps as f64, (steps + 1) as f64)).abs() < 1e-12);
+        assert_eq!(o.visit_histogram.iter().sum::<u32>() as u64, steps + 1);
+    }
+}
+
+/// Fig 5.1 without errors: three DAEA agents find the victim far sooner than three BRW
+/// agents (significantly, by Welch's test) and within a small factor of the Oracle.
+#[test]
+fn daea_discovers_close_to_the_oracle_and_far_sooner_than_brw() {
+    let mut found = |algorithm| -> Vec<f64> {
+        (0..12u64)
+            .flat_map(|f| (0..4u64).map(move |r| (f, r)))
+            .map(|(f, r)| {
+                let (_, o) = run(field(33, 100 + f), vec![algorithm; 3], StopRule::FirstVictim, 200_000, None, r);
+                o.first_discovery_step.expect("found") as f64
+            })
+            .collect()
+    };
+    let (oracle, daea, brw) = (found(Algorithm::Oracle), found(Algorithm::Daea), found(Algorithm::Brw));
+    let (mo, md, mb) = (mean(&oracle), mean(&daea), mean(&brw));
+    eprintln!("mean first discovery: Oracle {mo:.1}, DAEA {md:.1}, BRW {mb:.1}");
+    assert!(md < 0.3 * mb, "DAEA {md} against BRW {mb}");
+    assert!(md < 5.0 * mo, "DAEA {md} against the Oracle {mo}");
+    let (t, _, p) = welch(&daea, &brw).unwrap();
+    assert!(t < 0.0 && p < 0.001, "t {t} p {p}");
+}
+
+/// Without errors DAEA stands on every reachable cell and stops with its memory complete.
+#[test]
+fn daea_alone_covers_the_field_and_completes_its_memory() {
+    for seed in 0..8 {
+        let map = field(30, seed);
+        let (mut sim, o) = run(map, vec![Algorithm::Daea], StopRule::TeamDone, 100_000, None, seed);
+        assert_eq!(o.coverage, 1.0, "seed {seed}: coverage {}", o.coverage);
+        assert!(sim.world_mut().resource::<Memories>().0[0].is_complete());
+    }
+}
+
+/// The believed-pose error of a lone agent after `steps` steps with slip `p` (it does not
+/// walk home, so a finished agent keeps the error it ended with).
+fn pose_error(algorithm: Algorithm, seed: u64, p: f64, steps: u64) -> f64 {
+    let mut config = RunConfig { stop: StopRule::MaxSteps, max_steps: steps, ..RunConfig::new(vec![algorithm]) };
+    config.errors.slip = Some(p);
+    config.params.return_home = false;
+    let mut sim = Sim::new(field(30, seed), config, seed).unwrap();
+    sim.run();
+    let w = sim.world_mut();
+    let (pose, believed) = w.query::<(&Pose, &BelievedPose)>().single(w).map(|(p, b)| (p.0, b.0)).unwrap();
+    let d = (pose - believed).abs();
+    d.x.max(d.y) as f64
+}
+
+/// Slip (0.1 to each side, a fifth of the moves) makes dead reckoning drift; EDAEA's Bayes
+/// filter keeps its believed pose near the true one. Over 24 fields, after 100 and 400
+/// steps: the dead-reckoning agents' mean error grows, EDAEA's stays about a cell and below
+/// half of theirs, and in most runs EDAEA ends exactly where it believes it is.
+#[test]
+fn edaea_keeps_its_pose_where_dead_reckoning_drifts() {
+    let errors = |algorithm, steps| -> Vec<f64> { (0..24).map(|seed| pose_error(algorithm, seed, 0.1, steps)).collect() };
+    let edaea = (mean(&errors(Algorithm::Edaea, 100)), errors(Algorithm::Edaea, 400));
+    for reckoner in [Algorithm::Daea, Algorithm::Ant, Algorithm::Frontier] {
+        let (early, late) = (mean(&errors(reckoner, 100)), mean(&errors(reckoner, 400)));
+        eprintln!("{reckoner}: mean pose error {early:.2} at step 100, {late:.2} at 400; EDAEA {:.2}, {:.2}", edaea.0, mean(&edaea.1));
+        assert!(late > early, "{reckoner}: {early} then {late}");
+        assert!(mean(&edaea.1) < 0.5 * late, "EDAEA {} against {reckoner} {late}", mean(&edaea.1));
+        assert!(edaea.0 < 0.5 * early, "EDAEA {} against {reckoner} {early} at step 100", edaea.0);
+    }
+    assert!(mean(&edaea.1) <= 1.5, "EDAEA mean error {}", mean(&edaea.1));
+    let exact = edaea.1.iter().filter(|&&e| e == 0.0).count();
+    eprintln!("EDAEA exact at step 400 in {exact} of {} runs", edaea.1.len());
+    assert!(exact * 2 > edaea.1.len(), "EDAEA exact in {exact} of {} runs", edaea.1.len());
+}
+
+/// With the same slip, EDAEA completes the coverage of the field (every reachable cell stood
+/// on) in many more runs than plain Frontier and DAEA, whose drifted memories end them early
+/// or keep them wandering.
+#[test]
+fn edaea_completes_coverage_where_frontier_and_daea_stall() {
+    let completed = |algorithm| {
+        (0..24u64)
+            .filter(|&seed| {
+                let (_, o) = run(field(30, seed), vec![algorithm], StopRule::Coverage(1.0), 3000, Some(0.1), seed);
+                o.coverage == 1.0
+            })
+            .count()
+    };
+    let edaea = completed(Algorithm::Edaea);
+    for stalls in [Algorithm::Frontier, Algorithm::Daea] {
+        let other = completed(stalls);
+        eprintln!("coverage completed under slip 0.1: EDAEA {edaea} of 24, {stalls} {other}");
+        assert!(edaea >= 2 * other.max(1), "EDAEA {edaea} of 24, {stalls} {other}");
+    }
+    assert!(edaea >= 8, "EDAEA completed {edaea} of 24");
+}
