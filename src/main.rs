@@ -145,6 +145,9 @@ enum Command {
         /// Also write the campaign's results and estimate.json into DIR.
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Compute P-bar for this n instead of the estimated one (e.g. 7, the dissertation's).
+        #[arg(long)]
+        n: Option<u32>,
         /// Worker threads (default: all cores).
         #[arg(long)]
         threads: Option<usize>,
@@ -362,12 +365,12 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             println!("results in {}", out.display());
             Ok(())
         }
-        Some(Command::EstimateParams { scenario, out, threads, force, json, quiet }) => {
+        Some(Command::EstimateParams { scenario, out, n, threads, force, json, quiet }) => {
             if let Some(out) = &out {
                 check_out_dir(out, force)?;
             }
             let (campaign, results) = run_campaign(&scenario, threads, quiet)?;
-            let estimates = estimate_params(&campaign, &results);
+            let estimates = estimate_params(&campaign, &results, n);
             let text = serde_json::to_string_pretty(&estimates).map_err(|e| Error::internal(format!("JSON: {e}")))?;
             if let Some(out) = &out {
                 write_results(&campaign, &results, out)?;
@@ -378,13 +381,19 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             } else {
                 for e in &estimates {
                     println!(
-                        "{}: n = {} (largest revisit count of each field's fastest run, over {} fields), P-bar = {:.3} over {} runs ({} found the victim); the dissertation: n = 7, P-bar = 0.83",
+                        "{}: n = {} (the largest revisit count of each field's fastest run, the largest over {} fields); \
+                         P-bar = {:.3} with n = {} over {} runs ({} found the victim); each run's largest revisit count: \
+                         median {}, 90th percentile {}, max {}. The dissertation: n = 7, P-bar = 0.83.",
                         e.team,
                         e.n,
                         e.fastest_revisits.len(),
                         e.p_bar,
+                        e.p_bar_n,
                         e.runs,
-                        e.runs_found
+                        e.runs_found,
+                        e.run_revisits[0],
+                        e.run_revisits[1],
+                        e.run_revisits[2]
                     );
                 }
             }

@@ -189,6 +189,8 @@ proptest! {
         shared in any::<bool>(),
     ) {
         let field = Arc::new(generate(&GeneratorParams { victims: 2, generators: 2, ..GeneratorParams::new(30, 30) }, field_seed).unwrap().field);
+        // A team no larger than the field can hold (Sim::new refuses one that is).
+        let team = team[..team.len().min(field.reachable_cells())].to_vec();
         let mut config = RunConfig::new(team);
         config.max_steps = 600;
         config.stop = StopRule::MaxSteps;

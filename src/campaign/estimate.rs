@@ -23,10 +23,15 @@ pub struct ParamEstimate {
     /// Runs that found the victim, and runs in all.
     pub runs_found: usize,
     pub runs: usize,
+    /// The largest revisit count of each run, over all runs: median, 90th percentile, max.
+    pub run_revisits: [u32; 3],
+    /// The n P̄ was computed with: the estimate, or the one asked for.
+    pub p_bar_n: u32,
 }
 
-/// Estimates n and P̄ for every team of a finished campaign.
-pub fn estimate_params(campaign: &Campaign, results: &Results) -> Vec<ParamEstimate> {
+/// Estimates n and P̄ for every team of a finished campaign; with `fixed_n`, P̄ is computed
+/// for that n instead of the estimate (to compare with the dissertation's n = 7).
+pub fn estimate_params(campaign: &Campaign, results: &Results, fixed_n: Option<u32>) -> Vec<ParamEstimate> {
     let teams = &campaign.file.scenario.teams;
     teams
         .iter()
@@ -45,12 +50,17 @@ pub fn estimate_params(campaign: &Campaign, results: &Results) -> Vec<ParamEstim
                 })
                 .collect();
             let n = fastest_revisits.iter().copied().max().unwrap_or(0);
+            let p_bar_n = fixed_n.unwrap_or(n);
+            let mut revisits: Vec<u32> = runs.iter().map(|r| r.outcome.max_visits.saturating_sub(1)).collect();
+            revisits.sort_unstable();
+            let quantile = |q: f64| revisits.get(((revisits.len() as f64 * q) as usize).min(revisits.len().saturating_sub(1))).copied().unwrap_or(0);
+            let run_revisits = [quantile(0.5), quantile(0.9), revisits.last().copied().unwrap_or(0)];
             // Cells visited 2 ..= n + 1 times: revisited between 1 and n times.
             let shares: Vec<f64> = runs
                 .iter()
                 .map(|r| {
                     let h = &r.outcome.visit_histogram;
-                    let revisited: u32 = h.iter().skip(2).take(n as usize).sum();
+                    let revisited: u32 = h.iter().skip(2).take(p_bar_n as usize).sum();
                     revisited as f64 / r.outcome.reachable_cells.max(1) as f64
                 })
                 .collect();
@@ -62,6 +72,8 @@ pub fn estimate_params(campaign: &Campaign, results: &Results) -> Vec<ParamEstim
                 fastest_revisits,
                 runs_found: runs.iter().filter(|r| r.outcome.first_discovery_step.is_some()).count(),
                 runs: runs.len(),
+                run_revisits,
+                p_bar_n,
             }
         })
         .collect()

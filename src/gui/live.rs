@@ -14,6 +14,7 @@ use crate::metrics::RunMetrics;
 use crate::rng::{derive_seed, stream};
 use crate::scenario::{FieldSource, Scenario, ScenarioFile, Team};
 use crate::sim::{RunConfig, Sim, StopRule};
+use crate::performance::Performance;
 use crate::strategy::Algorithm;
 
 /// Everything the side panel can set: one field, one team, the error models, the rules.
@@ -146,6 +147,10 @@ pub struct Sample {
     pub step: u64,
     pub coverage: f64,
     pub victims_found: usize,
+    /// The team's mean effectiveness of coverage U^t (eq 4.9) and mean reward per step so
+    /// far (eq 5.1), over the agents released.
+    pub effectiveness: f64,
+    pub reward_per_step: f64,
 }
 
 /// The run in the window.
@@ -233,12 +238,25 @@ impl Live {
     }
 
     fn sample(&mut self) {
-        let metrics = self.sim.world().resource::<RunMetrics>();
+        let step = self.sim.steps();
+        let world = self.sim.world_mut();
+        let (mut released, mut u, mut earned, mut steps) = (0usize, 0.0, 0.0, 0u64);
+        for p in world.query::<&Performance>().iter(world) {
+            if p.unique_cells > 0 {
+                released += 1;
+                u += p.coverage;
+                earned += p.earned;
+                steps += p.steps as u64;
+            }
+        }
+        let metrics = world.resource::<RunMetrics>();
         let reachable = self.map.reachable_cells().max(1);
         self.trace.push(Sample {
-            step: self.sim.steps(),
+            step,
             coverage: 100.0 * metrics.covered as f64 / reachable as f64,
             victims_found: metrics.discovered,
+            effectiveness: if released == 0 { 0.0 } else { u / released as f64 },
+            reward_per_step: if steps == 0 { 0.0 } else { earned / steps as f64 },
         });
     }
 }

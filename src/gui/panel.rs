@@ -15,7 +15,10 @@ use crate::memory::MemoryMode;
 use crate::metrics::{RunMetrics, STEP_SECONDS};
 use crate::scenario::ScenarioFile;
 use crate::sim::StopRule;
+use crate::performance::Performance;
 use crate::strategy::Algorithm;
+use crate::strategy::daea::Daea;
+use crate::strategy::edaea::Edaea;
 
 /// Width of the side panel in logical pixels.
 pub const PANEL_WIDTH: f32 = 330.0;
@@ -289,16 +292,31 @@ fn inspector(ui: &mut Ui, live: &mut Live) {
             return;
         };
         let strategy = live.settings.algorithm;
+        let mut rows = vec![
+            ("agent", id.to_string()),
+            ("strategy", strategy.name().to_string()),
+            ("state", format!("{state:?}")),
+            ("LED", format!("{led:?}")),
+            ("true pose", format!("({}, {})", pose.0.x, pose.0.y)),
+            ("believed pose", format!("({}, {})", believed.0.x, believed.0.y)),
+            ("steps", steps.0.to_string()),
+        ];
+        if let Some(p) = world.get::<Performance>(e) {
+            rows.push(("Ns, Nr", format!("{}, {}", p.steps, p.unique_cells)));
+            rows.push(("U (eq 4.9)", format!("{:.4}", p.coverage)));
+            rows.push(("reward (eq 5.1)", format!("{:.2}", p.earned)));
+        }
+        if let Some(d) = world.get::<Daea>(e) {
+            rows.push(("DAEA mode", format!("{:?}", d.mode)));
+        }
+        if let Some(x) = world.get::<Edaea>(e) {
+            rows.push(("EDAEA mode", format!("{:?}", x.mode)));
+            rows.push(("belief of pose", format!("{:.3}", x.belief.at(believed.0))));
+            rows.push(("pose corrections", x.corrections.to_string()));
+            rows.push(("fractional Nr", format!("{:.1}", x.unique)));
+        }
         egui::Grid::new("inspector").num_columns(2).show(ui, |ui| {
-            for (k, v) in [
-                ("agent", id.to_string()),
-                ("strategy", strategy.name().to_string()),
-                ("state", format!("{state:?}")),
-                ("LED", format!("{led:?}")),
-                ("true pose", format!("({}, {})", pose.0.x, pose.0.y)),
-                ("believed pose", format!("({}, {})", believed.0.x, believed.0.y)),
-                ("steps", steps.0.to_string()),
-            ] {
+            for (k, v) in rows {
                 ui.label(k);
                 ui.label(v);
                 ui.end_row();
@@ -315,5 +333,16 @@ fn charts(ui: &mut Ui, live: &Live) {
         let victims: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.victims_found as f64]).collect();
         ui.label("victims found over steps");
         Plot::new("victims").height(90.0).include_y(0.0).show(ui, |p| p.line(Line::new("victims", victims)));
+        let u: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.effectiveness]).collect();
+        let r: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.reward_per_step]).collect();
+        ui.label("team mean U (eq 4.9) and reward per step (eq 5.1)");
+        Plot::new("effectiveness")
+            .height(90.0)
+            .include_y(0.0)
+            .include_y(1.0)
+            .show(ui, |p| {
+                p.line(Line::new("U", u));
+                p.line(Line::new("reward/step", r));
+            });
     });
 }

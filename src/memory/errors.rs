@@ -13,7 +13,11 @@ use crate::field::NEIGHBOURS_8;
 use crate::sim::{RunClock, RunConfig, SimStep, StepSet};
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(SimStep, (slip.in_set(StepSet::Slip), (odometry, kidnap).chain().in_set(StepSet::Record).after(record)));
+    // After the arrivals are scored at the poses they were recorded at.
+    app.add_systems(
+        SimStep,
+        (slip.in_set(StepSet::Slip), (odometry, kidnap).chain().in_set(StepSet::Record).after(record).after(crate::metrics::record_arrivals)),
+    );
 }
 
 /// Which errors corrupt the memory-based agents of a run.

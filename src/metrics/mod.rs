@@ -1,5 +1,6 @@
 //! Per-run measures (SPEC §8, §4.2, eq 3.5, 4.1, 4.2): discovery steps, coverage over time,
-//! p_EA, Q_EE in both forms, steps per agent, and the new-cell pmf.
+//! p_EA, Q_EE in both forms, steps per agent, the new-cell pmf, and every agent's U (eq 4.9)
+//! and earned reward (eq 5.1), scored in the same pass over the agents.
 
 mod outcome;
 
@@ -7,7 +8,8 @@ use bevy::prelude::*;
 
 pub use outcome::{COVERAGE_MILESTONES, RunOutcome};
 
-use crate::agent::{Agent, AgentState, Arrived, Pose, StepsTaken};
+use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Pose, StepsTaken};
+use crate::performance::Performance;
 use crate::field::{Discovered, Discovery, Field};
 use crate::mother::Mother;
 use crate::sim::{ResetSet, RunClock, RunConfig, SimReset, SimStep, StepSet, StopReason, StopRule};
@@ -59,18 +61,23 @@ fn clear(mut metrics: ResMut<RunMetrics>) {
     *metrics = RunMetrics::default();
 }
 
-/// Counts arrivals (coverage, visits), victim discoveries, milestones, pmf slots and traces.
-fn record_arrivals(
+/// Counts arrivals (coverage, visits), victim discoveries, milestones, pmf slots and traces,
+/// and scores each agent's step ([`Performance::track`]).
+pub(crate) fn record_arrivals(
     mut field: ResMut<Field>,
     clock: Res<RunClock>,
     config: Res<RunConfig>,
     mut metrics: ResMut<RunMetrics>,
-    agents: Query<(&Agent, &Pose, &Arrived, &StepsTaken)>,
+    mut agents: Query<(&Agent, &Pose, &BelievedPose, &AgentState, &Arrived, &StepsTaken, &mut Performance)>,
     mut victims: Query<&mut Discovered>,
 ) {
     let now = clock.step;
     let mut agent_steps = 0u64;
-    for (agent, pose, arrived, taken) in &agents {
+    let e = config.params.effectiveness();
+    let frame = (field.map().width(), field.map().height());
+    let trace = config.trace_every.is_some_and(|every| now.is_multiple_of(every as u64)).then_some(now);
+    for (agent, pose, believed, state, arrived, taken, mut perf) in &mut agents {
+        perf.track(&e, frame, believed.0, arrived.0, taken.0, state.is_done(), trace);
         agent_steps += taken.0 as u64;
         if !arrived.0 {
             continue;

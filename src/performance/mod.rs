@@ -1,8 +1,8 @@
 //! Performance awareness (Ch 4–5, SPEC §8): every agent's own Ns, Nr and visit counts C
 //! in its believed coordinates, its effectiveness of coverage U (eq 4.9) after each step, and
 //! the reward (eq 5.1) it earns for each step — the on-line metric DAEA and EDAEA steer by,
-//! measured here for every strategy as in Fig 5.2 ("the search agent receives reward after
-//! taking each step").
+//! measured for every strategy as in Fig 5.2 ("the search agent receives reward after taking
+//! each step") by the metrics' Record system, in the same pass over the agents.
 
 mod effectiveness;
 
@@ -10,14 +10,7 @@ use bevy::prelude::*;
 
 pub use effectiveness::Effectiveness;
 
-use crate::agent::{Agent, AgentState, Arrived, BelievedPose, StepsTaken};
-use crate::field::{Field, Pos};
-use crate::sim::{ResetSet, RunClock, RunConfig, SimReset, SimStep, StepSet};
-
-pub(super) fn plugin(app: &mut App) {
-    app.add_systems(SimReset, track.in_set(ResetSet::Record));
-    app.add_systems(SimStep, track.in_set(StepSet::Record));
-}
+use crate::field::Pos;
 
 /// One agent's performance account: Ns, Nr and C (Table 4.1) as its odometry records them,
 /// and what eq 4.9 and 5.1 make of them.
@@ -61,35 +54,28 @@ impl Performance {
     }
 }
 
-/// After the moves: arrivals count as visits of the believed cell, and each step spent in
-/// the field is scored by eq 4.9 and rewarded by eq 5.1.
-fn track(
-    field: Res<Field>,
-    clock: Res<RunClock>,
-    config: Res<RunConfig>,
-    mut agents: Query<(&BelievedPose, &Arrived, &StepsTaken, &AgentState, &mut Performance), With<Agent>>,
-) {
-    let e = config.params.effectiveness();
-    let map = field.map();
-    let trace = config.trace_every.is_some_and(|every| clock.step.is_multiple_of(every as u64));
-    for (believed, arrived, taken, state, mut perf) in &mut agents {
-        let perf = &mut *perf;
-        perf.counts.fit(map.width(), map.height());
-        let here = believed.0;
-        if arrived.0
-            && let Some(c) = perf.counts.get_mut(here)
-        {
+impl Performance {
+    /// After the moves (the metrics' Record system calls this for every agent): an arrival
+    /// counts as a visit of the believed cell `here`, and a step spent in the field is scored
+    /// by eq 4.9 and rewarded by eq 5.1; at a `trace` step the account is sampled at `now`.
+    #[allow(clippy::too_many_arguments)] // one agent's whole step, as the Record system has it
+    pub(crate) fn track(&mut self, e: &Effectiveness, frame: (u32, u32), here: Pos, arrived: bool, taken: u32, done: bool, trace: Option<u64>) {
+        self.counts.fit(frame.0, frame.1);
+        if arrived && let Some(c) = self.counts.get_mut(here) {
             *c = c.saturating_add(1);
-            perf.unique_cells += (*c == 1) as u32;
-            perf.max_visits = perf.max_visits.max(*c);
+            self.unique_cells += (*c == 1) as u32;
+            self.max_visits = self.max_visits.max(*c);
         }
-        if taken.0 != perf.steps {
-            perf.steps = taken.0;
-            perf.coverage = e.coverage(perf.steps as f64, perf.unique_cells as f64);
-            perf.earned += perf.step_reward(&e, here);
+        if taken != self.steps {
+            self.steps = taken;
+            self.coverage = e.coverage(self.steps as f64, self.unique_cells as f64);
+            self.earned += self.step_reward(e, here);
         }
-        if trace && perf.unique_cells > 0 && !state.is_done() {
-            perf.trace.push((clock.step, perf.coverage as f32, perf.earned as f32));
+        if let Some(now) = trace
+            && self.unique_cells > 0
+            && !done
+        {
+            self.trace.push((now, self.coverage as f32, self.earned as f32));
         }
     }
 }
