@@ -51,7 +51,7 @@ fn the_oracle_earns_the_reward_of_eq_5_1_step_by_step() {
 /// agents (significantly, by Welch's test) and within a small factor of the Oracle.
 #[test]
 fn daea_discovers_close_to_the_oracle_and_far_sooner_than_brw() {
-    let mut found = |algorithm| -> Vec<f64> {
+    let found = |algorithm| -> Vec<f64> {
         (0..12u64)
             .flat_map(|f| (0..4u64).map(move |r| (f, r)))
             .map(|(f, r)| {

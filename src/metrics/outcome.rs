@@ -77,29 +77,35 @@ impl RunOutcome {
             .map(|(v, d)| (v.index, d.0.map(|d| d.step)))
             .collect();
         victims.sort_unstable_by_key(|v| v.0);
-        let mut agents: Vec<(u16, u32, Performance, u32, Option<(u32, u32)>)> = world
+        let mut agents: Vec<AgentEnd> = world
             .query::<(&Agent, &StepsTaken, &Performance, &Pose, &BelievedPose, Option<&Edaea>)>()
             .iter(world)
             .map(|(a, s, p, pose, believed, e)| {
                 let d = (pose.0 - believed.0).abs();
-                (a.id, s.0, p.clone(), d.x.max(d.y) as u32, e.map(|e| (e.episodes, e.reached)))
+                AgentEnd {
+                    id: a.id,
+                    steps: s.0,
+                    performance: p.clone(),
+                    pose_error: d.x.max(d.y) as u32,
+                    reach: e.map(|e| (e.episodes, e.reached)),
+                }
             })
             .collect();
-        agents.sort_unstable_by_key(|a| a.0);
-        let mut agent_steps: Vec<u32> = agents.iter().map(|a| a.1).collect();
+        agents.sort_unstable_by_key(|a| a.id);
+        let mut agent_steps: Vec<u32> = agents.iter().map(|a| a.steps).collect();
         agent_steps.resize(tna, 0);
         let mut visit_histogram: Vec<u32> = Vec::new();
         for a in &agents {
-            let h = a.2.visit_histogram();
+            let h = a.performance.visit_histogram();
             visit_histogram.resize(visit_histogram.len().max(h.len()), 0);
             visit_histogram.iter_mut().zip(&h).for_each(|(t, x)| *t += x);
         }
         let frontier_reach = agents
             .iter()
-            .filter_map(|a| a.4)
+            .filter_map(|a| a.reach)
             .reduce(|x, y| (x.0 + y.0, x.1 + y.1));
         let performance_trace = {
-            let mut t: Vec<_> = agents.iter().flat_map(|a| a.2.trace.iter().map(|&(s, u, r)| (s, a.0, u, r))).collect();
+            let mut t: Vec<_> = agents.iter().flat_map(|a| a.performance.trace.iter().map(|&(s, u, r)| (s, a.id, u, r))).collect();
             t.sort_unstable_by_key(|x| (x.0, x.1));
             t
         };
@@ -127,15 +133,26 @@ impl RunOutcome {
             r_sc_m2_per_hour: r_sc,
             pmf: metrics.pmf_with_open_slot(),
             coverage_trace: metrics.coverage_trace,
-            reward: agents.iter().map(|a| a.2.earned).collect(),
-            effectiveness: agents.iter().map(|a| a.2.coverage).collect(),
-            pose_error: agents.iter().map(|a| a.3).collect(),
-            max_visits: agents.iter().map(|a| a.2.max_visits as u32).max().unwrap_or(0),
+            reward: agents.iter().map(|a| a.performance.earned).collect(),
+            effectiveness: agents.iter().map(|a| a.performance.coverage).collect(),
+            pose_error: agents.iter().map(|a| a.pose_error).collect(),
+            max_visits: agents.iter().map(|a| a.performance.max_visits as u32).max().unwrap_or(0),
             visit_histogram,
             frontier_reach,
             performance_trace,
         }
     }
+}
+
+/// What a run's end says of one agent.
+struct AgentEnd {
+    id: u16,
+    steps: u32,
+    performance: Performance,
+    /// Chebyshev distance between the believed and the true pose.
+    pose_error: u32,
+    /// EDAEA's information episodes and those that reached new ground.
+    reach: Option<(u32, u32)>,
 }
 
 fn mean(xs: impl ExactSizeIterator<Item = f64>) -> Option<f64> {

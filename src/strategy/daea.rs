@@ -107,15 +107,7 @@ fn decide(
     let params = &config.params;
     let moves = params.moves();
     for (mut a, perf, mut daea) in &mut agents {
-        if !a.is_active() {
-            continue;
-        }
-        a.intent.0 = None;
-        let memory = &memories.0[a.slot.0];
-        if memory.is_complete() {
-            a.done(params);
-            continue;
-        }
+        let Some(memory) = a.begin(&memories, params) else { continue };
         if let Some(k) = reward_mode(&mut a, perf, memory, params) {
             daea.mode = DaeaMode::Reward;
             a.head(k, moves, params, |_| true);

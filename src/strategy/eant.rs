@@ -89,15 +89,7 @@ fn decide(
     let eight = Moves { eight: true, corner_cutting: params.corner_cutting };
     let cap = field.map().width().max(field.map().height());
     for (mut a, mut eant) in &mut agents {
-        if !a.is_active() {
-            continue;
-        }
-        a.intent.0 = None;
-        let memory = &memories.0[a.slot.0];
-        if memory.is_complete() {
-            a.done(params);
-            continue;
-        }
+        let Some(memory) = a.begin(&memories, params) else { continue };
         let window = a.window;
         if eant.np < params.eant_scatter_steps {
             eant.np += 1;

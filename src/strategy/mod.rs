@@ -27,7 +27,7 @@ use bevy::ecs::query::QueryData;
 
 use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, StepsTaken, Waiting, Window};
 use crate::field::NEIGHBOURS_8;
-use crate::memory::MemorySlot;
+use crate::memory::{Memories, MemoryGrid, MemorySlot};
 use crate::error::Error;
 use crate::rng::SimRng;
 use crate::memory::{Marks, Recall, Slip, slot_for};
@@ -239,6 +239,22 @@ impl ExplorerItem<'_, '_> {
         let moved = Traffic::new(self.agent.id, params).step(k, self.window, moves, &mut self.waiting, &mut self.rng.rng, aside);
         self.intent.0 = moved.map(|m| self.pose.0 + NEIGHBOURS_8[m]);
         moved
+    }
+
+    /// Starts a memory-guided decision: clears the intent and gives the agent's memory, or
+    /// `None` if the agent is not deciding this step or its memory is complete (it is then
+    /// done, §5.5).
+    pub fn begin<'m>(&mut self, memories: &'m Memories, params: &StrategyParams) -> Option<&'m MemoryGrid> {
+        if !self.is_active() {
+            return None;
+        }
+        self.intent.0 = None;
+        let memory = &memories.0[self.slot.0];
+        if memory.is_complete() {
+            self.done(params);
+            return None;
+        }
+        Some(memory)
     }
 
     /// The strategy has nothing left to do.

@@ -89,13 +89,16 @@ impl Edaea {
     }
 }
 
+/// What the filter reads and writes of an EDAEA agent.
+type Localising = (&'static MemorySlot, &'static Window, &'static AgentState, &'static Arrived, &'static mut BelievedPose, &'static mut Edaea);
+
 /// Before the step's sensing is memorised: the Bayes filter follows the move dead reckoning
 /// recorded, corrects it by the window, and the agent books the arrival fractionally.
 fn localise(
     field: Res<Field>,
     config: Res<RunConfig>,
     mut memories: ResMut<Memories>,
-    mut agents: Query<(&MemorySlot, &Window, &AgentState, &Arrived, &mut BelievedPose, &mut Edaea), With<Agent>>,
+    mut agents: Query<Localising, With<Agent>>,
 ) {
     let params = &config.params;
     let t = Transition { side: params.transition_side };
@@ -163,15 +166,7 @@ fn decide(
     let params = &config.params;
     let moves = params.moves();
     for (mut a, mut e) in &mut agents {
-        if !a.is_active() {
-            continue;
-        }
-        a.intent.0 = None;
-        let memory = &memories.0[a.slot.0];
-        if memory.is_complete() {
-            a.done(params);
-            continue;
-        }
+        let Some(memory) = a.begin(&memories, params) else { continue };
         let situation = Situation {
             here: a.believed.0,
             window: a.window,
