@@ -85,7 +85,11 @@ proptest! {
     #[test]
     fn relocated_victims_keep_the_pathways_and_stay_discoverable(params in params(), seed in any::<u64>(), goal in any::<u64>()) {
         let field = generate(&params, seed).unwrap().field;
-        let Ok(moved) = usar::field::relocate_victims(&field, goal) else { return Ok(()) };
+        // A field with no room left for its victims elsewhere is rejected, not passed:
+        // proptest fails the test if that happens too often to be checking anything.
+        let moved = usar::field::relocate_victims(&field, goal);
+        prop_assume!(moved.is_ok());
+        let moved = moved.unwrap();
         prop_assert_eq!(moved.victims().len(), field.victims().len());
         let free = |f: &FieldMap| (0..f.cell_count()).filter(|&i| f.kinds()[i] == CellKind::Free).collect::<Vec<_>>();
         prop_assert_eq!(free(&moved), free(&field), "pathways unchanged, so FDP is");
