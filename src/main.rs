@@ -10,7 +10,7 @@ use clap::{Parser, Subcommand};
 mod cli;
 use serde_json::json;
 
-use usar::campaign::{Campaign, Progress, estimate_params, write_results};
+use usar::campaign::{Campaign, Progress, RunPlan, Shard};
 use usar::error::{Error, Result};
 use usar::field::{Complexity, FieldMap, GeneratorParams, GeneratorStop, files, generate};
 use usar::memory::{ErrorModels, Kidnap, MemoryMode, Odometry};
@@ -123,71 +123,16 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Run a scenario's campaign and write runs.csv, summary.csv, manifest.json and more into DIR.
-    Run {
-        scenario: PathBuf,
-        #[arg(long)]
-        out: PathBuf,
-        /// Worker threads (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
-        /// Overwrite results already in DIR.
-        #[arg(long)]
-        force: bool,
-        /// No progress output.
-        #[arg(long, short)]
-        quiet: bool,
-    },
+    /// Run a scenario's campaign and write runs.csv, summary.csv, manifest.json and more into DIR:
+    /// in parallel, resumable (--resume), or one shard of it (--shard I/N).
+    Run(cli::campaign::RunArgs),
+    /// Join the outputs of a campaign's shards into exactly what one unsharded run writes.
+    Merge(cli::campaign::MergeArgs),
     /// Re-derive n and P of eq 4.9 / 5.1 from a campaign's runs as §4.3.2 does (e.g.
     /// scenes/sec4_3_2_estimate_params.ron: ANT on 70 fields 50x50).
-    EstimateParams {
-        scenario: PathBuf,
-        /// Also write the campaign's results and estimate.json into DIR.
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// Compute P-bar for this n instead of the estimated one (e.g. 7, the dissertation's).
-        #[arg(long)]
-        n: Option<u32>,
-        /// Worker threads (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
-        /// Overwrite results already in DIR.
-        #[arg(long)]
-        force: bool,
-        #[arg(long)]
-        json: bool,
-        /// No progress output.
-        #[arg(long, short)]
-        quiet: bool,
-    },
+    EstimateParams(cli::campaign::EstimateArgs),
     /// Check a scenario file and print what it expands to.
     Validate { scenario: PathBuf },
-}
-
-/// Refuses to write into a directory that already holds results, unless forced.
-fn check_out_dir(out: &std::path::Path, force: bool) -> Result<()> {
-    if out.join("runs.csv").exists() && !force {
-        return Err(Error::input(format!(
-            "{}: already holds results (runs.csv); use --force to overwrite or choose another --out",
-            out.display()
-        )));
-    }
-    if out.exists() && !out.is_dir() {
-        return Err(Error::input(format!("{}: exists and is not a directory", out.display())));
-    }
-    Ok(())
-}
-
-/// Prepares and runs a scenario's campaign on `threads` workers (default: all cores).
-fn run_campaign(scenario: &std::path::Path, threads: Option<usize>, quiet: bool) -> Result<(Campaign, usar::campaign::Results)> {
-    let campaign = Campaign::prepare(ScenarioFile::load(scenario)?)?;
-    let threads = threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    if threads == 0 {
-        return Err(Error::input("--threads must be at least 1"));
-    }
-    let progress = Progress::new(campaign.run_count() as u64, quiet);
-    let results = campaign.run(threads, &progress)?;
-    Ok((campaign, results))
 }
 
 fn parse_size(s: &str) -> std::result::Result<(u32, u32), String> {
@@ -357,48 +302,9 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             }
             Ok(())
         }
-        Some(Command::Run { scenario, out, threads, force, quiet }) => {
-            check_out_dir(&out, force)?;
-            let (campaign, results) = run_campaign(&scenario, threads, quiet)?;
-            write_results(&campaign, &results, &out)?;
-            print!("{}", campaign.summary_text(&results));
-            println!("results in {}", out.display());
-            Ok(())
-        }
-        Some(Command::EstimateParams { scenario, out, n, threads, force, json, quiet }) => {
-            if let Some(out) = &out {
-                check_out_dir(out, force)?;
-            }
-            let (campaign, results) = run_campaign(&scenario, threads, quiet)?;
-            let estimates = estimate_params(&campaign, &results, n);
-            let text = serde_json::to_string_pretty(&estimates).map_err(|e| Error::internal(format!("JSON: {e}")))?;
-            if let Some(out) = &out {
-                write_results(&campaign, &results, out)?;
-                usar::error::write_atomically(&out.join("estimate.json"), (text.clone() + "\n").as_bytes())?;
-            }
-            if json {
-                println!("{text}");
-            } else {
-                for e in &estimates {
-                    println!(
-                        "{}: n = {} (the largest revisit count of each field's fastest run, the largest over {} fields); \
-                         P-bar = {:.3} with n = {} over {} runs ({} found the victim); each run's largest revisit count: \
-                         median {}, 90th percentile {}, max {}. The dissertation: n = 7, P-bar = 0.83.",
-                        e.team,
-                        e.n,
-                        e.fastest_revisits.len(),
-                        e.p_bar,
-                        e.p_bar_n,
-                        e.runs,
-                        e.runs_found,
-                        e.run_revisits[0],
-                        e.run_revisits[1],
-                        e.run_revisits[2]
-                    );
-                }
-            }
-            Ok(())
-        }
+        Some(Command::Run(args)) => cli::campaign::run(&args),
+        Some(Command::Merge(args)) => cli::campaign::merge(&args),
+        Some(Command::EstimateParams(args)) => cli::campaign::estimate(&args),
         Some(Command::Validate { scenario }) => {
             let file = ScenarioFile::load(&scenario)?;
             for source in &file.scenario.fields {
@@ -446,7 +352,9 @@ fn quickstart() -> Result<()> {
     let file = quickstart_or(None)?;
     let campaign = Campaign::prepare(file)?;
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let results = campaign.run(threads, &Progress::new(campaign.run_count() as u64, false))?;
+    let done = std::collections::HashSet::new();
+    let plan = RunPlan { shard: Shard::WHOLE, done: &done, journal: None };
+    let results = campaign.run(threads, &Progress::new(campaign.run_count() as u64, false), &plan)?;
     print!("{}", campaign.summary_text(&results));
     println!("(usar --help lists the commands; `usar run scenes/quickstart.ron --out DIR` writes the results)");
     Ok(())

@@ -3,14 +3,21 @@
 //! count: every run's seed comes from its place in the campaign alone.
 
 mod estimate;
+mod journal;
 mod output;
 mod progress;
 
+use std::collections::HashSet;
+use std::fmt;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::str::FromStr;
 use std::sync::Arc;
 
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 
 pub use estimate::{ParamEstimate, estimate_params};
+pub use journal::{Entry, JOURNAL, Journal, JournalHeader, read_journal};
 pub use output::{Results, write_results};
 pub use progress::Progress;
 
@@ -36,7 +43,7 @@ pub struct CampaignField {
 }
 
 /// A run's place in the campaign.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 pub struct RunKey {
     pub field: usize,
     /// Victim placement index: 0 the field's own, then relocations (§3.3).
@@ -46,11 +53,63 @@ pub struct RunKey {
 }
 
 /// One finished run.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunRecord {
     pub key: RunKey,
     pub seed: u64,
     pub outcome: RunOutcome,
+}
+
+/// A run that panicked: recorded with its seed to reproduce it, and the campaign went on.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FailedRun {
+    pub key: RunKey,
+    pub seed: u64,
+    pub message: String,
+}
+
+/// Part `index` of `count` of a campaign (`--shard I/N`, 1 ≤ I ≤ N): the runs whose ordinal
+/// in key order is `index − 1` modulo `count`. A run's seed and key never depend on it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    pub index: u32,
+    pub count: u32,
+}
+
+impl Shard {
+    pub const WHOLE: Self = Self { index: 1, count: 1 };
+
+    pub fn holds(self, ordinal: usize) -> bool {
+        ordinal % self.count as usize == (self.index - 1) as usize
+    }
+}
+
+impl fmt::Display for Shard {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}/{}", self.index, self.count)
+    }
+}
+
+impl FromStr for Shard {
+    type Err = Error;
+
+    fn from_str(s: &str) -> Result<Self> {
+        let bad = || Error::input(format!("--shard '{s}': expected I/N with 1 <= I <= N, e.g. 2/8"));
+        let (i, n) = s.split_once('/').ok_or_else(bad)?;
+        let (index, count) = (i.trim().parse::<u32>().map_err(|_| bad())?, n.trim().parse::<u32>().map_err(|_| bad())?);
+        if index == 0 || count == 0 || index > count {
+            return Err(bad());
+        }
+        Ok(Self { index, count })
+    }
+}
+
+/// Which runs a call of [`Campaign::run`] does: those of `shard` not already `done`,
+/// appending each to `journal` as it ends.
+pub struct RunPlan<'a> {
+    pub shard: Shard,
+    pub done: &'a HashSet<RunKey>,
+    pub journal: Option<&'a Journal>,
 }
 
 /// A scenario with its fields made, ready to run.
@@ -104,59 +163,95 @@ impl Campaign {
         self.file.scenario.run_count()
     }
 
-    /// Runs every run, `threads` at a time, and returns them in key order.
-    pub fn run(&self, threads: usize, progress: &Progress) -> Result<Results> {
-        let scenario = &self.file.scenario;
-        // A unit reuses one world for several runs of one field and team (a reset is cheaper
-        // than building the cell entities again); small enough to keep both cores busy.
-        const RUNS_PER_UNIT: usize = 16;
-        let mut units = Vec::new();
+    /// Every run's key, in key order (field, goal, run, team): the order of runs.csv.
+    pub fn keys(&self) -> Vec<RunKey> {
+        let s = &self.file.scenario;
+        let mut keys = Vec::with_capacity(self.run_count());
         for field in 0..self.fields.len() {
-            for goal in 0..scenario.goals as usize {
-                for team in 0..scenario.teams.len() {
-                    for first in (0..scenario.runs as usize).step_by(RUNS_PER_UNIT) {
-                        units.push((field, goal, team, first..(first + RUNS_PER_UNIT).min(scenario.runs as usize)));
+            for goal in 0..s.goals as usize {
+                for run in 0..s.runs as usize {
+                    for team in 0..s.teams.len() {
+                        keys.push(RunKey { field, goal, run, team });
                     }
                 }
             }
         }
+        keys
+    }
+
+    /// The keys `plan` asks for: its shard's, less those done.
+    pub fn planned(&self, plan: &RunPlan) -> Vec<RunKey> {
+        self.keys().into_iter().enumerate().filter(|(i, k)| plan.shard.holds(*i) && !plan.done.contains(k)).map(|(_, k)| k).collect()
+    }
+
+    /// Runs what `plan` asks for, `threads` at a time; returns the new runs in key order.
+    /// A run that panics is recorded as failed and its world built again for the next.
+    pub fn run(&self, threads: usize, progress: &Progress, plan: &RunPlan) -> Result<Results> {
+        let scenario = &self.file.scenario;
+        // A unit reuses one world for several runs of one field, goal and team (a reset is
+        // cheaper than building the cell entities again); small enough to keep both cores busy.
+        const RUNS_PER_UNIT: usize = 16;
+        let mut todo = self.planned(plan);
+        todo.sort_by_key(|k| (k.field, k.goal, k.team, k.run));
+        let units: Vec<&[RunKey]> = todo
+            .chunk_by(|a, b| (a.field, a.goal, a.team) == (b.field, b.goal, b.team))
+            .flat_map(|same| same.chunks(RUNS_PER_UNIT))
+            .collect();
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
             .map_err(|e| Error::internal(format!("cannot start {threads} threads: {e}")))?;
         let started = std::time::Instant::now();
-        let chunks: Vec<Vec<RunRecord>> = pool.install(|| {
+        let chunks: Vec<Result<Vec<Entry>>> = pool.install(|| {
             units
                 .par_iter()
-                .map(|(field, goal, team, runs)| {
-                    let config = scenario.run_config(&scenario.teams[*team]);
+                .map(|keys| {
+                    let first = keys[0];
+                    let config = scenario.run_config(&scenario.teams[first.team]);
+                    let map = &self.fields[first.field].goals[first.goal];
                     let mut sim: Option<Sim> = None;
-                    runs.clone()
-                        .map(|run| {
-                            let key = RunKey { field: *field, goal: *goal, run, team: *team };
-                            let seed = self.run_seed(key);
+                    let mut entries = Vec::with_capacity(keys.len());
+                    for &key in keys.iter() {
+                        let seed = self.run_seed(key);
+                        let ran = catch_unwind(AssertUnwindSafe(|| {
                             let sim = match sim.as_mut() {
                                 Some(sim) => {
                                     sim.reset(seed);
                                     sim
                                 }
-                                None => sim.insert(
-                                    Sim::new(self.fields[*field].goals[*goal].clone(), config.clone(), seed)
-                                        .expect("configurations are validated in prepare"),
-                                ),
+                                None => sim.insert(Sim::new(map.clone(), config.clone(), seed).expect("configurations are validated in prepare")),
                             };
-                            let outcome = sim.run();
-                            progress.advance();
-                            RunRecord { key, seed, outcome }
-                        })
-                        .collect()
+                            sim.run()
+                        }));
+                        let entry = match ran {
+                            Ok(outcome) => Entry::Run(Box::new(RunRecord { key, seed, outcome })),
+                            Err(payload) => {
+                                sim = None;
+                                let message = payload
+                                    .downcast_ref::<&str>()
+                                    .map(|s| s.to_string())
+                                    .or_else(|| payload.downcast_ref::<String>().cloned())
+                                    .unwrap_or_else(|| "panic".into());
+                                Entry::Failed(FailedRun { key, seed, message })
+                            }
+                        };
+                        if let Some(journal) = plan.journal {
+                            journal.append(&entry)?;
+                        }
+                        progress.advance();
+                        entries.push(entry);
+                    }
+                    Ok(entries)
                 })
                 .collect()
         });
-        let mut runs: Vec<RunRecord> = chunks.into_iter().flatten().collect();
-        runs.sort_by_key(|r| r.key);
         progress.finish();
-        Ok(Results { runs, wall_seconds: started.elapsed().as_secs_f64(), threads })
+        let mut results = Results { runs: Vec::new(), failed: Vec::new(), wall_seconds: started.elapsed().as_secs_f64(), threads };
+        for chunk in chunks {
+            results.add(chunk?);
+        }
+        results.sort();
+        Ok(results)
     }
 }
 

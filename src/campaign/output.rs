@@ -8,7 +8,7 @@ use std::path::Path;
 
 use serde_json::json;
 
-use super::{Campaign, RunRecord};
+use super::{Campaign, Entry, FailedRun, RunKey, RunRecord, Shard};
 use crate::error::{Error, Result, write_atomically};
 use crate::field::{Complexity, files};
 use crate::metrics::RunOutcome;
@@ -17,8 +17,34 @@ use crate::stats::{Summary, pearson, welch};
 /// The finished runs of a campaign, in key order.
 pub struct Results {
     pub runs: Vec<RunRecord>,
+    pub failed: Vec<FailedRun>,
     pub wall_seconds: f64,
     pub threads: usize,
+}
+
+impl Results {
+    /// Adds journal entries (a resumed campaign's earlier runs, or a shard's).
+    pub fn add(&mut self, entries: impl IntoIterator<Item = Entry>) {
+        for entry in entries {
+            match entry {
+                Entry::Run(r) => self.runs.push(*r),
+                Entry::Failed(f) => self.failed.push(f),
+            }
+        }
+    }
+
+    /// Key order; two records of one run are an error (a shard merged twice).
+    pub fn sort(&mut self) {
+        self.runs.sort_by_key(|r| r.key);
+        self.failed.sort_by_key(|r| r.key);
+    }
+
+    /// The keys present twice, if any.
+    pub fn duplicates(&self) -> Vec<RunKey> {
+        let mut keys: Vec<RunKey> = self.runs.iter().map(|r| r.key).chain(self.failed.iter().map(|f| f.key)).collect();
+        keys.sort_unstable();
+        keys.windows(2).filter(|w| w[0] == w[1]).map(|w| w[0]).collect()
+    }
 }
 
 fn opt<T: ToString>(v: Option<T>) -> String {
@@ -320,7 +346,7 @@ impl Campaign {
         csv_bytes(&header, rows)
     }
 
-    fn manifest(&self, results: &Results) -> String {
+    fn manifest(&self, results: &Results, shards: &[Shard]) -> String {
         let s = &self.file.scenario;
         let m = json!({
             "program": "usar",
@@ -333,7 +359,8 @@ impl Campaign {
             "runs_per_field": s.runs,
             "teams": s.teams.iter().map(|t| t.label()).collect::<Vec<_>>(),
             "runs": results.runs.len(),
-            "shards_done": ["1/1"],
+            "failed_runs": results.failed.iter().map(|f| json!({"key": f.key, "seed": f.seed, "message": f.message})).collect::<Vec<_>>(),
+            "shards_done": shards.iter().map(Shard::to_string).collect::<Vec<_>>(),
             "threads": results.threads,
             "wall_seconds": results.wall_seconds,
         });
@@ -356,6 +383,12 @@ impl Campaign {
             results.wall_seconds,
             results.threads
         );
+        if !results.failed.is_empty() {
+            let _ = writeln!(out, "{} runs failed (a panic); their keys and seeds are in manifest.json:", results.failed.len());
+            for f in results.failed.iter().take(5) {
+                let _ = writeln!(out, "  field {} goal {} run {} team {}, seed {}: {}", f.key.field, f.key.goal, f.key.run, f.key.team, f.seed, f.message);
+            }
+        }
         let _ = writeln!(
             out,
             "{:<21} {:>6} {:>22} {:>12} {:>9} {:>8} {:>8} {:>8}",
@@ -442,7 +475,7 @@ pub struct Correlation {
 }
 
 /// Writes every output file of a campaign into `dir` (created if needed).
-pub fn write_results(campaign: &Campaign, results: &Results, dir: &Path) -> Result<()> {
+pub fn write_results(campaign: &Campaign, results: &Results, dir: &Path, shards: &[Shard]) -> Result<()> {
     let fields_dir = dir.join("fields");
     std::fs::create_dir_all(&fields_dir)
         .map_err(|e| Error::internal(format!("{}: cannot create: {e}", fields_dir.display())))?;
@@ -458,7 +491,7 @@ pub fn write_results(campaign: &Campaign, results: &Results, dir: &Path) -> Resu
         write_atomically(&dir.join("coverage.csv"), &campaign.coverage_csv(results)?)?;
         write_atomically(&dir.join("performance.csv"), &campaign.performance_csv(results)?)?;
     }
-    write_atomically(&dir.join("manifest.json"), campaign.manifest(results).as_bytes())?;
+    write_atomically(&dir.join("manifest.json"), campaign.manifest(results, shards).as_bytes())?;
     // runs.csv last: its presence marks a complete campaign directory.
     write_atomically(&dir.join("runs.csv"), &campaign.runs_csv(results)?)
 }

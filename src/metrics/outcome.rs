@@ -1,7 +1,7 @@
 //! The result of one run, as `usar sim --json` prints it and `runs.csv` stores it.
 
 use bevy::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::{CELL_AREA_M2, RunMetrics, STEP_SECONDS};
 use crate::agent::{Agent, BelievedPose, Pose, StepsTaken};
@@ -14,7 +14,7 @@ use crate::sim::{RunClock, RunConfig, StopReason};
 pub const COVERAGE_MILESTONES: [f64; 5] = [0.5, 0.6, 0.9, 0.95, 1.0];
 
 /// The metrics of SPEC §8 for one run.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunOutcome {
     pub steps: u64,
     pub stop_reason: Option<StopReason>,
