@@ -14,6 +14,7 @@ pub mod memory;
 pub mod metrics;
 pub mod mother;
 pub mod performance;
+pub mod report;
 pub mod rng;
 pub mod scenario;
 pub mod sim;

@@ -128,6 +128,9 @@ enum Command {
     Run(cli::campaign::RunArgs),
     /// Join the outputs of a campaign's shards into exactly what one unsharded run writes.
     Merge(cli::campaign::MergeArgs),
+    /// Write report.md with figures (plots/*.png, *.svg), tables, Welch's tests and the
+    /// dissertation's numbers beside ours, into a campaign's directory.
+    Report(cli::campaign::ReportArgs),
     /// Re-derive n and P of eq 4.9 / 5.1 from a campaign's runs as §4.3.2 does (e.g.
     /// scenes/sec4_3_2_estimate_params.ron: ANT on 70 fields 50x50).
     EstimateParams(cli::campaign::EstimateArgs),
@@ -304,6 +307,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
         }
         Some(Command::Run(args)) => cli::campaign::run(&args),
         Some(Command::Merge(args)) => cli::campaign::merge(&args),
+        Some(Command::Report(args)) => cli::campaign::report(&args),
         Some(Command::EstimateParams(args)) => cli::campaign::estimate(&args),
         Some(Command::Validate { scenario }) => {
             let file = ScenarioFile::load(&scenario)?;

@@ -139,15 +139,16 @@ pub fn run(args: &RunArgs) -> Result<()> {
     Ok(())
 }
 
-/// `usar merge`: the shards' journals joined into the outputs one unsharded run gives.
-pub fn merge(args: &MergeArgs) -> Result<()> {
-    check_out_dir(&args.out, args.force)?;
+/// Reads the journals of `dirs` (one campaign, or shards of it) and the scenario they ran:
+/// the campaign, its runs and the shards they came from. Refuses mixed scenarios, a scenario
+/// changed since, and runs present twice.
+fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>) -> Result<(Campaign, Results, Vec<Shard>)> {
     let mut parts = Vec::new();
-    for dir in &args.dirs {
+    for dir in dirs {
         let (header, entries, _) = read_journal(&dir.join(JOURNAL))?;
         parts.push((dir, header, entries));
     }
-    let first = &parts[0].1;
+    let first = parts[0].1.clone();
     for (dir, h, _) in &parts[1..] {
         if h.scenario_hash != first.scenario_hash {
             return Err(Error::input(format!(
@@ -159,11 +160,11 @@ pub fn merge(args: &MergeArgs) -> Result<()> {
             )));
         }
     }
-    let path = args.scenario.clone().unwrap_or_else(|| first.scenario_file.clone());
+    let path = scenario.map_or_else(|| first.scenario_file.clone(), Path::to_path_buf);
     let file = ScenarioFile::load(&path)?;
     if file.hash != first.scenario_hash {
         return Err(Error::input(format!(
-            "{}: hash {} differs from the shards' {}: the scenario changed since they ran",
+            "{}: hash {} differs from the runs' {}: the scenario changed since they ran (--scenario gives its old copy)",
             path.display(),
             file.hash,
             first.scenario_hash
@@ -179,6 +180,13 @@ pub fn merge(args: &MergeArgs) -> Result<()> {
     if let Some(key) = results.duplicates().first() {
         return Err(Error::input(format!("run {key:?} is in more than one of the directories (a shard given twice?)")));
     }
+    Ok((campaign, results, shards))
+}
+
+/// `usar merge`: the shards' journals joined into the outputs one unsharded run gives.
+pub fn merge(args: &MergeArgs) -> Result<()> {
+    check_out_dir(&args.out, args.force)?;
+    let (campaign, results, shards) = load_runs(&args.dirs, args.scenario.as_deref())?;
     let missing = campaign.run_count() - results.runs.len() - results.failed.len();
     if missing > 0 {
         let listed: Vec<String> = shards.iter().map(Shard::to_string).collect();
@@ -198,6 +206,24 @@ pub fn merge(args: &MergeArgs) -> Result<()> {
     write_results(&campaign, &results, &args.out, &shards)?;
     print!("{}", campaign.summary_text(&results));
     println!("merged {} directories into {}", args.dirs.len(), args.out.display());
+    Ok(())
+}
+
+/// Options of `usar report`.
+#[derive(clap::Args, Debug)]
+pub struct ReportArgs {
+    /// A directory written by `usar run` or `usar merge`.
+    pub dir: PathBuf,
+    /// The scenario file, if not at the path the runs recorded (its hash must match).
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+}
+
+/// `usar report`: report.md and plots/ in the campaign's directory.
+pub fn report(args: &ReportArgs) -> Result<()> {
+    let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref())?;
+    let path = usar::report::write_report(&campaign, &results, &args.dir)?;
+    println!("wrote {} ({} runs)", path.display(), results.runs.len());
     Ok(())
 }
 

@@ -1,0 +1,133 @@
+//! What the dissertation states for each experiment, beside what the campaign gives (SPEC §9).
+//! Claims are keyed by the scene's name; a scene of one's own has none.
+
+use crate::campaign::{Campaign, Results, estimate_params};
+use crate::stats::Summary;
+use crate::strategy::Algorithm;
+
+/// One stated result beside ours.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Claim {
+    pub what: String,
+    pub dissertation: String,
+    pub ours: String,
+    pub difference: String,
+}
+
+struct View<'a> {
+    campaign: &'a Campaign,
+    results: &'a Results,
+}
+
+impl View<'_> {
+    fn team(&self, a: Algorithm) -> Option<usize> {
+        self.campaign.file.scenario.teams.iter().position(|t| t.algorithm == a)
+    }
+
+    fn values(&self, t: usize, f: impl Fn(&crate::metrics::RunOutcome) -> Option<f64>) -> Vec<f64> {
+        self.results.runs.iter().filter(|r| r.key.team == t).filter_map(|r| f(&r.outcome)).collect()
+    }
+
+    fn discovery(&self, a: Algorithm) -> Option<f64> {
+        Summary::of(&self.values(self.team(a)?, |o| o.first_discovery_step.map(|s| s as f64))).map(|s| s.mean)
+    }
+
+    fn completion(&self, a: Algorithm) -> Option<f64> {
+        let xs = self.values(self.team(a)?, |o| Some((o.coverage >= 1.0) as u32 as f64));
+        Summary::of(&xs).map(|s| s.mean)
+    }
+
+    fn correlation(&self, a: Algorithm, against: &str) -> Option<(f64, f64)> {
+        let t = self.team(a)?;
+        self.campaign.correlations(self.results).into_iter().find(|c| c.team == t && c.against == against).map(|c| (c.r, c.p))
+    }
+
+    /// The team with the lowest mean discovery among all but the Oracle.
+    fn fastest_explorer(&self) -> Option<(String, f64)> {
+        let teams = &self.campaign.file.scenario.teams;
+        teams
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| t.algorithm != Algorithm::Oracle)
+            .filter_map(|(i, t)| Summary::of(&self.values(i, |o| o.first_discovery_step.map(|s| s as f64))).map(|s| (t.label(), s.mean)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+    }
+}
+
+fn claim(what: &str, dissertation: &str, ours: String, difference: String) -> Claim {
+    Claim { what: what.into(), dissertation: dissertation.into(), ours, difference }
+}
+
+fn sign(r: f64) -> &'static str {
+    if r > 0.0 { "positive" } else { "negative" }
+}
+
+fn correlation_claim(v: &View, a: Algorithm, against: &str, stated: &str, expect_positive: bool) -> Option<Claim> {
+    let (r, p) = v.correlation(a, against)?;
+    let agrees = (r > 0.0) == expect_positive && p < 0.05;
+    Some(claim(
+        &format!("{} mean discovery against {}", a.name(), against.to_uppercase()),
+        stated,
+        format!("r = {r:+.3} (p = {p:.2e})"),
+        if agrees { "same sign, significant".into() } else { format!("{} and {}", sign(r), if p < 0.05 { "significant" } else { "not significant" }) },
+    ))
+}
+
+/// The dissertation's stated results for this campaign's scene, beside ours.
+pub fn claims(campaign: &Campaign, results: &Results) -> Vec<Claim> {
+    let v = View { campaign, results };
+    let pct = |x: f64| format!("{:.1} %", 100.0 * x);
+    let mut out = Vec::new();
+    match campaign.file.scenario.name.as_str() {
+        "fig3_5_fdp_vs_brw" | "fig3_5_any_fdp" => {
+            out.extend(correlation_claim(&v, Algorithm::Brw, "fdp", "positive (§3.2.2, Fig 3.5)", true));
+            out.extend(correlation_claim(&v, Algorithm::Brw, "fdo", "negative (§3.2.2, Fig 3.5)", false));
+        }
+        "fig3_8_tree_ant_brw_oracle" => {
+            out.extend(correlation_claim(&v, Algorithm::Ant, "fdp", "rises with FDP (Fig 3.8)", true));
+            out.extend(correlation_claim(&v, Algorithm::Tree, "fdp", "rises with FDP (Fig 3.8)", true));
+        }
+        "fig5_1_discovery_33" => {
+            if let Some((team, mean)) = v.fastest_explorer() {
+                let bm = v.discovery(Algorithm::BrickMortar).unwrap_or(f64::NAN);
+                out.push(claim("fastest team after the Oracle", "B&M", format!("{team} ({mean:.1} steps)"), if team.starts_with("brick-mortar") { "as stated".into() } else { format!("B&M: {bm:.1}") }));
+            }
+            if let (Some(d), Some(o), Some(b)) = (v.discovery(Algorithm::Daea), v.discovery(Algorithm::Oracle), v.discovery(Algorithm::Brw)) {
+                out.push(claim("DAEA against the Oracle", "\"very close\"", format!("{:.2} × the Oracle's time", d / o), format!("{:.1} steps more", d - o)));
+                out.push(claim("DAEA against BRW", "significantly faster, p < 0.008", format!("{:.3} × BRW's time", d / b), "see the Welch table".into()));
+            }
+        }
+        "sec5_3_bm_completion_with_error" => {
+            if let Some(c) = v.completion(Algorithm::BrickMortar) {
+                out.push(claim("B&M runs covering every cell under the 6.6 % error", "17 of 100 (17 %)", pct(c), format!("{:+.1} points", 100.0 * c - 17.0)));
+            }
+            if let Some(c) = v.completion(Algorithm::HybridBrickMortar) {
+                out.push(claim("Hybrid B&M runs covering every cell", "\"cannot promise a full coverage\"", pct(c), "–".into()));
+            }
+        }
+        "fig5_4_odometry_error" => {
+            if let (Some(e), Some(h)) = (v.discovery(Algorithm::Edaea), v.discovery(Algorithm::HybridBrickMortar)) {
+                out.push(claim("EDAEA against Hybrid B&M", "EDAEA deals with the uncertainty better", format!("EDAEA {e:.1}, Hybrid B&M {h:.1} steps"), format!("EDAEA {:.2} × Hybrid's time", e / h)));
+            }
+        }
+        "sec5_4_2_frontier_reach" => {
+            if let Some(t) = v.team(Algorithm::Edaea) {
+                let xs = v.values(t, |o| o.frontier_reach_share());
+                if let Some(s) = Summary::of(&xs) {
+                    out.push(claim("information episodes reaching new ground (48 points, 4 actions)", "77.6 %", pct(s.mean), format!("{:+.1} points", 100.0 * s.mean - 77.6)));
+                }
+            }
+        }
+        "sec4_3_2_estimate_params" => {
+            for e in estimate_params(campaign, results, None) {
+                out.push(claim("n, the revisit limit", "7", e.n.to_string(), format!("{:+}", e.n as i64 - 7)));
+                out.push(claim("P-bar, the revisit probability", "0.83", format!("{:.3}", e.p_bar), format!("{:+.3}", e.p_bar - 0.83)));
+            }
+            for e in estimate_params(campaign, results, Some(7)) {
+                out.push(claim("P-bar with n = 7", "0.83", format!("{:.3}", e.p_bar), format!("{:+.3}", e.p_bar - 0.83)));
+            }
+        }
+        _ => {}
+    }
+    out
+}

@@ -1,0 +1,190 @@
+//! `usar report DIR`: a campaign's `report.md` with its figures (`plots/*.png` and `*.svg`):
+//! per-field means with standard-deviation bars against FDP as the dissertation draws them,
+//! coverage over time and the new-cell pmf; the summary, Welch's tests and correlations; and
+//! beside them the dissertation's own numbers for the experiment (SPEC §9) with the
+//! difference.
+
+mod claims;
+mod figures;
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+pub use claims::{Claim, claims};
+pub use figures::{Figure, Series, Style, draw};
+
+use crate::campaign::{Campaign, Results};
+use crate::error::{Error, Result, write_atomically};
+use crate::stats::Summary;
+
+/// The runs of team `t`.
+fn team_runs<'a>(results: &'a Results, t: usize) -> impl Iterator<Item = &'a crate::campaign::RunRecord> {
+    results.runs.iter().filter(move |r| r.key.team == t)
+}
+
+/// Per team, per field: (FDP, mean, sd) of the first-discovery step over the runs that found a victim.
+pub fn discovery_by_fdp(campaign: &Campaign, results: &Results) -> Vec<Series> {
+    campaign
+        .file
+        .scenario
+        .teams
+        .iter()
+        .enumerate()
+        .map(|(t, team)| {
+            let points = campaign
+                .fields
+                .iter()
+                .filter_map(|f| {
+                    let xs: Vec<f64> = team_runs(results, t)
+                        .filter(|r| r.key.field == f.index)
+                        .filter_map(|r| r.outcome.first_discovery_step.map(|s| s as f64))
+                        .collect();
+                    Summary::of(&xs).map(|s| (f.complexity.fdp, s.mean, s.std))
+                })
+                .collect();
+            Series { name: team.label(), points }
+        })
+        .collect()
+}
+
+/// Per team, the mean covered share at each traced step; a run that ended counts with its
+/// final coverage from then on.
+fn coverage_over_time(campaign: &Campaign, results: &Results) -> Vec<Series> {
+    let teams = &campaign.file.scenario.teams;
+    teams
+        .iter()
+        .enumerate()
+        .filter_map(|(t, team)| {
+            let runs: Vec<_> = team_runs(results, t).filter(|r| !r.outcome.coverage_trace.is_empty()).collect();
+            let steps: Vec<u64> = runs.iter().max_by_key(|r| r.outcome.coverage_trace.len())?.outcome.coverage_trace.iter().map(|s| s.0).collect();
+            let points = steps
+                .iter()
+                .enumerate()
+                .map(|(i, &step)| {
+                    let shares: f64 = runs
+                        .iter()
+                        .map(|r| {
+                            let trace = &r.outcome.coverage_trace;
+                            let cells = trace.get(i).map_or(r.outcome.covered_cells, |s| s.1);
+                            cells as f64 / r.outcome.reachable_cells.max(1) as f64
+                        })
+                        .sum();
+                    (step as f64, 100.0 * shares / runs.len() as f64, 0.0)
+                })
+                .collect();
+            Some(Series { name: team.label(), points })
+        })
+        .collect()
+}
+
+/// Per team, the mean new-cell probability per pmf slot over the runs that lasted into it (eq 3.5).
+fn pmf(campaign: &Campaign, results: &Results) -> Vec<Series> {
+    let slot = campaign.file.scenario.pmf_slot as f64;
+    campaign
+        .file
+        .scenario
+        .teams
+        .iter()
+        .enumerate()
+        .map(|(t, team)| {
+            let mut sums: Vec<(f64, usize)> = Vec::new();
+            for r in team_runs(results, t) {
+                for (i, &p) in r.outcome.pmf.iter().enumerate() {
+                    if sums.len() <= i {
+                        sums.push((0.0, 0));
+                    }
+                    sums[i].0 += p;
+                    sums[i].1 += 1;
+                }
+            }
+            let points = sums.iter().enumerate().map(|(i, &(s, n))| ((i as f64 + 1.0) * slot, s / n as f64, 0.0)).collect();
+            Series { name: team.label(), points }
+        })
+        .collect()
+}
+
+/// Writes `report.md` and `plots/` into `dir`; returns the report's path.
+pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Result<std::path::PathBuf> {
+    let s = &campaign.file.scenario;
+    let plots = dir.join("plots");
+    std::fs::create_dir_all(&plots).map_err(|e| Error::internal(format!("{}: cannot create: {e}", plots.display())))?;
+    let mut md = String::new();
+    let _ = writeln!(md, "# {}\n", s.name);
+    if !s.description.is_empty() {
+        let _ = writeln!(md, "{}\n", s.description);
+    }
+    let _ = writeln!(
+        md,
+        "Scenario `{}` (hash {}): {} fields × {} goal placements × {} runs × {} teams = {} runs{}.\n",
+        campaign.file.path.display(),
+        campaign.file.hash,
+        campaign.fields.len(),
+        s.goals,
+        s.runs,
+        s.teams.len(),
+        results.runs.len(),
+        if results.failed.is_empty() { String::new() } else { format!(", {} failed", results.failed.len()) }
+    );
+    let claims = claims(campaign, results);
+    if !claims.is_empty() {
+        let _ = writeln!(md, "## Beside the dissertation\n\n| claim | dissertation | usar | difference |\n| --- | --- | --- | --- |");
+        for c in &claims {
+            let _ = writeln!(md, "| {} | {} | {} | {} |", c.what, c.dissertation, c.ours, c.difference);
+        }
+        md.push('\n');
+    }
+    let _ = writeln!(md, "## Teams\n\n| team | runs | found | first discovery mean (sd) | 95 % CI | steps | coverage | reward/step |\n| --- | --- | --- | --- | --- | --- | --- | --- |");
+    for (t, team) in s.teams.iter().enumerate() {
+        let runs: Vec<_> = team_runs(results, t).collect();
+        let disc: Vec<f64> = runs.iter().filter_map(|r| r.outcome.first_discovery_step.map(|x| x as f64)).collect();
+        let mean = |xs: Vec<f64>| Summary::of(&xs).map_or(f64::NAN, |s| s.mean);
+        let d = Summary::of(&disc);
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {:.1} | {:.3} | {:.4} |",
+            team.label(),
+            runs.len(),
+            disc.len(),
+            d.map_or("–".into(), |d| format!("{:.1} ({:.1})", d.mean, d.std)),
+            d.map_or("–".into(), |d| format!("{:.1} – {:.1}", d.ci95.0, d.ci95.1)),
+            mean(runs.iter().map(|r| r.outcome.steps as f64).collect()),
+            mean(runs.iter().map(|r| r.outcome.coverage).collect()),
+            mean(runs.iter().filter_map(|r| r.outcome.reward_per_step()).collect()),
+        );
+    }
+    md.push('\n');
+    if campaign.fields.len() >= 2 {
+        let series = discovery_by_fdp(campaign, results);
+        draw(&Figure { title: &format!("{}: first discovery against FDP", s.name), x_label: "FDP (box-counting fractal dimension of the pathways)", y_label: "time steps to the first victim (mean ± sd, log)", style: Style::ErrorBars, series: &series }, &plots.join("discovery_vs_fdp"))?;
+        let _ = writeln!(md, "## First discovery against FDP\n\nEach point is one field's mean over its runs, with ±1 standard deviation.\n\n![first discovery against FDP](plots/discovery_vs_fdp.png)\n");
+    }
+    let coverage = coverage_over_time(campaign, results);
+    if !coverage.is_empty() {
+        draw(&Figure { title: &format!("{}: coverage over time", s.name), x_label: "time step", y_label: "reachable cells stood on (%)", style: Style::Lines, series: &coverage }, &plots.join("coverage"))?;
+        let _ = writeln!(md, "## Coverage over time\n\nMean over the runs; a run that has ended counts with its final coverage.\n\n![coverage over time](plots/coverage.png)\n");
+    }
+    let pmf = pmf(campaign, results);
+    if pmf.iter().any(|p| p.points.len() > 1) {
+        draw(&Figure { title: &format!("{}: probability of a new cell per slot (eq 3.5)", s.name), x_label: "time step (end of slot)", y_label: "new cells per agent-step", style: Style::Lines, series: &pmf }, &plots.join("pmf"))?;
+        let _ = writeln!(md, "## New-cell pmf (eq 3.5)\n\n![pmf](plots/pmf.png)\n");
+    }
+    let corr = campaign.correlations(results);
+    if !corr.is_empty() {
+        let _ = writeln!(md, "## Mean first discovery per field against complexity\n\n| team | index | Pearson r | p | fields |\n| --- | --- | --- | --- | --- |");
+        for c in corr {
+            let _ = writeln!(md, "| {} | {} | {:+.3} | {:.2e} | {} |", s.teams[c.team].label(), c.against.to_uppercase(), c.r, c.p, c.fields);
+        }
+        md.push('\n');
+    }
+    let pairs = campaign.comparisons(results);
+    if !pairs.is_empty() {
+        let _ = writeln!(md, "## Teams compared (Welch's t-test on the first-discovery step)\n\n| team A | team B | mean A | mean B | A / B | t | df | p |\n| --- | --- | --- | --- | --- | --- | --- | --- |");
+        for c in pairs {
+            let _ = writeln!(md, "| {} | {} | {:.1} | {:.1} | {:.3} | {:+.2} | {:.0} | {:.2e} |", s.teams[c.a].label(), s.teams[c.b].label(), c.mean_a, c.mean_b, c.mean_a / c.mean_b, c.t, c.df, c.p);
+        }
+        md.push('\n');
+    }
+    let path = dir.join("report.md");
+    write_atomically(&path, md.as_bytes())?;
+    Ok(path)
+}
