@@ -131,6 +131,11 @@ enum Command {
     /// Write report.md with figures (plots/*.png, *.svg), tables, Welch's tests and the
     /// dissertation's numbers beside ours, into a campaign's directory.
     Report(cli::campaign::ReportArgs),
+    /// Re-estimate W of the BRW benchmark (Alg 5, eq 4.13, y = w0 + w1 / PSD) from a campaign's
+    /// BRW runs by least squares (ridge with --lambda).
+    FitBenchmark(cli::campaign::FitArgs),
+    /// Run every experiment of the dissertation (scenes/thesis.ron) and write one report.
+    Thesis(cli::campaign::ThesisArgs),
     /// Re-derive n and P of eq 4.9 / 5.1 from a campaign's runs as §4.3.2 does (e.g.
     /// scenes/sec4_3_2_estimate_params.ron: ANT on 70 fields 50x50).
     EstimateParams(cli::campaign::EstimateArgs),
@@ -308,6 +313,8 @@ fn dispatch(command: Option<Command>) -> Result<()> {
         Some(Command::Run(args)) => cli::campaign::run(&args),
         Some(Command::Merge(args)) => cli::campaign::merge(&args),
         Some(Command::Report(args)) => cli::campaign::report(&args),
+        Some(Command::FitBenchmark(args)) => cli::campaign::fit_benchmark(&args),
+        Some(Command::Thesis(args)) => cli::campaign::thesis(&args),
         Some(Command::EstimateParams(args)) => cli::campaign::estimate(&args),
         Some(Command::Validate { scenario }) => {
             let file = ScenarioFile::load(&scenario)?;

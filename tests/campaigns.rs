@@ -113,3 +113,33 @@ fn a_campaign_killed_and_resumed_loses_and_duplicates_no_run() {
     let wrong = usar(&["run", &other, "--out", killed.to_str().unwrap(), "--resume"]);
     assert_eq!(wrong.status.code(), Some(2));
 }
+
+#[test]
+fn report_and_benchmark_fit_read_a_campaign_directory() {
+    let dir = scratch("report");
+    let scene = scenario(&dir, 6);
+    let out = dir.join("out");
+    ok(&["run", &scene, "--out", out.to_str().unwrap(), "-q"]);
+    ok(&["report", out.to_str().unwrap()]);
+    let md = String::from_utf8(read(out.join("report.md"))).unwrap();
+    for section in ["## Teams", "## First discovery against FDP", "## Teams compared (Welch's t-test", "| brw-2 |", "| ant-2 |"] {
+        assert!(md.contains(section), "report.md lacks {section}");
+    }
+    for plot in ["discovery_vs_fdp", "pmf"] {
+        let png = read(out.join("plots").join(format!("{plot}.png")));
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{plot}.png is a PNG");
+        assert!(png.len() > 5_000, "{plot}.png has a drawing in it");
+        let svg = String::from_utf8(read(out.join("plots").join(format!("{plot}.svg")))).unwrap();
+        assert!(svg.contains("<svg") && svg.contains("brw-2"), "{plot}.svg has its legend");
+    }
+    let fit = usar(&["fit-benchmark", out.to_str().unwrap(), "--json"]);
+    assert!(fit.status.success(), "{}", String::from_utf8_lossy(&fit.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&fit.stdout).unwrap();
+    assert_eq!(json["team"], "brw-2");
+    assert_eq!(json["fitted"]["fields"], 5);
+    assert!(json["fitted"]["r2"].as_f64().unwrap() >= json["dissertation"]["r2"].as_f64().unwrap(), "least squares fits its own data best");
+    // A directory without a journal is bad input, named.
+    let none = usar(&["report", dir.to_str().unwrap()]);
+    assert_eq!(none.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&none.stderr).contains("runs.jsonl"));
+}

@@ -9,6 +9,7 @@
 use serde::Serialize;
 
 use super::{Campaign, Results};
+use crate::error::{Error, Result};
 
 /// The estimate for one team of a campaign.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -78,3 +79,38 @@ pub fn estimate_params(campaign: &Campaign, results: &Results, fixed_n: Option<u
         })
         .collect()
 }
+
+/// The BRW benchmark (Alg 5) fitted to a campaign: per field, the mean first discovery of
+/// the BRW team against 1 / P(f); beside it the dissertation's W on the same fields.
+#[derive(Debug, Clone, Serialize)]
+pub struct BenchmarkFit {
+    pub team: String,
+    pub lambda: f64,
+    pub fitted: crate::metrics::benchmark::Fit,
+    pub dissertation: crate::metrics::benchmark::Fit,
+}
+
+/// Fits W for team `team` (by label; default the first BRW team), ridge penalty `lambda`.
+pub fn benchmark_fit(campaign: &Campaign, results: &Results, team: Option<&str>, lambda: f64) -> Result<BenchmarkFit> {
+    use crate::metrics::benchmark;
+    let teams = &campaign.file.scenario.teams;
+    let t = match team {
+        Some(name) => teams.iter().position(|t| t.label() == name).ok_or_else(|| Error::input(format!("no team '{name}' in the campaign")))?,
+        None => teams
+            .iter()
+            .position(|t| t.algorithm == crate::strategy::Algorithm::Brw)
+            .ok_or_else(|| Error::input("the campaign has no BRW team to fit the benchmark to"))?,
+    };
+    let (mut xs, mut ys) = (Vec::new(), Vec::new());
+    for f in &campaign.fields {
+        let found: Vec<f64> =
+            results.runs.iter().filter(|r| r.key.team == t && r.key.field == f.index).filter_map(|r| r.outcome.first_discovery_step.map(|s| s as f64)).collect();
+        if !found.is_empty() {
+            xs.push(1.0 / benchmark::psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp_2d));
+            ys.push(found.iter().sum::<f64>() / found.len() as f64);
+        }
+    }
+    let fitted = benchmark::fit(&xs, &ys, lambda).ok_or_else(|| Error::input("fewer than 2 fields with a discovery: nothing to fit"))?;
+    Ok(BenchmarkFit { team: teams[t].label(), lambda, fitted, dissertation: benchmark::score(benchmark::DISSERTATION_W, &xs, &ys) })
+}
+

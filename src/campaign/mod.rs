@@ -16,7 +16,7 @@ use std::sync::Arc;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-pub use estimate::{ParamEstimate, estimate_params};
+pub use estimate::{BenchmarkFit, ParamEstimate, benchmark_fit, estimate_params};
 pub use journal::{Entry, JOURNAL, Journal, JournalHeader, read_journal};
 pub use output::{Results, write_results};
 pub use progress::Progress;

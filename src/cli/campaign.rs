@@ -5,8 +5,8 @@ use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
 use usar::campaign::{
-    Campaign, Entry, JOURNAL, Journal, JournalHeader, Progress, Results, RunKey, RunPlan, Shard, estimate_params, read_journal,
-    write_results,
+    Campaign, Entry, JOURNAL, Journal, JournalHeader, Progress, Results, RunKey, RunPlan, Shard, benchmark_fit, estimate_params,
+    read_journal, write_results,
 };
 use usar::error::{Error, Result, write_atomically};
 use usar::scenario::ScenarioFile;
@@ -109,8 +109,8 @@ fn execute(campaign: &Campaign, threads: Option<usize>, quiet: bool, plan: &RunP
     campaign.run(threads, &progress, plan)
 }
 
-/// `usar run`.
-pub fn run(args: &RunArgs) -> Result<()> {
+/// Runs (or resumes) a campaign into `args.out` and writes its outputs.
+fn run_into(args: &RunArgs) -> Result<(Campaign, Results)> {
     let campaign = Campaign::prepare(ScenarioFile::load(&args.scenario)?)?;
     let shard = args.shard.unwrap_or(Shard::WHOLE);
     let header = header(&campaign, shard);
@@ -134,8 +134,101 @@ pub fn run(args: &RunArgs) -> Result<()> {
     results.add(earlier);
     results.sort();
     write_results(&campaign, &results, &args.out, &[shard])?;
+    Ok((campaign, results))
+}
+
+/// `usar run`.
+pub fn run(args: &RunArgs) -> Result<()> {
+    let (campaign, results) = run_into(args)?;
     print!("{}", campaign.summary_text(&results));
     println!("results in {}", args.out.display());
+    Ok(())
+}
+
+/// The dissertation's experiments as one campaign: `scenes/thesis.ron`.
+#[derive(Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Thesis {
+    name: String,
+    /// Scene files, relative to the list's folder.
+    scenes: Vec<PathBuf>,
+}
+
+/// Options of `usar thesis`.
+#[derive(clap::Args, Debug)]
+pub struct ThesisArgs {
+    /// The list of scenes.
+    #[arg(default_value = "scenes/thesis.ron")]
+    pub list: PathBuf,
+    /// One directory per scene, and report.md over them all.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Skip scenes already complete in DIR and resume a scene cut short.
+    #[arg(long, conflicts_with = "force")]
+    pub resume: bool,
+    /// Overwrite results already in DIR.
+    #[arg(long)]
+    pub force: bool,
+    /// No progress output.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// `usar thesis`: every scene of the list run (or resumed), each with its report, and one
+/// report.md over them with every scene's wall time and its claims beside the dissertation's.
+pub fn thesis(args: &ThesisArgs) -> Result<()> {
+    use std::fmt::Write as _;
+    let text = std::fs::read_to_string(&args.list).map_err(|e| Error::input(format!("{}: {e}", args.list.display())))?;
+    let list: Thesis = ron::from_str(&text).map_err(|e| Error::input(format!("{}: {e}", args.list.display())))?;
+    let base = args.list.parent().unwrap_or(Path::new("."));
+    let mut index = format!("# {}
+
+Every experiment of the dissertation that usar runs (SPEC §9), each at the dissertation's sample size. Each scene's own report has its figures, tables and tests.
+
+", list.name);
+    let mut timings = String::from("scene,runs,wall_seconds\n");
+    let mut claims = String::new();
+    let _ = writeln!(index, "| scene | runs | wall time (s) | report |\n| --- | --- | --- | --- |");
+    let started = std::time::Instant::now();
+    for scene in &list.scenes {
+        let path = base.join(scene);
+        let stem = path.file_stem().map_or("scene".into(), |s| s.to_string_lossy().into_owned());
+        let out = args.out.join(&stem);
+        if !args.quiet {
+            eprintln!("{stem}: running");
+        }
+        let t = std::time::Instant::now();
+        let run = RunArgs { scenario: path.clone(), out: out.clone(), threads: args.threads, shard: None, resume: args.resume, force: args.force, quiet: args.quiet };
+        let done_before = args.resume && out.join("runs.csv").exists();
+        let (campaign, results) = if done_before {
+            let (c, r, _) = load_runs(std::slice::from_ref(&out), Some(&path))?;
+            (c, r)
+        } else {
+            run_into(&run)?
+        };
+        // A scene finished by an earlier call keeps the wall time its manifest recorded.
+        let recorded = || -> Option<f64> {
+            let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).ok()?).ok()?;
+            m["wall_seconds"].as_f64()
+        };
+        let seconds = if done_before { recorded().unwrap_or(f64::NAN) } else { t.elapsed().as_secs_f64() };
+        usar::report::write_report(&campaign, &results, &out)?;
+        let _ = writeln!(index, "| `{}` | {} | {:.1} | [{stem}]({stem}/report.md) |", scene.display(), results.runs.len(), seconds);
+        let _ = writeln!(timings, "{stem},{},{seconds:.1}", results.runs.len());
+        for c in usar::report::claims(&campaign, &results) {
+            let _ = writeln!(claims, "| {stem} | {} | {} | {} | {} |", c.what, c.dissertation, c.ours, c.difference);
+        }
+    }
+    let _ = writeln!(index, "\nTotal: {:.1} s on {} threads.\n", started.elapsed().as_secs_f64(), thread_count(args.threads)?);
+    if !claims.is_empty() {
+        let _ = writeln!(index, "## Beside the dissertation\n\n| scene | claim | dissertation | usar | difference |\n| --- | --- | --- | --- | --- |\n{claims}");
+    }
+    write_atomically(&args.out.join("timings.csv"), timings.as_bytes())?;
+    write_atomically(&args.out.join("report.md"), index.as_bytes())?;
+    println!("wrote {}", args.out.join("report.md").display());
     Ok(())
 }
 
@@ -224,6 +317,53 @@ pub fn report(args: &ReportArgs) -> Result<()> {
     let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref())?;
     let path = usar::report::write_report(&campaign, &results, &args.dir)?;
     println!("wrote {} ({} runs)", path.display(), results.runs.len());
+    Ok(())
+}
+
+/// Options of `usar fit-benchmark`.
+#[derive(clap::Args, Debug)]
+pub struct FitArgs {
+    /// A directory written by `usar run` or `usar merge` with a BRW team.
+    pub dir: PathBuf,
+    /// The team to fit (its label, e.g. brw-3; default: the first BRW team).
+    #[arg(long)]
+    pub team: Option<String>,
+    /// Ridge penalty on w1 (0: least squares, eq 4.15).
+    #[arg(long, default_value_t = 0.0)]
+    pub lambda: f64,
+    /// The scenario file, if not at the path the runs recorded (its hash must match).
+    #[arg(long)]
+    pub scenario: Option<PathBuf>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `usar fit-benchmark`: W of eq 4.13 re-estimated from the campaign's BRW runs, against the
+/// dissertation's W = (64, 42) on the same fields; writes benchmark.json into the directory.
+pub fn fit_benchmark(args: &FitArgs) -> Result<()> {
+    use usar::metrics::benchmark;
+    let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref())?;
+    let fit = benchmark_fit(&campaign, &results, args.team.as_deref(), args.lambda)?;
+    let text = serde_json::to_string_pretty(&fit).map_err(|e| Error::internal(format!("JSON: {e}")))? + "\n";
+    write_atomically(&args.dir.join("benchmark.json"), text.as_bytes())?;
+    if args.json {
+        print!("{text}");
+        return Ok(());
+    }
+    let (ours, theirs) = (fit.fitted, fit.dissertation);
+    println!(
+        "{} over {} fields: W = ({:.1}, {:.1}), R² = {:.3}, mean error {:.1} steps; the dissertation's W = ({}, {}) on the same fields: R² = {:.3}, mean error {:.1} steps",
+        fit.team,
+        ours.fields,
+        ours.w.0,
+        ours.w.1,
+        ours.r2,
+        ours.mean_abs_error,
+        benchmark::DISSERTATION_W.0,
+        benchmark::DISSERTATION_W.1,
+        theirs.r2,
+        theirs.mean_abs_error
+    );
     Ok(())
 }
 

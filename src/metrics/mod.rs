@@ -2,6 +2,7 @@
 //! p_EA, Q_EE in both forms, steps per agent, the new-cell pmf, and every agent's U (eq 4.9)
 //! and earned reward (eq 5.1), scored in the same pass over the agents.
 
+pub mod benchmark;
 mod outcome;
 
 use bevy::prelude::*;

@@ -1,7 +1,7 @@
 //! What the dissertation states for each experiment, beside what the campaign gives (SPEC §9).
 //! Claims are keyed by the scene's name; a scene of one's own has none.
 
-use crate::campaign::{Campaign, Results, estimate_params};
+use crate::campaign::{Campaign, Results, benchmark_fit, estimate_params};
 use crate::stats::Summary;
 use crate::strategy::Algorithm;
 
@@ -116,6 +116,13 @@ pub fn claims(campaign: &Campaign, results: &Results) -> Vec<Claim> {
                 if let Some(s) = Summary::of(&xs) {
                     out.push(claim("information episodes reaching new ground (48 points, 4 actions)", "77.6 %", pct(s.mean), format!("{:+.1} points", 100.0 * s.mean - 77.6)));
                 }
+            }
+        }
+        "fig4_2_4_3_psd_regression" => {
+            if let Ok(fit) = benchmark_fit(campaign, results, None, 0.0) {
+                let (w, d) = (fit.fitted, fit.dissertation);
+                out.push(claim("W of y = w0 + w1 / PSD (eq 4.13), least squares", "(64, 42)", format!("({:.1}, {:.1}), R² = {:.3}", w.w.0, w.w.1, w.r2), format!("({:+.1}, {:+.1})", w.w.0 - 64.0, w.w.1 - 42.0)));
+                out.push(claim("the dissertation's W on these fields", "–", format!("R² = {:.3}, mean error {:.1} steps", d.r2, d.mean_abs_error), format!("fitted W: mean error {:.1} steps", w.mean_abs_error)));
             }
         }
         "sec4_3_2_estimate_params" => {
