@@ -139,7 +139,7 @@ enum Command {
     /// Re-derive n and P of eq 4.9 / 5.1 from a campaign's runs as §4.3.2 does (e.g.
     /// scenes/sec4_3_2_estimate_params.ron: ANT on 70 fields 50x50).
     EstimateParams(cli::campaign::EstimateArgs),
-    /// Check a scenario file and print what it expands to.
+    /// Check a scenario file (or a thesis list of them) and print what it expands to.
     Validate { scenario: PathBuf },
 }
 
@@ -316,23 +316,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
         Some(Command::FitBenchmark(args)) => cli::campaign::fit_benchmark(&args),
         Some(Command::Thesis(args)) => cli::campaign::thesis(&args),
         Some(Command::EstimateParams(args)) => cli::campaign::estimate(&args),
-        Some(Command::Validate { scenario }) => {
-            let file = ScenarioFile::load(&scenario)?;
-            for source in &file.scenario.fields {
-                file.load_field(source).map_err(|e| e.context(scenario.display()))?;
-            }
-            let s = &file.scenario;
-            println!(
-                "ok: scenario '{}': {} fields x {} goals x {} runs x {} teams = {} runs",
-                s.name,
-                s.field_count(),
-                s.goals,
-                s.runs,
-                s.teams.len(),
-                s.run_count()
-            );
-            Ok(())
-        }
+        Some(Command::Validate { scenario }) => cli::campaign::validate(&scenario),
     }
 }
 

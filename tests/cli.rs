@@ -197,6 +197,15 @@ fn every_scene_validates_and_the_documented_example_parses() {
         }
     }
     assert!(count >= 9, "{count} scenes");
+    // The thesis list names every experiment scene (all but the quickstart and the app's).
+    let thesis = std::fs::read_to_string(scenes.join("thesis.ron")).unwrap();
+    for entry in std::fs::read_dir(&scenes).unwrap() {
+        let name = entry.unwrap().file_name().into_string().unwrap();
+        let experiment = name.ends_with(".ron") && !["thesis.ron", "quickstart.ron"].contains(&name.as_str()) && !name.starts_with("app_");
+        assert!(!experiment || thesis.contains(&format!("\"{name}\"")), "scenes/thesis.ron does not list {name}");
+    }
+    let listed = usar(&["validate", scenes.join("thesis.ron").to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&listed.stdout).contains("13 scenes"));
     let docs = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/scenarios.md")).unwrap();
     let example = docs.split("```ron\n").nth(1).and_then(|s| s.split("```").next()).expect("a RON example");
     usar::scenario::ScenarioFile::parse(example.as_bytes(), Path::new("docs/scenarios.md")).expect("the example parses");

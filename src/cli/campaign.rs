@@ -14,12 +14,11 @@ use usar::scenario::ScenarioFile;
 /// Options of `usar run`.
 #[derive(clap::Args, Debug)]
 pub struct RunArgs {
+    /// The scenario file (RON, docs/scenarios.md).
     pub scenario: PathBuf,
+    /// The directory the results go into (created if needed).
     #[arg(long)]
     pub out: PathBuf,
-    /// Worker threads (default: all cores).
-    #[arg(long)]
-    pub threads: Option<usize>,
     /// Only part I of N of the campaign (1 <= I <= N), e.g. one task of a SLURM job array;
     /// join the parts with `usar merge`.
     #[arg(long)]
@@ -27,6 +26,16 @@ pub struct RunArgs {
     /// Go on with the campaign in DIR: skip the runs its journal (runs.jsonl) already holds.
     #[arg(long, conflicts_with = "force")]
     pub resume: bool,
+    #[command(flatten)]
+    pub exec: Execution,
+}
+
+/// How a campaign command runs and writes.
+#[derive(clap::Args, Debug, Clone, Copy)]
+pub struct Execution {
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
     /// Overwrite results already in DIR.
     #[arg(long)]
     pub force: bool,
@@ -41,6 +50,7 @@ pub struct MergeArgs {
     /// Directories written by `usar run --shard` (or parts of one campaign in any split).
     #[arg(required = true)]
     pub dirs: Vec<PathBuf>,
+    /// The directory the merged results go into.
     #[arg(long)]
     pub out: PathBuf,
     /// The scenario file, if not at the path the shards recorded (its hash must match).
@@ -54,6 +64,7 @@ pub struct MergeArgs {
 /// Options of `usar estimate-params`.
 #[derive(clap::Args, Debug)]
 pub struct EstimateArgs {
+    /// The scenario file (RON), e.g. scenes/sec4_3_2_estimate_params.ron.
     pub scenario: PathBuf,
     /// Also write the campaign's results and estimate.json into DIR.
     #[arg(long)]
@@ -61,17 +72,10 @@ pub struct EstimateArgs {
     /// Compute P-bar for this n instead of the estimated one (e.g. 7, the dissertation's).
     #[arg(long)]
     pub n: Option<u32>,
-    /// Worker threads (default: all cores).
-    #[arg(long)]
-    pub threads: Option<usize>,
-    /// Overwrite results already in DIR.
-    #[arg(long)]
-    pub force: bool,
     #[arg(long)]
     pub json: bool,
-    /// No progress output.
-    #[arg(long, short)]
-    pub quiet: bool,
+    #[command(flatten)]
+    pub exec: Execution,
 }
 
 /// Refuses to write into a directory that already holds results, unless forced.
@@ -103,9 +107,9 @@ fn header(campaign: &Campaign, shard: Shard) -> JournalHeader {
 }
 
 /// Runs what `plan` asks for with a progress display.
-fn execute(campaign: &Campaign, threads: Option<usize>, quiet: bool, plan: &RunPlan) -> Result<Results> {
-    let threads = thread_count(threads)?;
-    let progress = Progress::new(campaign.planned(plan).len() as u64, quiet);
+fn execute(campaign: &Campaign, exec: Execution, plan: &RunPlan) -> Result<Results> {
+    let threads = thread_count(exec.threads)?;
+    let progress = Progress::new(campaign.planned(plan).len() as u64, exec.quiet);
     campaign.run(threads, &progress, plan)
 }
 
@@ -117,7 +121,7 @@ fn run_into(args: &RunArgs) -> Result<(Campaign, Results)> {
     let (journal, earlier) = if args.resume && args.out.join(JOURNAL).exists() {
         Journal::resume(&args.out, &header)?
     } else {
-        check_out_dir(&args.out, args.force)?;
+        check_out_dir(&args.out, args.exec.force)?;
         (Journal::create(&args.out, &header)?, Vec::new())
     };
     let done: HashSet<RunKey> = earlier
@@ -127,10 +131,10 @@ fn run_into(args: &RunArgs) -> Result<(Campaign, Results)> {
             Entry::Failed(f) => f.key,
         })
         .collect();
-    if args.resume && !args.quiet {
+    if args.resume && !args.exec.quiet {
         eprintln!("resuming: {} runs done, {} to go", done.len(), campaign.planned(&RunPlan { shard, done: &done, journal: None }).len());
     }
-    let mut results = execute(&campaign, args.threads, args.quiet, &RunPlan { shard, done: &done, journal: Some(&journal) })?;
+    let mut results = execute(&campaign, args.exec, &RunPlan { shard, done: &done, journal: Some(&journal) })?;
     results.add(earlier);
     results.sort();
     write_results(&campaign, &results, &args.out, &[shard])?;
@@ -163,18 +167,48 @@ pub struct ThesisArgs {
     /// One directory per scene, and report.md over them all.
     #[arg(long)]
     pub out: PathBuf,
-    /// Worker threads (default: all cores).
-    #[arg(long)]
-    pub threads: Option<usize>,
     /// Skip scenes already complete in DIR and resume a scene cut short.
     #[arg(long, conflicts_with = "force")]
     pub resume: bool,
-    /// Overwrite results already in DIR.
-    #[arg(long)]
-    pub force: bool,
-    /// No progress output.
-    #[arg(long, short)]
-    pub quiet: bool,
+    #[command(flatten)]
+    pub exec: Execution,
+}
+
+/// Checks one scenario file: its schema, and that its field files load; returns its summary.
+fn validate_scenario(path: &Path) -> Result<(String, usize)> {
+    let file = ScenarioFile::load(path)?;
+    for source in &file.scenario.fields {
+        file.load_field(source).map_err(|e| e.context(path.display()))?;
+    }
+    let s = &file.scenario;
+    let line = format!(
+        "scenario '{}': {} fields x {} goals x {} runs x {} teams = {} runs",
+        s.name,
+        s.field_count(),
+        s.goals,
+        s.runs,
+        s.teams.len(),
+        s.run_count()
+    );
+    Ok((line, s.run_count()))
+}
+
+/// `usar validate`: a scenario, or a thesis list and every scene it names.
+pub fn validate(path: &Path) -> Result<()> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
+    let Ok(list) = ron::from_str::<Thesis>(&text) else {
+        println!("ok: {}", validate_scenario(path)?.0);
+        return Ok(());
+    };
+    let base = path.parent().unwrap_or(Path::new("."));
+    let mut runs = 0;
+    for scene in &list.scenes {
+        let (line, n) = validate_scenario(&base.join(scene)).map_err(|e| e.context(path.display()))?;
+        println!("  {line}");
+        runs += n;
+    }
+    println!("ok: thesis '{}': {} scenes, {runs} runs", list.name, list.scenes.len());
+    Ok(())
 }
 
 /// `usar thesis`: every scene of the list run (or resumed), each with its report, and one
@@ -197,11 +231,11 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
         let path = base.join(scene);
         let stem = path.file_stem().map_or("scene".into(), |s| s.to_string_lossy().into_owned());
         let out = args.out.join(&stem);
-        if !args.quiet {
+        if !args.exec.quiet {
             eprintln!("{stem}: running");
         }
         let t = std::time::Instant::now();
-        let run = RunArgs { scenario: path.clone(), out: out.clone(), threads: args.threads, shard: None, resume: args.resume, force: args.force, quiet: args.quiet };
+        let run = RunArgs { scenario: path.clone(), out: out.clone(), shard: None, resume: args.resume, exec: args.exec };
         let done_before = args.resume && out.join("runs.csv").exists();
         let (campaign, results) = if done_before {
             let (c, r, _) = load_runs(std::slice::from_ref(&out), Some(&path))?;
@@ -222,7 +256,7 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
             let _ = writeln!(claims, "| {stem} | {} | {} | {} | {} |", c.what, c.dissertation, c.ours, c.difference);
         }
     }
-    let _ = writeln!(index, "\nTotal: {:.1} s on {} threads.\n", started.elapsed().as_secs_f64(), thread_count(args.threads)?);
+    let _ = writeln!(index, "\nTotal: {:.1} s on {} threads.\n", started.elapsed().as_secs_f64(), thread_count(args.exec.threads)?);
     if !claims.is_empty() {
         let _ = writeln!(index, "## Beside the dissertation\n\n| scene | claim | dissertation | usar | difference |\n| --- | --- | --- | --- | --- |\n{claims}");
     }
@@ -370,12 +404,12 @@ pub fn fit_benchmark(args: &FitArgs) -> Result<()> {
 /// `usar estimate-params`.
 pub fn estimate(args: &EstimateArgs) -> Result<()> {
     if let Some(out) = &args.out {
-        check_out_dir(out, args.force)?;
+        check_out_dir(out, args.exec.force)?;
     }
     let campaign = Campaign::prepare(ScenarioFile::load(&args.scenario)?)?;
     let done = HashSet::new();
     let journal = args.out.as_ref().map(|out| Journal::create(out, &header(&campaign, Shard::WHOLE))).transpose()?;
-    let results = execute(&campaign, args.threads, args.quiet, &RunPlan { shard: Shard::WHOLE, done: &done, journal: journal.as_ref() })?;
+    let results = execute(&campaign, args.exec, &RunPlan { shard: Shard::WHOLE, done: &done, journal: journal.as_ref() })?;
     let estimates = estimate_params(&campaign, &results, args.n);
     let text = serde_json::to_string_pretty(&estimates).map_err(|e| Error::internal(format!("JSON: {e}")))?;
     if let Some(out) = &args.out {

@@ -18,7 +18,7 @@ use crate::error::{Error, Result, write_atomically};
 use crate::stats::Summary;
 
 /// The runs of team `t`.
-fn team_runs<'a>(results: &'a Results, t: usize) -> impl Iterator<Item = &'a crate::campaign::RunRecord> {
+fn team_runs(results: &Results, t: usize) -> impl Iterator<Item = &crate::campaign::RunRecord> {
     results.runs.iter().filter(move |r| r.key.team == t)
 }
 
