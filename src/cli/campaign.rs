@@ -227,6 +227,7 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
     let mut claims = String::new();
     let _ = writeln!(index, "| scene | runs | wall time (s) | report |\n| --- | --- | --- | --- |");
     let started = std::time::Instant::now();
+    let mut total = 0.0;
     for scene in &list.scenes {
         let path = base.join(scene);
         let stem = path.file_stem().map_or("scene".into(), |s| s.to_string_lossy().into_owned());
@@ -249,6 +250,7 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
             m["wall_seconds"].as_f64()
         };
         let seconds = if done_before { recorded().unwrap_or(f64::NAN) } else { t.elapsed().as_secs_f64() };
+        total += seconds;
         usar::report::write_report(&campaign, &results, &out)?;
         let _ = writeln!(index, "| `{}` | {} | {:.1} | [{stem}]({stem}/report.md) |", scene.display(), results.runs.len(), seconds);
         let _ = writeln!(timings, "{stem},{},{seconds:.1}", results.runs.len());
@@ -256,7 +258,12 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
             let _ = writeln!(claims, "| {stem} | {} | {} | {} | {} |", c.what, c.dissertation, c.ours, c.difference);
         }
     }
-    let _ = writeln!(index, "\nTotal: {:.1} s on {} threads.\n", started.elapsed().as_secs_f64(), thread_count(args.exec.threads)?);
+    let _ = writeln!(
+        index,
+        "\nTotal: {total:.1} s of the scenes' wall times on {} threads (scenes finished by an earlier call count with the time their manifests recorded; this call took {:.1} s).\n",
+        thread_count(args.exec.threads)?,
+        started.elapsed().as_secs_f64()
+    );
     if !claims.is_empty() {
         let _ = writeln!(index, "## Beside the dissertation\n\n| scene | claim | dissertation | usar | difference |\n| --- | --- | --- | --- | --- |\n{claims}");
     }

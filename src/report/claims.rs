@@ -118,6 +118,17 @@ pub fn claims(campaign: &Campaign, results: &Results) -> Vec<Claim> {
                 }
             }
         }
+        "fig4_4_oracle_vs_predicted" => {
+            use crate::metrics::benchmark::{DISSERTATION_W, predicted, psd};
+            let fields = &campaign.fields;
+            let predicted: f64 = fields.iter().map(|f| predicted(DISSERTATION_W, psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp_2d))).sum::<f64>() / fields.len().max(1) as f64;
+            if let Some(b) = v.discovery(Algorithm::Brw) {
+                out.push(claim("BRW discovery predicted by the benchmark (W = (64, 42)), mean over the fields", &format!("{predicted:.1} steps"), format!("{b:.1} steps measured (5 BRW agents)"), format!("{:.2} × the prediction", b / predicted)));
+            }
+            if let (Some(o), Some(t), Some(a)) = (v.discovery(Algorithm::Oracle), v.discovery(Algorithm::Tree), v.discovery(Algorithm::Ant)) {
+                out.push(claim("the lone Oracle against 5 TREE and 5 ANT agents", "the Oracle far faster (\"perform poorly\")", format!("Oracle {o:.1}, TREE {t:.1}, ANT {a:.1} steps"), format!("TREE {:.1}×, ANT {:.1}× the Oracle", t / o, a / o)));
+            }
+        }
         "fig4_2_4_3_psd_regression" => {
             if let Ok(fit) = benchmark_fit(campaign, results, None, 0.0) {
                 let (w, d) = (fit.fitted, fit.dissertation);

@@ -154,7 +154,17 @@ pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Resul
     }
     md.push('\n');
     if campaign.fields.len() >= 2 {
-        let series = discovery_by_fdp(campaign, results);
+        let mut series = discovery_by_fdp(campaign, results);
+        // Beside a BRW team, the benchmark's prediction for each field (Alg 5, Fig 4.4).
+        if s.teams.iter().any(|t| t.algorithm == crate::strategy::Algorithm::Brw) {
+            use crate::metrics::benchmark::{DISSERTATION_W, predicted, psd};
+            let points = campaign
+                .fields
+                .iter()
+                .map(|f| (f.complexity.fdp, predicted(DISSERTATION_W, psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp_2d)), 0.0))
+                .collect();
+            series.push(Series { name: "BRW benchmark, W = (64, 42)".into(), points });
+        }
         draw(&Figure { title: &format!("{}: first discovery against FDP", s.name), x_label: "FDP (box-counting fractal dimension of the pathways)", y_label: "time steps to the first victim (mean ± sd, log)", style: Style::ErrorBars, series: &series }, &plots.join("discovery_vs_fdp"))?;
         let _ = writeln!(md, "## First discovery against FDP\n\nEach point is one field's mean over its runs, with ±1 standard deviation.\n\n![first discovery against FDP](plots/discovery_vs_fdp.png)\n");
     }
