@@ -22,29 +22,27 @@ fn team_runs(results: &Results, t: usize) -> impl Iterator<Item = &crate::campai
     results.runs.iter().filter(move |r| r.key.team == t)
 }
 
+/// `each((t, team))` for every team of the campaign, in order.
+fn per_team<T>(campaign: &Campaign, each: impl FnMut((usize, &crate::scenario::Team)) -> T) -> Vec<T> {
+    campaign.file.scenario.teams.iter().enumerate().map(each).collect()
+}
+
 /// Per team, per field: (FDP, mean, sd) of the first-discovery step over the runs that found a victim.
 pub fn discovery_by_fdp(campaign: &Campaign, results: &Results) -> Vec<Series> {
-    campaign
-        .file
-        .scenario
-        .teams
-        .iter()
-        .enumerate()
-        .map(|(t, team)| {
-            let points = campaign
-                .fields
-                .iter()
-                .filter_map(|f| {
-                    let xs: Vec<f64> = team_runs(results, t)
-                        .filter(|r| r.key.field == f.index)
-                        .filter_map(|r| r.outcome.first_discovery_step.map(|s| s as f64))
-                        .collect();
-                    Summary::of(&xs).map(|s| (f.complexity.fdp, s.mean, s.std))
-                })
-                .collect();
-            Series { name: team.label(), points }
-        })
-        .collect()
+    per_team(campaign, |(t, team)| {
+        let points = campaign
+            .fields
+            .iter()
+            .filter_map(|f| {
+                let xs: Vec<f64> = team_runs(results, t)
+                    .filter(|r| r.key.field == f.index)
+                    .filter_map(|r| r.outcome.first_discovery_step.map(|s| s as f64))
+                    .collect();
+                Summary::of(&xs).map(|s| (f.complexity.fdp, s.mean, s.std))
+            })
+            .collect();
+        Series { name: team.label(), points }
+    })
 }
 
 /// Per team, the mean covered share at each traced step; a run that ended counts with its
@@ -80,27 +78,20 @@ fn coverage_over_time(campaign: &Campaign, results: &Results) -> Vec<Series> {
 /// Per team, the mean new-cell probability per pmf slot over the runs that lasted into it (eq 3.5).
 fn pmf(campaign: &Campaign, results: &Results) -> Vec<Series> {
     let slot = campaign.file.scenario.pmf_slot as f64;
-    campaign
-        .file
-        .scenario
-        .teams
-        .iter()
-        .enumerate()
-        .map(|(t, team)| {
-            let mut sums: Vec<(f64, usize)> = Vec::new();
-            for r in team_runs(results, t) {
-                for (i, &p) in r.outcome.pmf.iter().enumerate() {
-                    if sums.len() <= i {
-                        sums.push((0.0, 0));
-                    }
-                    sums[i].0 += p;
-                    sums[i].1 += 1;
+    per_team(campaign, |(t, team)| {
+        let mut sums: Vec<(f64, usize)> = Vec::new();
+        for r in team_runs(results, t) {
+            for (i, &p) in r.outcome.pmf.iter().enumerate() {
+                if sums.len() <= i {
+                    sums.push((0.0, 0));
                 }
+                sums[i].0 += p;
+                sums[i].1 += 1;
             }
-            let points = sums.iter().enumerate().map(|(i, &(s, n))| ((i as f64 + 1.0) * slot, s / n as f64, 0.0)).collect();
-            Series { name: team.label(), points }
-        })
-        .collect()
+        }
+        let points = sums.iter().enumerate().map(|(i, &(s, n))| ((i as f64 + 1.0) * slot, s / n as f64, 0.0)).collect();
+        Series { name: team.label(), points }
+    })
 }
 
 /// Writes `report.md` and `plots/` into `dir`; returns the report's path.

@@ -161,22 +161,6 @@ impl Situation<'_> {
         }
     }
 
-    /// The term of EE (eq 5.8) for the action sequence `dirs` landing where intended, as
-    /// §5.4.3 works it: T′ of the first action's intended cell times H, the entropy terms of
-    /// the belief points of the cells the sequence passes.
-    pub fn expected_entropy(&self, dirs: &[usize]) -> f64 {
-        let Some(&first) = dirs.first() else { return 0.0 };
-        let mut at = self.here;
-        let h: f64 = dirs
-            .iter()
-            .map(|&k| {
-                at += NEIGHBOURS_8[k];
-                entropy_term(self.point(at))
-            })
-            .sum();
-        h * self.outcomes(first)[0].1
-    }
-
     /// The first action of least expected entropy (eq 5.8) among those from which new ground
     /// can be reached, with that entropy. EE is the expectation over where the action may
     /// land, Σ T′(s′) H(s′): from each landing cell, the least entropy of a sequence on to
@@ -225,6 +209,25 @@ impl Situation<'_> {
 }
 
 #[cfg(test)]
+impl Situation<'_> {
+    /// The term of EE (eq 5.8) for the action sequence `dirs` landing where intended, as
+    /// §5.4.3 works it: T′ of the first action's intended cell times H, the entropy terms of
+    /// the belief points of the cells the sequence passes.
+    pub fn expected_entropy(&self, dirs: &[usize]) -> f64 {
+        let Some(&first) = dirs.first() else { return 0.0 };
+        let mut at = self.here;
+        let h: f64 = dirs
+            .iter()
+            .map(|&k| {
+                at += NEIGHBOURS_8[k];
+                entropy_term(self.point(at))
+            })
+            .sum();
+        h * self.outcomes(first)[0].1
+    }
+}
+
+#[cfg(test)]
 mod tests {
     use super::*;
     use crate::field::CellCode;
@@ -244,7 +247,7 @@ mod tests {
     /// points 0.7 and 0.15, so H = |0.7 log 0.7| + |0.15 log 0.15| = 0.108 + 0.123 = 0.231,
     /// and with T′(SW) = 0.7 (both of its sides are free) E = 0.231 × 0.7 = 0.162. (The
     /// dissertation truncates: to four places the terms are 0.1084 and 0.1236, H = 0.2320,
-    /// E = 0.1624; the checks allow that.)
+    /// E = 0.1624; the checks hold both.)
     #[test]
     fn the_worked_example_of_section_5_4_3() {
         let here = Pos::new(2, 2);
@@ -296,10 +299,13 @@ mod tests {
             ties: TieBreak::Random,
         };
         let (sw, s_, w) = (5, 6, 4);
-        assert!((entropy_term(0.7) - 0.108).abs() < 1e-3);
-        assert!((entropy_term(0.15) - 0.123).abs() < 1e-3);
-        assert!((s.expected_entropy(&[sw, sw]) / 0.7 - 0.231).abs() < 1.5e-3);
-        assert!((s.expected_entropy(&[sw, sw]) - 0.162).abs() < 1e-3);
+        // To four places, and as the dissertation truncates each term to three.
+        let truncated = |x: f64| (x * 1000.0).floor() / 1000.0;
+        assert!((entropy_term(0.7) - 0.1084).abs() < 1e-4 && truncated(entropy_term(0.7)) == 0.108);
+        assert!((entropy_term(0.15) - 0.1236).abs() < 1e-4 && truncated(entropy_term(0.15)) == 0.123);
+        assert!((truncated(entropy_term(0.7)) + truncated(entropy_term(0.15)) - 0.231).abs() < 1e-12);
+        assert!((s.expected_entropy(&[sw, sw]) / 0.7 - 0.2320).abs() < 1e-4);
+        assert!((s.expected_entropy(&[sw, sw]) - 0.1624).abs() < 1e-4 && truncated(s.expected_entropy(&[sw, sw])) == 0.162);
         // Its neighbours in the enumeration: SW then S, SW then W.
         assert!((s.expected_entropy(&[sw, s_]) - 0.7 * 2.0 * entropy_term(0.7)).abs() < 1e-6);
         assert!((s.expected_entropy(&[sw, w]) - 0.7 * 2.0 * entropy_term(0.7)).abs() < 1e-6);
@@ -328,7 +334,7 @@ mod tests {
         assert_eq!(first, sw);
         // Landing where intended costs the worked 0.162; from the sides S and W (0.15 each)
         // no sequence of 2 moves reaches the corner.
-        assert!((e - (0.162 + 2.0 * 0.15 * UNREACHED)).abs() < 1e-3);
+        assert!((e - (0.1624 + 2.0 * 0.15 * UNREACHED)).abs() < 1e-4);
         assert_eq!(s.choose(&mut rng), Choice::Information { first: sw, revisit: true });
     }
 }

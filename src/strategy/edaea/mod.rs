@@ -81,14 +81,6 @@ pub struct Edaea {
     pub frontier: Frontier,
 }
 
-impl Edaea {
-    /// The share of information-mode episodes that reached new ground (§5.4.2: 77.6 % with
-    /// 48 points); `None` before any episode.
-    pub fn frontier_reach(&self) -> Option<f64> {
-        (self.episodes > 0).then(|| self.reached as f64 / self.episodes as f64)
-    }
-}
-
 /// What the filter reads and writes of an EDAEA agent.
 type Localising = (&'static MemorySlot, &'static Window, &'static AgentState, &'static Arrived, &'static mut BelievedPose, &'static mut Edaea);
 
