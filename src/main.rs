@@ -141,6 +141,9 @@ enum Command {
     EstimateParams(cli::campaign::EstimateArgs),
     /// Check a scenario file (or a thesis list of them) and print what it expands to.
     Validate { scenario: PathBuf },
+    /// Time one strategy on one field: agent-steps/s of the stepping, and the set-up's share
+    /// (the usar side of benches/peers/run, the side-by-side benchmark with krABMaga and Mesa).
+    Bench(cli::bench::BenchArgs),
 }
 
 fn parse_size(s: &str) -> std::result::Result<(u32, u32), String> {
@@ -317,6 +320,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
         Some(Command::Thesis(args)) => cli::campaign::thesis(&args),
         Some(Command::EstimateParams(args)) => cli::campaign::estimate(&args),
         Some(Command::Validate { scenario }) => cli::campaign::validate(&scenario),
+        Some(Command::Bench(args)) => cli::bench::bench(&args),
     }
 }
 

@@ -1,4 +1,5 @@
 //! Subcommands of the `usar` binary that live in their own files.
 
+pub mod bench;
 pub mod campaign;
 pub mod maps;
