@@ -31,15 +31,18 @@ pub use sim::{RunConfig, Sim, StopRule};
 pub struct SimPlugin {
     /// Only these strategies' systems (a run's team); `None`: every strategy.
     pub algorithms: Option<Vec<strategy::Algorithm>>,
+    /// Only these error models' systems; `None`: every one.
+    pub errors: Option<memory::ErrorModels>,
 }
 
 impl SimPlugin {
-    /// The plugins a team needs, and no idle systems for strategies it does not use.
-    pub fn for_team(team: &[strategy::Algorithm]) -> Self {
-        let mut algorithms = team.to_vec();
+    /// The plugins a run needs, and no idle systems for strategies its team does not use or
+    /// error models it does not apply: each costs the step its overhead.
+    pub fn for_run(config: &RunConfig) -> Self {
+        let mut algorithms = config.team.clone();
         algorithms.sort_unstable();
         algorithms.dedup();
-        Self { algorithms: Some(algorithms) }
+        Self { algorithms: Some(algorithms), errors: Some(config.errors) }
     }
 }
 
@@ -49,7 +52,7 @@ impl Plugin for SimPlugin {
         let algorithms = self.algorithms.as_deref();
         strategy::plugin(app, algorithms);
         if algorithms.is_none_or(|list| list.iter().any(|a| a.uses_memory())) {
-            app.add_plugins(memory::plugin);
+            memory::plugin(app, self.errors.as_ref());
         }
     }
 }

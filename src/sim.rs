@@ -264,7 +264,7 @@ impl Sim {
     pub fn new(field: Arc<FieldMap>, config: RunConfig, seed: u64) -> Result<Self> {
         config.validate(&field)?;
         let mut app = App::empty();
-        app.add_plugins(crate::SimPlugin::for_team(&config.team));
+        app.add_plugins(crate::SimPlugin::for_run(&config));
         app.insert_resource(config);
         app.finish();
         app.cleanup();

@@ -256,3 +256,37 @@ fn import_and_export_convert_maps_and_refuse_bad_input() {
     assert!(!dir.join("c.ron").exists(), "nothing written on bad input");
     assert_bad_input(&usar(&["import", dir.join("none.map").to_str().unwrap(), "--out", "x.ron"]), "none.map");
 }
+
+/// `usar bench` (the usar side of benches/peers/run): per-run figures as JSON, each run the
+/// same as a fresh `usar sim` with its seed (a reset world is a new world), and a clear error
+/// for a missing map.
+#[test]
+fn bench_times_runs_that_match_fresh_simulations() {
+    let dir = tmp("bench");
+    let map = dir.join("f.map");
+    let out = usar(&["generate", "--size", "25x25", "--generators", "2", "--seed", "4", "--out", map.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let m = map.to_str().unwrap();
+    for model in ["brw", "ant"] {
+        let out = usar(&["bench", "--map", m, "--model", model, "--agents", "4", "--runs", "3", "--seed", "7", "--json"]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(json["implementation"], "usar");
+        let runs = json["runs"].as_array().unwrap();
+        assert_eq!(runs.len(), 3);
+        for (i, run) in runs.iter().enumerate() {
+            let seed = (7 + i).to_string();
+            let sim = usar(&["sim", "--field", m, "--algorithm", model, "--agents", "4", "--seed", &seed, "--json"]);
+            let sim: serde_json::Value = serde_json::from_slice(&sim.stdout).unwrap();
+            assert_eq!(run["discovery"], sim["first_discovery_step"], "{model} seed {seed}");
+            assert_eq!(run["steps"], sim["steps"]);
+            let agent_steps: u64 = sim["agent_steps"].as_array().unwrap().iter().map(|s| s.as_u64().unwrap()).sum();
+            assert_eq!(run["agent_steps"].as_u64(), Some(agent_steps));
+            assert!(run["seconds"].as_f64().unwrap() > 0.0);
+        }
+    }
+    let budget = usar(&["bench", "--map", m, "--runs", "2", "--stop", "max-steps", "--max-steps", "300"]);
+    let text = String::from_utf8_lossy(&budget.stdout);
+    assert!(budget.status.success() && text.contains("M agent-steps/s") && text.contains("set-up"), "{text}");
+    assert_bad_input(&usar(&["bench", "--map", dir.join("missing.map").to_str().unwrap()]), "missing.map");
+}

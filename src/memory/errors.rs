@@ -12,12 +12,20 @@ use crate::error::{Error, Result};
 use crate::field::NEIGHBOURS_8;
 use crate::sim::{RunClock, RunConfig, SimStep, StepSet};
 
-pub(super) fn plugin(app: &mut App) {
+/// The systems of the error models `errors` names (every one for `None`): a run without
+/// errors steps none of them.
+pub(super) fn plugin(app: &mut App, errors: Option<&ErrorModels>) {
+    let has = |on: fn(&ErrorModels) -> bool| errors.is_none_or(on);
+    if has(|e| e.slip.is_some()) {
+        app.add_systems(SimStep, slip.in_set(StepSet::Slip));
+    }
     // After the arrivals are scored at the poses they were recorded at.
-    app.add_systems(
-        SimStep,
-        (slip.in_set(StepSet::Slip), (odometry, kidnap).chain().in_set(StepSet::Record).after(record).after(crate::metrics::record_arrivals)),
-    );
+    if has(|e| e.odometry.is_some()) {
+        app.add_systems(SimStep, odometry.in_set(StepSet::Record).after(record).after(crate::metrics::record_arrivals));
+    }
+    if has(|e| e.kidnap.is_some()) {
+        app.add_systems(SimStep, kidnap.in_set(StepSet::Record).after(record).after(crate::metrics::record_arrivals).after(odometry));
+    }
 }
 
 /// Which errors corrupt the memory-based agents of a run.

@@ -119,6 +119,21 @@ impl MemoryGrid {
         self.index(p).map_or(0, |i| self.visits[i])
     }
 
+    /// The visit counts of the eight cells around `p`, in the order of [`NEIGHBOURS_8`] (0
+    /// beyond the frame): one index and eight fixed offsets inside the frame, for ANT's
+    /// least-visited choice on every agent-step.
+    #[inline]
+    pub fn visits_around(&self, p: Pos) -> [u32; 8] {
+        if p.x > 0 && p.y > 0 && p.x < self.width - 1 && p.y < self.height - 1 {
+            let (base, w) = (p.y as isize * self.width as isize + p.x as isize, self.width as isize);
+            let around = &self.visits[(base - w - 1) as usize..=(base + w + 1) as usize];
+            let at = |dx: isize, dy: isize| around[((dy + 1) * w + dx + 1) as usize];
+            [at(1, 0), at(1, 1), at(0, 1), at(-1, 1), at(-1, 0), at(-1, -1), at(0, -1), at(1, -1)]
+        } else {
+            NEIGHBOURS_8.map(|d| self.visits(p + d))
+        }
+    }
+
     /// A Brick & Mortar virtual wall (§5.3).
     #[inline]
     pub fn is_wall(&self, p: Pos) -> bool {
@@ -159,31 +174,43 @@ impl MemoryGrid {
             .is_some_and(|i| self.occupancy[i] == FREE && (self.visits[i] == 0 || self.unknown_around[i] > 0))
     }
 
-    /// Applies `change` to cell `p` and keeps the unresolved count: a cell's state touches
-    /// its own status and that of its eight neighbours.
-    fn update(&mut self, p: Pos, change: impl FnOnce(&mut Self, usize)) {
-        let Some(i) = self.index(p) else { return };
-        let around = |m: &Self| {
-            m.is_unresolved(p) as u32 + NEIGHBOURS_8.iter().filter(|&&d| m.is_unresolved(p + d)).count() as u32
-        };
-        let before = around(self);
-        change(self, i);
-        self.unresolved = self.unresolved + around(self) - before;
+    /// The unresolved status of cell `i` (see [`Self::is_unresolved`]).
+    #[inline]
+    fn unresolved_at(&self, i: usize) -> u32 {
+        (self.occupancy[i] == FREE && (self.visits[i] == 0 || self.unknown_around[i] > 0)) as u32
     }
 
+    /// Sets cell `i`'s visit count and keeps the unresolved count: visits touch that cell's
+    /// status alone.
+    #[inline]
+    fn set_visits(&mut self, i: usize, visits: u32) {
+        let before = self.unresolved_at(i);
+        self.visits[i] = visits;
+        self.unresolved = self.unresolved + self.unresolved_at(i) - before;
+    }
+
+    /// Sets the occupancy of `p` and keeps the unresolved count. It touches the cell's own
+    /// status, and — when the cell leaves the unknown — its eight neighbours' unknown counts
+    /// and so theirs: only those are looked at (this runs for every cell a step senses anew).
     fn set_occupancy(&mut self, p: Pos, value: f32) {
-        if self.index(p).is_some_and(|i| self.occupancy[i] != value) {
-            self.update(p, |m, i| {
-                if m.occupancy[i] == UNKNOWN {
-                    for d in NEIGHBOURS_8 {
-                        if let Some(j) = m.index(p + d) {
-                            m.unknown_around[j] -= 1;
-                        }
-                    }
-                }
-                m.occupancy[i] = value;
-            });
+        let Some(i) = self.index(p) else { return };
+        let old = self.occupancy[i];
+        if old == value {
+            return;
         }
+        let mut unresolved = self.unresolved - self.unresolved_at(i);
+        self.occupancy[i] = value;
+        unresolved += self.unresolved_at(i);
+        if old == UNKNOWN {
+            for d in NEIGHBOURS_8 {
+                if let Some(j) = self.index(p + d) {
+                    unresolved -= self.unresolved_at(j);
+                    self.unknown_around[j] -= 1;
+                    unresolved += self.unresolved_at(j);
+                }
+            }
+        }
+        self.unresolved = unresolved;
     }
 
     /// Records what the agent senses (§3.1.1) around the cell it believes it stands on: that
@@ -218,7 +245,7 @@ impl MemoryGrid {
         let first = self.visits[i] == 0;
         if first {
             self.visited_box = Some(self.visited_box.map_or((p, p), |(lo, hi)| (lo.min(p), hi.max(p))));
-            self.update(p, |m, i| m.visits[i] = 1);
+            self.set_visits(i, 1);
         } else {
             self.visits[i] += 1;
         }
@@ -230,7 +257,7 @@ impl MemoryGrid {
         let Some(i) = self.index(p) else { return };
         match self.visits[i] {
             0 => {}
-            1 => self.update(p, |m, i| m.visits[i] = 0),
+            1 => self.set_visits(i, 0),
             _ => self.visits[i] -= 1,
         }
     }

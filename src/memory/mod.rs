@@ -24,14 +24,15 @@ use crate::agent::{AgentState, Arrived, BelievedPose, Window};
 use crate::field::{Field, Pos};
 use crate::sim::{ResetSet, RunConfig, SimReset, SimStep, StepSet};
 
-pub(super) fn plugin(app: &mut App) {
+/// Memories, and the systems of the error models `errors` names (all for `None`).
+pub(super) fn plugin(app: &mut App, errors: Option<&ErrorModels>) {
     app.init_resource::<Memories>();
     app.add_systems(SimReset, (prepare.in_set(ResetSet::Board), record.in_set(ResetSet::Record)));
     app.add_systems(
         SimStep,
         (memorise.in_set(StepSet::Sense).after(crate::agent::sense), record.in_set(StepSet::Record)),
     );
-    app.add_plugins(errors::plugin);
+    errors::plugin(app, errors);
 }
 
 /// Whether each agent keeps its own memory or the team shares one.

@@ -6,7 +6,7 @@ use bevy::prelude::*;
 
 use super::{Decider, Explorer};
 use crate::agent::{Moves, Window, terrain_free};
-use crate::field::{NEIGHBOURS_8, Pos};
+use crate::field::Pos;
 use crate::memory::{Memories, MemoryGrid};
 use crate::rng::SimRng;
 use crate::sim::{RunConfig, SimStep};
@@ -35,9 +35,10 @@ pub(crate) fn least_visited(
 ) -> Option<usize> {
     let mut best = None;
     let mut choice = None;
+    let visits = memory.visits_around(believed);
     for k in moves.directions() {
-        let reachable = moves.has(k) && terrain_free(window.0[k]) && moves.corner_ok(k, |j| terrain_free(window.0[j]));
-        if reachable && ties.offer(&mut best, memory.visits(believed + NEIGHBOURS_8[k]) as f64, rng) {
+        let reachable = terrain_free(window.0[k]) && moves.corner_ok(k, |j| terrain_free(window.0[j]));
+        if reachable && ties.offer(&mut best, visits[k] as f64, rng) {
             choice = Some(k);
         }
     }

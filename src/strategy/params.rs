@@ -21,6 +21,7 @@ pub enum TieBreak {
 impl TieBreak {
     /// Keeps a running choice among the best candidates seen so far: call with every
     /// candidate's score; the lowest wins. Returns whether `score` is now the choice.
+    #[inline]
     pub fn offer(self, best: &mut Option<(f64, u32)>, score: f64, rng: &mut SimRng) -> bool {
         match best {
             Some((b, _)) if score > *b => false,
