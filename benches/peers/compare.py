@@ -119,7 +119,7 @@ def main():
     p.add_argument("--agree-runs", type=int, default=1000)
     p.add_argument("--agree-runs-mesa", type=int, default=300)
     p.add_argument("--setup-runs", type=int, default=5000)
-    p.add_argument("--alpha", type=float, default=0.01, help="agreement fails below this p")
+    p.add_argument("--alpha", type=float, default=0.001, help="agreement fails below this p (six tests: about 0.6 %% false alarms)")
     args = p.parse_args()
     if args.quick:
         args.steps, args.repeats, args.repeats_mesa, args.agree_runs, args.agree_runs_mesa, args.setup_runs = 300, 2, 1, 100, 50, 200

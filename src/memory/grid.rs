@@ -190,27 +190,40 @@ impl MemoryGrid {
     }
 
     /// Sets the occupancy of `p` and keeps the unresolved count. It touches the cell's own
-    /// status, and — when the cell leaves the unknown — its eight neighbours' unknown counts
-    /// and so theirs: only those are looked at (this runs for every cell a step senses anew).
+    /// status, and — when the cell leaves the unknown — its eight neighbours' unknown counts:
+    /// a neighbour's status changes only when its last unknown neighbour becomes known (a
+    /// visited free cell is then resolved), so only that is tested. This runs for every cell
+    /// a step senses anew, the hot path of an exploring agent.
     fn set_occupancy(&mut self, p: Pos, value: f32) {
         let Some(i) = self.index(p) else { return };
         let old = self.occupancy[i];
         if old == value {
             return;
         }
-        let mut unresolved = self.unresolved - self.unresolved_at(i);
+        let before = self.unresolved_at(i);
         self.occupancy[i] = value;
-        unresolved += self.unresolved_at(i);
-        if old == UNKNOWN {
+        self.unresolved = self.unresolved + self.unresolved_at(i) - before;
+        if old != UNKNOWN {
+            return;
+        }
+        let leave_unknown = |m: &mut Self, j: usize| {
+            m.unknown_around[j] -= 1;
+            if m.unknown_around[j] == 0 && m.occupancy[j] == FREE && m.visits[j] > 0 {
+                m.unresolved -= 1;
+            }
+        };
+        if p.x > 0 && p.y > 0 && p.x < self.width - 1 && p.y < self.height - 1 {
+            let w = self.width as isize;
+            for d in NEIGHBOURS_8 {
+                leave_unknown(self, (i as isize + d.y as isize * w + d.x as isize) as usize);
+            }
+        } else {
             for d in NEIGHBOURS_8 {
                 if let Some(j) = self.index(p + d) {
-                    unresolved -= self.unresolved_at(j);
-                    self.unknown_around[j] -= 1;
-                    unresolved += self.unresolved_at(j);
+                    leave_unknown(self, j);
                 }
             }
         }
-        self.unresolved = unresolved;
     }
 
     /// Records what the agent senses (§3.1.1) around the cell it believes it stands on: that
