@@ -118,12 +118,13 @@ impl Seen {
 
 pub type Window = [Seen; 8];
 
-/// The 8-cell window of (x, y), given who stands where.
+/// The 8-cell window of (x, y), given which cells are pathways inside the field (`free`) and
+/// who stands where: each engine answers both from its own storage.
 #[inline]
-pub fn window(map: &Map, x: i32, y: i32, occupant: impl Fn(i32, i32) -> Option<u16>) -> Window {
-    DIRS.map(|(dx, dy)| match map.cell(x + dx, y + dy) {
-        Cell::Free => occupant(x + dx, y + dy).map_or(Seen::Free, Seen::Agent),
-        _ => Seen::Blocked,
+pub fn window(x: i32, y: i32, free: impl Fn(i32, i32) -> bool, occupant: impl Fn(i32, i32) -> Option<u16>) -> Window {
+    DIRS.map(|(dx, dy)| match free(x + dx, y + dy) {
+        true => occupant(x + dx, y + dy).map_or(Seen::Free, Seen::Agent),
+        false => Seen::Blocked,
     })
 }
 

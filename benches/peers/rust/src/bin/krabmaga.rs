@@ -105,14 +105,11 @@ impl Agent for Robot {
         let w = &mut self.0;
         let (terrain, robots) = (&state.terrain, &state.robots);
         // The window from the fields: terrain, and the robots of the read buffer.
-        let free = |x: i32, y: i32| terrain.get_value(&Int2D { x, y }) == Some(Cell::Free as u8);
-        let mut win = window(&state.map, w.x, w.y, |x, y| robots.get_objects(&Int2D { x, y }).and_then(|o| o.first().copied()));
-        for (k, (dx, dy)) in usar_peers::DIRS.iter().enumerate() {
-            let (x, y) = (w.x + dx, w.y + dy);
-            if x >= 0 && y >= 0 && x < state.map.width && y < state.map.height && !free(x, y) {
-                win[k] = usar_peers::Seen::Blocked;
-            }
-        }
+        let (width, height) = (state.map.width, state.map.height);
+        let free = |x: i32, y: i32| {
+            x >= 0 && y >= 0 && x < width && y < height && terrain.get_value(&Int2D { x, y }) == Some(Cell::Free as u8)
+        };
+        let win = window(w.x, w.y, free, |x, y| robots.get_objects(&Int2D { x, y }).and_then(|o| o.first().copied()));
         state.agent_steps += 1;
         let mut at = Int2D { x: w.x, y: w.y };
         if let Some((x, y)) = w.decide(&state.map, &win) {

@@ -5,7 +5,7 @@
 use std::time::Instant;
 
 use usar_peers::cli::{self, Args, RunResult};
-use usar_peers::{Walker, window};
+use usar_peers::{Cell, Walker, window};
 
 const NOBODY: u16 = u16::MAX;
 
@@ -32,7 +32,8 @@ fn run(args: &Args, seed: u64) -> RunResult {
         step += 1;
         intents.clear();
         for w in &mut walkers {
-            let win = window(map, w.x, w.y, |x, y| Some(occupant[map.index(x, y)]).filter(|&o| o != NOBODY));
+            let free = |x, y| map.cell(x, y) == Cell::Free;
+            let win = window(w.x, w.y, free, |x, y| Some(occupant[map.index(x, y)]).filter(|&o| o != NOBODY));
             intents.push(w.decide(map, &win));
         }
         for (w, intent) in walkers.iter_mut().zip(&intents) {
