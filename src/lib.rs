@@ -48,7 +48,7 @@ impl SimPlugin {
 
 impl Plugin for SimPlugin {
     fn build(&self, app: &mut App) {
-        app.add_plugins((sim::plugin, field::plugin, agent::plugin, mother::plugin, metrics::plugin));
+        app.add_plugins((sim::plugin, field::plugin, agent::plugin, mother::plugin, metrics::plugin, performance::plugin));
         let algorithms = self.algorithms.as_deref();
         strategy::plugin(app, algorithms);
         if algorithms.is_none_or(|list| list.iter().any(|a| a.uses_memory())) {

@@ -112,7 +112,7 @@ pub struct AgentRng {
     pub normal: BoxMuller,
 }
 
-fn despawn_agents(mut commands: Commands, agents: Query<Entity, With<Agent>>) {
+pub(crate) fn despawn_agents(mut commands: Commands, agents: Query<Entity, With<Agent>>) {
     for e in &agents {
         commands.entity(e).despawn();
     }

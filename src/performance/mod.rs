@@ -11,6 +11,33 @@ use bevy::prelude::*;
 pub use effectiveness::Effectiveness;
 
 use crate::field::Pos;
+use crate::sim::{ResetSet, SimReset};
+
+pub(super) fn plugin(app: &mut App) {
+    app.init_resource::<SpareFrames>();
+    app.add_systems(SimReset, (keep_frames.in_set(ResetSet::Clear).before(crate::agent::despawn_agents), hand_out_frames.in_set(ResetSet::Start)));
+}
+
+/// The visit-count frames of the previous run's agents, for the next run's: a new frame
+/// would be allocated at each release, and its pages faulted in during the steps (512 KB an
+/// agent on 512×512); a kept one is cleared in the reset instead.
+#[derive(Resource, Debug, Default)]
+struct SpareFrames(Vec<FrameValues<u16>>);
+
+fn keep_frames(mut spare: ResMut<SpareFrames>, mut agents: Query<&mut Performance>) {
+    for mut p in &mut agents {
+        spare.0.push(std::mem::take(&mut p.counts));
+    }
+}
+
+fn hand_out_frames(mut spare: ResMut<SpareFrames>, mut agents: Query<&mut Performance, Added<Performance>>) {
+    for mut p in &mut agents {
+        if let Some(mut frame) = spare.0.pop() {
+            frame.values.fill(0);
+            p.counts = frame;
+        }
+    }
+}
 
 /// One agent's performance account: Ns, Nr and C (Table 4.1) as its odometry records them,
 /// and what eq 4.9 and 5.1 make of them.
