@@ -87,6 +87,12 @@ impl MemoryGrid {
             .then(|| p.y as usize * self.width as usize + p.x as usize)
     }
 
+    /// All eight neighbours of `p` are in the frame: they sit at fixed offsets from its index.
+    #[inline]
+    fn is_interior(&self, p: Pos) -> bool {
+        p.x > 0 && p.y > 0 && p.x < self.width - 1 && p.y < self.height - 1
+    }
+
     pub fn contains(&self, p: Pos) -> bool {
         self.index(p).is_some()
     }
@@ -124,7 +130,7 @@ impl MemoryGrid {
     /// least-visited choice on every agent-step.
     #[inline]
     pub fn visits_around(&self, p: Pos) -> [u32; 8] {
-        if p.x > 0 && p.y > 0 && p.x < self.width - 1 && p.y < self.height - 1 {
+        if self.is_interior(p) {
             let (base, w) = (p.y as isize * self.width as isize + p.x as isize, self.width as isize);
             let around = &self.visits[(base - w - 1) as usize..=(base + w + 1) as usize];
             let at = |dx: isize, dy: isize| around[((dy + 1) * w + dx + 1) as usize];
@@ -212,7 +218,7 @@ impl MemoryGrid {
                 m.unresolved -= 1;
             }
         };
-        if p.x > 0 && p.y > 0 && p.x < self.width - 1 && p.y < self.height - 1 {
+        if self.is_interior(p) {
             let w = self.width as isize;
             for d in NEIGHBOURS_8 {
                 leave_unknown(self, (i as isize + d.y as isize * w + d.x as isize) as usize);
@@ -235,7 +241,7 @@ impl MemoryGrid {
         });
         // Most steps sense nothing new: an interior cell's nine values are compared in place
         // before anything is written (the hot path of every memory-based agent-step).
-        if at.x > 0 && at.y > 0 && at.x < self.width - 1 && at.y < self.height - 1 {
+        if self.is_interior(at) {
             let base = at.y as isize * self.width as isize + at.x as isize;
             let w = self.width as isize;
             let same = self.occupancy[base as usize] == FREE
