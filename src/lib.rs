@@ -48,8 +48,9 @@ impl SimPlugin {
 
 impl Plugin for SimPlugin {
     fn build(&self, app: &mut App) {
-        app.add_plugins((sim::plugin, field::plugin, agent::plugin, mother::plugin, metrics::plugin, performance::plugin));
+        app.add_plugins((sim::plugin, field::plugin, agent::plugin, metrics::plugin, performance::plugin));
         let algorithms = self.algorithms.as_deref();
+        mother::plugin(app, algorithms.is_none_or(|list| list.contains(&strategy::Algorithm::Teslisma)));
         strategy::plugin(app, algorithms);
         if algorithms.is_none_or(|list| list.iter().any(|a| a.uses_memory())) {
             memory::plugin(app, self.errors.as_ref());

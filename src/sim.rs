@@ -187,6 +187,9 @@ impl RunConfig {
         if self.team.len() > crate::field::MAX_AGENTS {
             return Err(Error::input(format!("{} agents: at most {} per run", self.team.len(), crate::field::MAX_AGENTS)));
         }
+        if self.memory == MemoryMode::Shared && self.team.contains(&Algorithm::Teslisma) {
+            return Err(Error::input("TeSLiSMA agents keep their own local memories (§6.2.3): use memory: Own"));
+        }
         if let Some(k) = self.errors.kidnap
             && k.agent as usize >= self.team.len()
         {

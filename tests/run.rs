@@ -194,7 +194,8 @@ proptest! {
         let mut config = RunConfig::new(team);
         config.max_steps = 600;
         config.stop = StopRule::MaxSteps;
-        config.memory = if shared { MemoryMode::Shared } else { MemoryMode::Own };
+        // TeSLiSMA's local memories are its own (Sim::new refuses a shared one).
+        config.memory = if shared && !config.team.contains(&Algorithm::Teslisma) { MemoryMode::Shared } else { MemoryMode::Own };
         config.errors = match errors {
             0 => ErrorModels::default(),
             1 => ErrorModels { odometry: Some(Odometry::Periodic { every: 15 }), ..default() },

@@ -27,12 +27,14 @@ pub(crate) fn claim_cells(mut field: ResMut<Field>, agents: Query<(&Agent, &Inte
 }
 
 /// Winners move, every agent in the field spends a step, spent batteries finish their agents.
-/// Dead reckoning adds the intended move ([`Slip`] says how far the real one was off); the
-/// believed pose never leaves the field's frame, which the agent knows.
+/// A winner whose cell is still held by a teammate moves once that teammate has left it this
+/// step: a TeSLiSMA chain moves in lockstep, each member into the cell of the one ahead
+/// (§6.2.1). Teammates aiming at each other's cells wait.
 #[allow(clippy::type_complexity)]
 pub(crate) fn move_agents(
     mut field: ResMut<Field>,
     mut agents: Query<(
+        Entity,
         &Agent,
         &mut Intent,
         &mut Pose,
@@ -44,7 +46,8 @@ pub(crate) fn move_agents(
         Option<&Slip>,
     )>,
 ) {
-    for (agent, mut intent, mut pose, mut believed, mut steps, mut state, mut arrived, battery, slip) in &mut agents {
+    let mut held = Vec::new();
+    for (entity, agent, mut intent, mut pose, mut believed, mut steps, mut state, mut arrived, battery, slip) in &mut agents {
         arrived.set_if_neq(Arrived(false));
         if !state.is_in_field() {
             continue;
@@ -53,15 +56,11 @@ pub(crate) fn move_agents(
         if let Some(target) = intent.0.take()
             && field.take_claim(target, agent.id)
         {
-            field.move_agent(pose.0, target, agent.id);
-            let deviation = slip.map_or(IVec2::ZERO, |s| s.deviation);
-            believed.0 += target - pose.0 - deviation;
-            if deviation != IVec2::ZERO {
-                let map = field.map();
-                believed.0 = believed.0.clamp(IVec2::ZERO, IVec2::new(map.width() as i32 - 1, map.height() as i32 - 1));
+            if field.is_open(target) {
+                arrive(&mut field, agent.id, target, &mut pose, &mut believed, &mut arrived, slip);
+            } else {
+                held.push((entity, target));
             }
-            pose.0 = target;
-            arrived.0 = true;
         }
         if let Some(mut battery) = battery {
             battery.0 = battery.0.saturating_sub(1);
@@ -70,6 +69,44 @@ pub(crate) fn move_agents(
             }
         }
     }
+    // Each pass frees the cells the next members of a chain move into.
+    while !held.is_empty() {
+        let before = held.len();
+        held.retain(|&(entity, target)| {
+            if !field.is_open(target) {
+                return true;
+            }
+            let (_, agent, _, mut pose, mut believed, _, _, mut arrived, _, slip) = agents.get_mut(entity).expect("queried above");
+            arrive(&mut field, agent.id, target, &mut pose, &mut believed, &mut arrived, slip);
+            false
+        });
+        if held.len() == before {
+            break;
+        }
+    }
+}
+
+/// Moves agent `id` onto `target`. Dead reckoning adds the intended move ([`Slip`] says how
+/// far the real one was off); the believed pose never leaves the field's frame, which the
+/// agent knows.
+fn arrive(
+    field: &mut Field,
+    id: u16,
+    target: IVec2,
+    pose: &mut Pose,
+    believed: &mut BelievedPose,
+    arrived: &mut Arrived,
+    slip: Option<&Slip>,
+) {
+    field.move_agent(pose.0, target, id);
+    let deviation = slip.map_or(IVec2::ZERO, |s| s.deviation);
+    believed.0 += target - pose.0 - deviation;
+    if deviation != IVec2::ZERO {
+        let map = field.map();
+        believed.0 = believed.0.clamp(IVec2::ZERO, IVec2::new(map.width() as i32 - 1, map.height() as i32 - 1));
+    }
+    pose.0 = target;
+    arrived.0 = true;
 }
 
 #[cfg(test)]
@@ -129,5 +166,29 @@ mod tests {
         world.run_system_once(move_agents).unwrap();
         assert_eq!(world.get::<Pose>(a).unwrap().0, IVec2::new(1, 0), "a finished agent stays");
         assert_eq!(world.get::<StepsTaken>(a).unwrap().0, 1);
+    }
+
+    #[test]
+    fn a_chain_moves_in_lockstep_into_the_cells_its_members_leave() {
+        let mut world = World::new();
+        spawn_field(&mut world, Arc::new(files::from_rows(&["....."]).unwrap()));
+        // Ids against the order of the chain: the pass order must not matter.
+        let head = agent_at(&mut world, 5, IVec2::new(2, 0), Some(IVec2::new(3, 0)));
+        let middle = agent_at(&mut world, 1, IVec2::new(1, 0), Some(IVec2::new(2, 0)));
+        let tail = agent_at(&mut world, 3, IVec2::new(0, 0), Some(IVec2::new(1, 0)));
+        world.run_system_once(claim_cells).unwrap();
+        world.run_system_once(move_agents).unwrap();
+        for (e, x) in [(head, 3), (middle, 2), (tail, 1)] {
+            assert_eq!(world.get::<Pose>(e).unwrap().0, IVec2::new(x, 0));
+            assert!(world.get::<Arrived>(e).unwrap().0);
+        }
+        assert!(world.resource::<Field>().is_open(IVec2::new(0, 0)));
+        // Two agents aiming at each other's cells both wait.
+        world.get_mut::<Intent>(head).unwrap().0 = Some(IVec2::new(2, 0));
+        world.get_mut::<Intent>(middle).unwrap().0 = Some(IVec2::new(3, 0));
+        world.run_system_once(claim_cells).unwrap();
+        world.run_system_once(move_agents).unwrap();
+        assert_eq!(world.get::<Pose>(head).unwrap().0, IVec2::new(3, 0));
+        assert_eq!(world.get::<Pose>(middle).unwrap().0, IVec2::new(2, 0));
     }
 }

@@ -36,6 +36,12 @@ pub struct MemoryGrid {
     unresolved: u32,
     /// Bounding box of the visited cells (min, max), to scan only where error cells can be.
     visited_box: Option<(Pos, Pos)>,
+    /// The predefined frame the memory holds, from `lo` (inclusive) to `end` (exclusive):
+    /// the whole grid, or a TeSLiSMA Filler's local M′×M′ frame (§6.2.3), beyond which
+    /// cells read as closed (its virtual walls). Checked in place of the grid's bounds, so a
+    /// frame costs nothing on the hot path.
+    lo: Pos,
+    end: Pos,
 }
 
 impl MemoryGrid {
@@ -60,6 +66,8 @@ impl MemoryGrid {
             unknown_around,
             unresolved: 0,
             visited_box: None,
+            lo: Pos::ZERO,
+            end: Pos::new(w, h),
         }
     }
 
@@ -71,6 +79,7 @@ impl MemoryGrid {
         self.unknown_around.copy_from_slice(&self.unknown_around_empty);
         self.unresolved = 0;
         self.visited_box = None;
+        (self.lo, self.end) = (Pos::ZERO, Pos::new(self.width, self.height));
     }
 
     pub fn width(&self) -> u32 {
@@ -83,14 +92,14 @@ impl MemoryGrid {
 
     #[inline]
     fn index(&self, p: Pos) -> Option<usize> {
-        (p.x >= 0 && p.y >= 0 && p.x < self.width && p.y < self.height)
+        (p.x >= self.lo.x && p.y >= self.lo.y && p.x < self.end.x && p.y < self.end.y)
             .then(|| p.y as usize * self.width as usize + p.x as usize)
     }
 
     /// All eight neighbours of `p` are in the frame: they sit at fixed offsets from its index.
     #[inline]
     fn is_interior(&self, p: Pos) -> bool {
-        p.x > 0 && p.y > 0 && p.x < self.width - 1 && p.y < self.height - 1
+        p.x > self.lo.x && p.y > self.lo.y && p.x < self.end.x - 1 && p.y < self.end.y - 1
     }
 
     pub fn contains(&self, p: Pos) -> bool {
@@ -99,7 +108,7 @@ impl MemoryGrid {
 
     /// The nearest cell of the frame: a believed pose never leaves the frame the agent knows.
     pub fn clamp(&self, p: Pos) -> Pos {
-        Pos::new(p.x.clamp(0, self.width - 1), p.y.clamp(0, self.height - 1))
+        p.clamp(self.lo, self.end - Pos::ONE)
     }
 
     /// Occupancy probability; beyond the frame a cell is known closed.
@@ -168,9 +177,116 @@ impl MemoryGrid {
         self.unresolved == 0
     }
 
-    /// Cells recorded free.
+    /// Cells of the frame recorded free.
     pub fn known_free(&self) -> usize {
-        self.occupancy.iter().filter(|&&o| o == FREE).count()
+        self.frame_cells().filter(|&p| self.is_free(p)).count()
+    }
+
+    /// What is recorded of a cell of the grid, whatever the frame: (occupancy, visits).
+    pub fn recorded(&self, p: Pos) -> Option<(f32, u32)> {
+        (p.x >= 0 && p.y >= 0 && p.x < self.width && p.y < self.height).then(|| {
+            let i = p.y as usize * self.width as usize + p.x as usize;
+            (self.occupancy[i], self.visits[i])
+        })
+    }
+
+    /// Occupancy as recorded, whatever the frame (closed beyond the grid): what the agent
+    /// compares its window with to localise itself — a Filler's virtual walls are no
+    /// evidence against the pathways it sees beyond them.
+    #[inline]
+    pub fn recorded_occupancy(&self, p: Pos) -> f32 {
+        self.recorded(p).map_or(OCCUPIED, |(o, _)| o)
+    }
+
+    /// The frame the memory holds now: its first cell and the cell past its last.
+    pub fn frame(&self) -> (Pos, Pos) {
+        (self.lo, self.end)
+    }
+
+    /// The cells of the frame, row by row.
+    pub fn frame_cells(&self) -> impl Iterator<Item = Pos> + use<> {
+        let (lo, end) = (self.lo, self.end);
+        (lo.y..end.y).flat_map(move |y| (lo.x..end.x).map(move |x| Pos::new(x, y)))
+    }
+
+    /// Holds only the frame from `lo` to `end` (clamped to the grid; the whole grid for
+    /// `None`): a Filler confined to its local memory (§6.2.3), or freed again to travel and
+    /// report. What was recorded outside is kept and reads again once the frame includes it.
+    /// The unknown counts and the unresolved count are rebuilt for the new frame.
+    pub fn set_frame(&mut self, frame: Option<(Pos, Pos)>) {
+        let full = (Pos::ZERO, Pos::new(self.width, self.height));
+        let (lo, end) = frame.map_or(full, |(lo, end)| (lo.max(full.0), end.min(full.1)));
+        (self.lo, self.end) = (lo, end.max(lo + Pos::ONE));
+        self.recount();
+    }
+
+    /// Rebuilds the unknown counts and the unresolved count from the cells.
+    fn recount(&mut self) {
+        let mut unresolved = 0;
+        for p in self.frame_cells() {
+            let i = self.index(p).expect("in the frame");
+            self.unknown_around[i] = NEIGHBOURS_8.iter().filter(|&&d| self.is_unknown(p + d)).count() as u8;
+            unresolved += self.unresolved_at(i);
+        }
+        self.unresolved = unresolved;
+    }
+
+    /// Replaces the whole memory by `cell(p)` = (occupancy, visited) for every cell of the
+    /// grid: a team member sent in again with the mother's global map loaded (§6.2.4).
+    pub fn load(&mut self, cell: impl Fn(Pos) -> (f32, bool)) {
+        self.clear();
+        for y in 0..self.height {
+            for x in 0..self.width {
+                let p = Pos::new(x, y);
+                let i = self.index(p).expect("in the grid");
+                let (occupancy, visited) = cell(p);
+                self.occupancy[i] = occupancy;
+                if visited {
+                    self.visits[i] = 1;
+                    self.visited_box = Some(self.visited_box.map_or((p, p), |(lo, hi)| (lo.min(p), hi.max(p))));
+                }
+            }
+        }
+        self.recount();
+    }
+
+    /// Automatic filling (§6.2.3, Fig 6.11): every group of unknown cells of the frame that
+    /// no pathway leads into is filled — as occupied (1) when real walls seal it, and with
+    /// `virtual_wall` (0.75) when it touches the frame's border inside the field, where the
+    /// agent cannot tell rubble from pathways beyond its virtual wall. Returns the cells
+    /// filled each way (real, virtual).
+    pub fn fill_enclosed(&mut self, virtual_wall: f32) -> (usize, usize) {
+        let mut seen = vec![false; self.occupancy.len()];
+        let (mut real, mut virt) = (0, 0);
+        let grid = (Pos::ZERO, Pos::new(self.width, self.height));
+        for start in self.frame_cells() {
+            let i = self.index(start).expect("in the frame");
+            if seen[i] || !self.is_unknown(start) {
+                continue;
+            }
+            let (mut group, mut stack, mut behind_virtual) = (Vec::new(), vec![start], false);
+            seen[i] = true;
+            while let Some(p) = stack.pop() {
+                group.push(p);
+                for d in NEIGHBOURS_8 {
+                    let q = p + d;
+                    match self.index(q) {
+                        Some(j) if self.occupancy[j] == UNKNOWN && !seen[j] => {
+                            seen[j] = true;
+                            stack.push(q);
+                        }
+                        Some(_) => {}
+                        None => behind_virtual |= q.cmpge(grid.0).all() && q.cmplt(grid.1).all(),
+                    }
+                }
+            }
+            let value = if behind_virtual { virtual_wall } else { OCCUPIED };
+            for p in &group {
+                self.set_occupancy(*p, value);
+            }
+            if behind_virtual { virt += group.len() } else { real += group.len() }
+        }
+        (real, virt)
     }
 
     /// Known free and never visited or next to an unknown cell: still to be stood on or

@@ -1,7 +1,16 @@
 //! The mother robot (§3.2, SPEC §2): she waits outside the entrance and releases the team
-//! into (0,0) one agent at a time, whenever the entrance is empty.
+//! into (0,0) one agent at a time, whenever the entrance is empty. For a TeSLiSMA team she
+//! also holds the global memory grid, merges what her agents deliver into it and sends them
+//! in again toward what is still unexplored (§6.2.4–6.2.5, [`reports`]).
+
+pub mod global;
+mod reports;
+
+use std::collections::VecDeque;
 
 use bevy::prelude::*;
+
+pub use global::{GlobalMap, Report, bayes_update};
 
 use crate::agent::{Agent, AgentRng, AgentState, Arrived, Battery, BelievedPose, Pose};
 use crate::field::Field;
@@ -9,24 +18,31 @@ use crate::rng::{derive_seed, rng_from, stream};
 use crate::sim::{ResetSet, RunConfig, RunSeed, SimReset, SimStep, StepSet};
 use crate::strategy;
 
-pub(super) fn plugin(app: &mut App) {
+/// The mother; `merging`: she also receives TeSLiSMA reports (a team with TeSLiSMA agents).
+pub(super) fn plugin(app: &mut App, merging: bool) {
     app.add_systems(
         SimReset,
         (recall_team.in_set(ResetSet::Clear), board_team.in_set(ResetSet::Board), release.in_set(ResetSet::Start)),
     );
     app.add_systems(SimStep, release.in_set(StepSet::Dispatch));
+    if merging {
+        reports::plugin(app);
+    }
 }
 
-/// The mother: her team in release order (agent id = position) and how many she has released.
+/// The mother: her team in release order (agent id = position), how many she has released,
+/// and the agents she is to send in again, in order.
 #[derive(Component, Debug, Clone, Default, PartialEq, Eq)]
 pub struct Mother {
     pub team: Vec<Entity>,
     pub released: usize,
+    pub again: VecDeque<Entity>,
 }
 
 impl Mother {
+    /// Nobody left on board: the team is out and nobody waits to be sent in again.
     pub fn all_released(&self) -> bool {
-        self.released >= self.team.len()
+        self.released >= self.team.len() && self.again.is_empty()
     }
 }
 
@@ -66,12 +82,16 @@ fn release(
     if mother.all_released() || !field.is_open(entrance) {
         return;
     }
-    let entity = mother.team[mother.released];
+    let entity = if mother.released < mother.team.len() {
+        mother.released += 1;
+        mother.team[mother.released - 1]
+    } else {
+        mother.again.pop_front().expect("someone is on board")
+    };
     let (agent, mut state, mut pose, mut believed, mut arrived) = agents.get_mut(entity).expect("the team is on board");
     *state = AgentState::Active;
     pose.0 = entrance;
     believed.0 = entrance;
     arrived.0 = true;
     field.place(entrance, agent.id, entity);
-    mother.released += 1;
 }

@@ -11,6 +11,7 @@ pub mod frontier;
 mod home;
 pub mod oracle;
 mod params;
+pub mod teslisma;
 pub mod tree;
 
 use std::fmt;
@@ -48,6 +49,7 @@ pub(crate) fn plugin(app: &mut App, algorithms: Option<&[Algorithm]>) {
             Decider::BrickMortar,
             Decider::Frontier,
             Decider::Daea,
+            Decider::Teslisma,
             Decider::Edaea,
             Decider::Eant,
             Decider::Home,
@@ -76,8 +78,12 @@ pub(crate) fn plugin(app: &mut App, algorithms: Option<&[Algorithm]>) {
     if has(Algorithm::Daea) {
         app.add_plugins(daea::plugin);
     }
-    if has(Algorithm::Edaea) {
+    // TeSLiSMA's Fillers explore with EDAEA.
+    if has(Algorithm::Edaea) || has(Algorithm::Teslisma) {
         app.add_plugins(edaea::plugin);
+    }
+    if has(Algorithm::Teslisma) {
+        app.add_plugins(teslisma::plugin);
     }
     if has(Algorithm::Eant) {
         app.add_plugins(eant::plugin);
@@ -97,6 +103,8 @@ pub enum Decider {
     BrickMortar,
     Frontier,
     Daea,
+    /// Before EDAEA: it decides whether its agents fill (with EDAEA) or act in the chain.
+    Teslisma,
     Edaea,
     Eant,
     /// Agents whose strategy is done walk home (§5.5).
@@ -127,10 +135,12 @@ pub enum Algorithm {
     Edaea,
     /// Extended ANT, §7.1, Alg 9.
     Eant,
+    /// The self-organised chain team with its mother, Ch 6, App E, Alg 10–18.
+    Teslisma,
 }
 
 impl Algorithm {
-    pub const ALL: [Algorithm; 10] = [
+    pub const ALL: [Algorithm; 11] = [
         Algorithm::Brw,
         Algorithm::Ant,
         Algorithm::Tree,
@@ -141,6 +151,7 @@ impl Algorithm {
         Algorithm::Daea,
         Algorithm::Edaea,
         Algorithm::Eant,
+        Algorithm::Teslisma,
     ];
 
     /// The command-line name (SPEC §10).
@@ -156,6 +167,7 @@ impl Algorithm {
             Self::Daea => "daea",
             Self::Edaea => "edaea",
             Self::Eant => "eant",
+            Self::Teslisma => "teslisma",
         }
     }
 
@@ -196,6 +208,7 @@ pub(crate) fn equip(algorithm: Algorithm, id: u16, config: &RunConfig, agent: &m
         Algorithm::Daea => agent.insert(daea::Daea::default()),
         Algorithm::Edaea => agent.insert(edaea::Edaea::default()),
         Algorithm::Eant => agent.insert(eant::Eant::new(id)),
+        Algorithm::Teslisma => agent.insert((teslisma::Teslisma::default(), edaea::Edaea::paused())),
     };
     if algorithm.uses_memory() {
         agent.insert((slot_for(config.memory, id), Recall::default(), Marks::default()));

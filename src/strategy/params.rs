@@ -76,6 +76,8 @@ pub struct StrategyParams {
     /// EDAEA's observation model: the likelihood that a sensed cell disagrees with memory at
     /// the true pose (a wrong memory or a mis-sensed cell); 0 < ε < 0.5.
     pub edaea_mismatch: f64,
+    /// TeSLiSMA's chain, Fillers and mother (Ch 6).
+    pub teslisma: super::teslisma::TeslismaParams,
 }
 
 impl Default for StrategyParams {
@@ -96,6 +98,7 @@ impl Default for StrategyParams {
             edaea_points: 48,
             edaea_actions: 4,
             edaea_mismatch: 0.05,
+            teslisma: Default::default(),
         }
     }
 }
@@ -147,6 +150,6 @@ impl StrategyParams {
         if self.frontier_timeout == 0 {
             return Err(Error::input("params: frontier_timeout must be at least 1"));
         }
-        Ok(())
+        self.teslisma.validate()
     }
 }

@@ -71,7 +71,7 @@ impl Belief {
     /// a cell whose intended target memory knows closed could not have moved and keeps its
     /// belief. Belief carried out of the window is lost.
     pub fn predict(&mut self, k: usize, t: Transition, memory: &MemoryGrid) {
-        let open_at = |s: Pos| move |j: usize| memory.occupancy(s + NEIGHBOURS_8[j]) != crate::memory::OCCUPIED;
+        let open_at = |s: Pos| move |j: usize| memory.recorded_occupancy(s + NEIGHBOURS_8[j]) != crate::memory::OCCUPIED;
         let moved = Self { centre: self.centre + NEIGHBOURS_8[k], ..Self::default() };
         let (radius, side) = (self.radius, self.side());
         self.scratch.fill(0.0);
@@ -112,9 +112,9 @@ impl Belief {
                 continue;
             }
             let s = self.cell(i);
-            let mut o = if memory.occupancy(s) == crate::memory::OCCUPIED { mismatch * mismatch } else { 1.0 };
+            let mut o = if memory.recorded_occupancy(s) == crate::memory::OCCUPIED { mismatch * mismatch } else { 1.0 };
             for (j, &free) in sensed.iter().enumerate() {
-                let m = memory.occupancy(s + NEIGHBOURS_8[j]);
+                let m = memory.recorded_occupancy(s + NEIGHBOURS_8[j]);
                 if m != UNKNOWN && (m == FREE) != free {
                     o *= mismatch;
                 }

@@ -28,7 +28,7 @@ pub use transition::Transition;
 use super::daea::to_frontier;
 use super::{Decider, Explorer};
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Window, direction_of};
-use crate::field::{Field, NEIGHBOURS_8, Pos};
+use crate::field::{CellCode, Field, NEIGHBOURS_8, Pos};
 use crate::memory::{Memories, MemorySlot, OCCUPIED, PathSearch};
 use crate::strategy::frontier::Frontier;
 use crate::performance::FrameValues;
@@ -79,6 +79,16 @@ pub struct Edaea {
     seeking: u32,
     /// The frontier mode's pursuit (DAEA's).
     pub frontier: Frontier,
+    /// Another behaviour drives the agent for now (a TeSLiSMA chain member, or a Filler on
+    /// its way): EDAEA localises it but does not decide.
+    pub paused: bool,
+}
+
+impl Edaea {
+    /// A fresh EDAEA state that waits for another behaviour to hand over (see `paused`).
+    pub fn paused() -> Self {
+        Self { paused: true, ..default() }
+    }
 }
 
 /// What the filter reads and writes of an EDAEA agent.
@@ -106,7 +116,7 @@ fn localise(
         let moved = e.last.and_then(|last| direction_of(believed.0 - last).map(|k| (last, k)));
         match moved {
             Some((from, k)) if arrived.0 => {
-                for (j, q) in t.outcomes(k, |j| memory.occupancy(from + NEIGHBOURS_8[j]) != OCCUPIED) {
+                for (j, q) in t.outcomes(k, |j| memory.recorded_occupancy(from + NEIGHBOURS_8[j]) != OCCUPIED) {
                     if let Some(p) = e.points.get_mut(from + NEIGHBOURS_8[j]) {
                         *p = p.max(q as f32);
                     }
@@ -158,10 +168,18 @@ fn decide(
     let params = &config.params;
     let moves = params.moves();
     for (mut a, mut e) in &mut agents {
+        if e.paused {
+            continue;
+        }
         let Some(memory) = a.begin(&memories, params) else { continue };
+        // A memory's frame is a virtual wall (a TeSLiSMA Filler's local frame, §6.2.3): the
+        // cells beyond it are no moves.
+        let here = a.believed.0;
+        let inside = |k: usize| memory.contains(here + NEIGHBOURS_8[k]);
+        let window = Window(std::array::from_fn(|k| if inside(k) { a.window.0[k] } else { CellCode::OBSTACLE }));
         let situation = Situation {
-            here: a.believed.0,
-            window: a.window,
+            here,
+            window: &window,
             memory,
             counts: &e.counts,
             points: &e.points,
@@ -211,7 +229,7 @@ fn decide(
             }
         };
         if let Some(k) = k {
-            a.head(k, moves, params, |_| true);
+            a.head(k, moves, params, inside);
         }
     }
 }

@@ -1,0 +1,167 @@
+//! Fillers (§6.2.2–6.2.3, §6.2.6, Fig 6.7–6.11): a member that leaves the chain explores a
+//! local M′×M′ frame with EDAEA, its release point at (x0, y0) = (6, 6) inside it and the
+//! frame's border a virtual wall. When the frame is done it must have explored over half of
+//! it, else it grows the frame by 10 cells in width and height and goes on. Then enclosed
+//! unknown cells are filled automatically — as rubble when real walls seal them, with 0.75
+//! behind a virtual wall — and it walks back to the mother, who merges its grid (eq 6.6)
+//! and may send it in again toward a region her map leaves unexplored: it then travels
+//! there through the map she loaded into its memory and fills a frame around it.
+
+use bevy::prelude::*;
+
+use super::{Role, Teslisma, TeslismaParams};
+use crate::field::Pos;
+use crate::agent::AgentState;
+use crate::memory::{Memories, MemoryGrid, MemorySlot, PathSearch};
+use crate::strategy::Explorer;
+use crate::strategy::edaea::Edaea;
+use crate::sim::RunConfig;
+
+/// Where a Filler is in its task.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Phase {
+    /// Not a Filler (yet).
+    #[default]
+    None,
+    /// Sent in again: on its way to this attractive cell of the mother's map.
+    Travelling(Pos),
+    /// Exploring its local frame with EDAEA.
+    Filling,
+    /// Its frame is done: back to the mother.
+    Done,
+}
+
+/// A Filler's task.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct FillerState {
+    pub phase: Phase,
+    /// The merging point: where it left the chain or reached its target (§6.2.3).
+    pub merging_point: Option<Pos>,
+    /// Its local frame, first cell and the cell past the last.
+    pub frame: Option<(Pos, Pos)>,
+    /// Times the frame grew (§6.2.6).
+    pub growths: u32,
+    /// Cells filled automatically: sealed by real walls, and behind a virtual wall.
+    pub filled: (usize, usize),
+}
+
+/// The M′×M′ frame with `at` at (x0, y0) inside it, moved into the field if it sticks out.
+pub fn local_frame(at: Pos, params: &TeslismaParams, width: u32, height: u32) -> (Pos, Pos) {
+    let side = params.local_frame as i32;
+    let lo = at - Pos::splat(params.frame_offset as i32);
+    place((lo, lo + Pos::splat(side)), width, height)
+}
+
+/// A frame of the same size (at most the field's) moved inside the field.
+fn place((lo, end): (Pos, Pos), width: u32, height: u32) -> (Pos, Pos) {
+    let field = Pos::new(width as i32, height as i32);
+    let size = (end - lo).min(field);
+    let lo = lo.min(field - size).max(Pos::ZERO);
+    (lo, lo + size)
+}
+
+/// The frame grown by `growth` cells in width and height, about its centre.
+fn grown((lo, end): (Pos, Pos), growth: u32, width: u32, height: u32) -> (Pos, Pos) {
+    let g = growth as i32;
+    place((lo - Pos::splat(g / 2), end + Pos::splat(g - g / 2)), width, height)
+}
+
+/// The agent leaves the chain (or arrives where it was sent) and starts filling its frame.
+pub(super) fn start(t: &mut Teslisma, memory: &mut MemoryGrid, at: Pos, params: &TeslismaParams) {
+    t.role = Role::Filler;
+    t.ahead = None;
+    let frame = local_frame(at, params, memory.width(), memory.height());
+    t.filler = FillerState { phase: Phase::Filling, merging_point: Some(at), frame: Some(frame), ..default() };
+    memory.set_frame(Some(frame));
+}
+
+pub(super) fn act(
+    config: Res<RunConfig>,
+    mut memories: ResMut<Memories>,
+    mut search: Local<PathSearch>,
+    mut agents: Query<(Explorer, &mut Teslisma, &mut Edaea)>,
+) {
+    let params = &config.params;
+    let tp = &params.teslisma;
+    for (mut a, mut t, mut e) in &mut agents {
+        let filling = t.role == Role::Filler && t.filler.phase == Phase::Filling && a.is_active();
+        e.paused = !filling;
+        if t.role != Role::Filler || !a.is_active() {
+            continue;
+        }
+        let memory = &mut memories.0[a.slot.0];
+        let here = a.believed.0;
+        match t.filler.phase {
+            Phase::Travelling(target) => {
+                a.intent.0 = None;
+                let route = (here != target)
+                    .then(|| search.nearest(memory, here, params.moves(), |p| memory.is_free(p), |p| p == target, None, &mut a.rng.rng))
+                    .flatten();
+                match route {
+                    Some(route) if route.length > 1 => {
+                        a.head(route.first, params.moves(), params, |_| true);
+                    }
+                    // There, or next to it (it senses the target from here), or no way on.
+                    _ => {
+                        start(&mut t, memory, here, tp);
+                        e.paused = false;
+                    }
+                }
+            }
+            Phase::None | Phase::Filling | Phase::Done => {}
+        }
+    }
+}
+
+/// After EDAEA has decided: a Filler it found done (its frame holds nothing more it can
+/// reach) must have explored over half of the frame, else the frame grows and it goes on;
+/// then enclosed cells are filled automatically and it walks home.
+pub(super) fn finish(config: Res<RunConfig>, mut memories: ResMut<Memories>, mut agents: Query<(&MemorySlot, &mut AgentState, &mut Teslisma)>) {
+    let tp = &config.params.teslisma;
+    for (slot, mut state, mut t) in &mut agents {
+        if t.role != Role::Filler || t.filler.phase != Phase::Filling || !matches!(*state, AgentState::Returning | AgentState::Finished) {
+            continue;
+        }
+        let memory = &mut memories.0[slot.0];
+        let (w, h) = (memory.width(), memory.height());
+        if explored_share(memory) <= tp.explored_share && memory.frame() != full(memory) {
+            let frame = grown(memory.frame(), tp.frame_growth, w, h);
+            memory.set_frame(Some(frame));
+            t.filler.frame = Some(frame);
+            t.filler.growths += 1;
+            *state = AgentState::Active;
+            continue;
+        }
+        t.filler.filled = memory.fill_enclosed(tp.virtual_wall as f32);
+        memory.set_frame(None);
+        t.filler.phase = Phase::Done;
+        *state = if config.params.return_home { AgentState::Returning } else { AgentState::Finished };
+    }
+}
+
+/// The share of the frame's cells the agent has sensed (automatic filling excluded, §6.2.6).
+fn explored_share(memory: &MemoryGrid) -> f64 {
+    let (lo, end) = memory.frame();
+    let cells = ((end - lo).x * (end - lo).y) as f64;
+    memory.frame_cells().filter(|&p| !memory.is_unknown(p)).count() as f64 / cells
+}
+
+fn full(memory: &MemoryGrid) -> (Pos, Pos) {
+    (Pos::ZERO, Pos::new(memory.width() as i32, memory.height() as i32))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_local_frame_puts_the_release_point_at_six_six_and_stays_in_the_field() {
+        let p = TeslismaParams::default();
+        assert_eq!(local_frame(Pos::new(20, 10), &p, 100, 100), (Pos::new(14, 4), Pos::new(47, 37)));
+        // Near the entrance the frame is moved in; in a small field it is the field.
+        assert_eq!(local_frame(Pos::new(0, 0), &p, 100, 100), (Pos::new(0, 0), Pos::new(33, 33)));
+        assert_eq!(local_frame(Pos::new(45, 45), &p, 50, 50), (Pos::new(17, 17), Pos::new(50, 50)));
+        assert_eq!(local_frame(Pos::new(5, 5), &p, 20, 30), (Pos::new(0, 0), Pos::new(20, 30)));
+        assert_eq!(grown((Pos::new(14, 4), Pos::new(47, 37)), 10, 100, 100), (Pos::new(9, 0), Pos::new(52, 43)));
+    }
+}

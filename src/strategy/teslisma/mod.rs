@@ -1,0 +1,225 @@
+//! TeSLiSMA, the tethered search of limited-sensing multi-agents (Ch 6, App E, Alg 10–18;
+//! SPEC §7): a self-organised chain team and its mother.
+//!
+//! - The mother releases the agents one by one; the first is the Head, the others join the
+//!   end of the chain as it leaves the entrance ([`chain`], Alg 10–17). The Head follows the
+//!   wall ([`wall`], Alg 18); every member moves into the cell of the one ahead, so the chain
+//!   moves in lockstep and squeezes through one-cell corridors.
+//! - Members leave the chain as Fillers by the spreading technique of the run (eq 6.1–6.5)
+//!   and explore a local M′×M′ frame with EDAEA ([`filler`], §6.2.3, §6.2.6), then walk back
+//!   to the mother, who merges their grids by eq 6.6 and sends them in again toward what is
+//!   still unexplored (`crate::mother`, §6.2.4–6.2.5, §6.6).
+//! - Roles show on the LEDs (Table 6.1) and are what teammates see of each other.
+
+pub mod chain;
+pub mod filler;
+pub mod wall;
+
+use bevy::prelude::*;
+use serde::{Deserialize, Serialize};
+
+pub use wall::{Hand, WallFollower};
+
+use super::Decider;
+use crate::agent::Led;
+use crate::error::{Error, Result};
+use crate::field::Pos;
+use crate::sim::{SimStep, StepSet};
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_systems(SimStep, (chain::act, filler::act, show_leds).chain().in_set(Decider::Teslisma));
+    app.add_systems(SimStep, filler::finish.in_set(StepSet::Decide).after(Decider::Eant).before(Decider::Home));
+}
+
+/// A team member's state (Table 6.1, Alg 10).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Role {
+    /// Just released: it looks for the end of a chain to join.
+    #[default]
+    Joining,
+    /// The first agent of a chain: it follows the wall (Alg 11).
+    Head,
+    /// Between Head and Tail: it keeps two teammates in sight (Alg 12).
+    Follower,
+    /// The last of a chain (Alg 13).
+    Tail,
+    /// Out of sight of the one ahead (Alg 15–16), or a Head with nobody behind.
+    Lost,
+    /// A stuck Head that handed over (Alg 17, Fig 6.4); it joins again as Tail (Alg 14).
+    Idle,
+    /// Turning the chain around in a dead end (Fig 6.9).
+    Reversing,
+    /// Exploring a local frame with EDAEA, or travelling to one (§6.2.3).
+    Filler,
+}
+
+impl Role {
+    /// A member of a chain (a Reversing or Lost one included).
+    pub fn in_chain(self) -> bool {
+        matches!(self, Self::Head | Self::Follower | Self::Tail | Self::Lost | Self::Reversing)
+    }
+
+    /// Table 6.1's LED colour (Fig 6.9 for the blue of a reversing chain).
+    pub fn led(self) -> Led {
+        match self {
+            Self::Head => Led::Red,
+            Self::Follower => Led::Green,
+            Self::Tail | Self::Joining => Led::Yellow,
+            Self::Lost | Self::Reversing => Led::Blue,
+            Self::Idle => Led::Purple,
+            Self::Filler => Led::Off,
+        }
+    }
+}
+
+/// A TeSLiSMA agent.
+#[derive(Component, Debug, Clone, Default, PartialEq)]
+pub struct Teslisma {
+    pub role: Role,
+    /// The chain member it follows, by id (none for a Head).
+    pub ahead: Option<u16>,
+    /// The Head's wall follower; a member's heading is that of its last move.
+    pub wall: WallFollower,
+    /// A teammate the Head treats as a wall: the Idle Head it took over from (Fig 6.4).
+    pub avoid: Option<u16>,
+    /// Steps a Head has been blocked by a teammate, or a Lost or Idle agent has been so.
+    pub waited: u32,
+    /// Where the one ahead was last seen (Alg 16's reconnection).
+    pub last_seen: Option<Pos>,
+    /// The cell it came from, and its pose at the last decision (to commit the heading).
+    pub previous: Option<Pos>,
+    last_pose: Option<Pos>,
+    /// A reversing member's former follower, who will be ahead of it once the chain has
+    /// turned (Fig 6.9).
+    pub reverse_to: Option<u16>,
+    /// Head: steps since its chain last released (Technique 1 and 3), and where it was when
+    /// it last released (Technique 2).
+    pub since_release: u32,
+    pub release_point: Pos,
+    /// The Head's start state, to know when its loop is closed (§6.2.1).
+    pub circuit: Option<(Pos, WallFollower)>,
+    /// Cut off from a broken chain with fewer than 3 agents (Alg 16): its followers become
+    /// Fillers too.
+    pub split_off: bool,
+    pub filler: filler::FillerState,
+    /// Its memory is to be merged by the mother now (a Head that closed its loop at her).
+    pub deliver: bool,
+    /// Its memory has been merged since it last explored.
+    pub reported: bool,
+}
+
+/// How Fillers are spread inside the field (§6.2.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum Spreading {
+    /// Every nns steps (eq 6.3, at least 20) the Tail leaves the chain as a Filler.
+    #[default]
+    Technique1,
+    /// Whenever the Head passes M′ beyond its last release, nnr = ana/2 agents (eq 6.5) leave
+    /// as a new chain.
+    Technique2,
+    /// Every nns steps, nnr Fillers leave from the end of the chain.
+    Technique3,
+}
+
+/// TeSLiSMA's parameters (Table 6.2 and §6.2.3–6.2.6).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TeslismaParams {
+    pub spreading: Spreading,
+    /// M′, the side of a Filler's local frame (§6.2.3: 33).
+    pub local_frame: u32,
+    /// x0 = y0: the release point's offset inside the local frame (§6.2.3: 6).
+    pub frame_offset: u32,
+    /// Cells added to a local frame's width and height when the Filler has explored too
+    /// little of it (§6.2.6: 10).
+    pub frame_growth: u32,
+    /// The share of its frame a Filler must have explored before it returns (§6.2.6: 50 %).
+    pub explored_share: f64,
+    /// The least nns (§6.2.4: 20 steps).
+    pub min_release_steps: u32,
+    /// k of eq 6.2 (12, which gives eq 6.3's 6 = 12/2).
+    pub k: f64,
+    /// Occupancy of cells behind a virtual wall after automatic filling (Fig 6.11: 0.75).
+    pub virtual_wall: f64,
+    /// How far the mother trusts a delivered 0 or 1 in eq 6.6 (a memory's certainty would
+    /// never let a later report change a cell).
+    pub merge_confidence: f64,
+    /// The mother sends agents in again toward what her map leaves unexplored (§6.2.4, §6.6).
+    pub redispatch: bool,
+}
+
+impl Default for TeslismaParams {
+    fn default() -> Self {
+        Self {
+            spreading: Spreading::Technique1,
+            local_frame: 33,
+            frame_offset: 6,
+            frame_growth: 10,
+            explored_share: 0.5,
+            min_release_steps: 20,
+            k: 12.0,
+            virtual_wall: 0.75,
+            merge_confidence: 0.95,
+            redispatch: true,
+        }
+    }
+}
+
+impl TeslismaParams {
+    /// nns of eq 6.2–6.3: 2·NF_max·M′ / (k·tna), at least `min_release_steps`.
+    pub fn release_steps(&self, nf_max: u32, tna: usize) -> u32 {
+        let nns = 2.0 * nf_max as f64 * self.local_frame as f64 / (self.k * tna.max(1) as f64);
+        (nns.floor() as u32).max(self.min_release_steps)
+    }
+
+    /// nnr of eq 6.5: half the agents available in the chain, at least one.
+    pub fn release_count(ana: usize) -> usize {
+        (ana / 2).max(1)
+    }
+
+    pub fn validate(&self) -> Result<()> {
+        if self.local_frame < 3 {
+            return Err(Error::input(format!("params: teslisma local_frame {} must be at least 3", self.local_frame)));
+        }
+        if self.frame_offset >= self.local_frame {
+            return Err(Error::input("params: teslisma frame_offset must be inside the local frame"));
+        }
+        if !(0.0..1.0).contains(&self.explored_share) {
+            return Err(Error::input(format!("params: teslisma explored_share {} must be in [0, 1)", self.explored_share)));
+        }
+        if !(self.virtual_wall > 0.5 && self.virtual_wall < 1.0) {
+            return Err(Error::input(format!("params: teslisma virtual_wall {} must be in (0.5, 1)", self.virtual_wall)));
+        }
+        if !(self.merge_confidence > 0.5 && self.merge_confidence < 1.0) {
+            return Err(Error::input(format!("params: teslisma merge_confidence {} must be in (0.5, 1)", self.merge_confidence)));
+        }
+        if !(self.k > 0.0) {
+            return Err(Error::input("params: teslisma k must be positive"));
+        }
+        Ok(())
+    }
+}
+
+/// Every agent shows its role (Table 6.1).
+fn show_leds(mut agents: Query<(&Teslisma, &mut Led)>) {
+    for (t, mut led) in &mut agents {
+        led.set_if_neq(t.role.led());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn eq_6_3_and_6_5_give_the_release_steps_and_counts() {
+        let p = TeslismaParams::default();
+        // 50×50, 10 agents: 50·33/60 = 27.5.
+        assert_eq!(p.release_steps(50, 10), 27);
+        // 4 agents: 68.75; 30 agents: 9.2, raised to the least 20.
+        assert_eq!(p.release_steps(50, 4), 68);
+        assert_eq!(p.release_steps(50, 30), 20);
+        assert_eq!(TeslismaParams::release_count(7), 3);
+        assert_eq!(TeslismaParams::release_count(1), 1);
+    }
+}
