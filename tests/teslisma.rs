@@ -1,52 +1,50 @@
-//! TeSLiSMA (Ch 6): the chain's behaviours on hand-built fields, and whole teams on
-//! generated ones.
+//! TeSLiSMA (Ch 6) whole teams on generated 50×50 fields: full coverage, everyone home and
+//! reported, and the mother's merged map true wherever the team stood.
 
 use std::sync::Arc;
 
-use usar::agent::{Agent, AgentState, BelievedPose, Pose};
-use usar::memory::{Memories, MemorySlot};
-use usar::strategy::edaea::Edaea;
-use usar::field::{FieldMap, GeneratorParams, generate};
+use usar::agent::{Agent, AgentState};
+use usar::field::{CellKind, Field, GeneratorParams, Pos, generate};
 use usar::mother::GlobalMap;
+use usar::sim::StopReason;
 use usar::strategy::Algorithm;
 use usar::strategy::teslisma::Teslisma;
 use usar::{RunConfig, Sim, StopRule};
 
-fn team(agents: usize) -> RunConfig {
-    let mut c = RunConfig::new(vec![Algorithm::Teslisma; agents]);
-    c.stop = StopRule::TeamDone;
-    c.max_steps = 100_000;
-    c
-}
-
-fn field50(seed: u64) -> Arc<FieldMap> {
-    Arc::new(generate(&GeneratorParams { victims: 4, ..GeneratorParams::new(50, 50) }, seed).unwrap().field)
-}
-
 #[test]
-fn debug_states() {
-    for seed in 1..4 {
-        let mut sim = Sim::new(field50(seed), team(10), seed).unwrap();
+fn a_team_of_ten_covers_every_field_comes_home_and_the_mothers_map_is_true_where_it_went() {
+    for seed in 0..12u64 {
+        let field = Arc::new(generate(&GeneratorParams { victims: 4, ..GeneratorParams::new(50, 50) }, seed).unwrap().field);
+        let mut config = RunConfig::new(vec![Algorithm::Teslisma; 10]);
+        config.stop = StopRule::TeamDone;
+        config.max_steps = 50_000;
+        let mut sim = Sim::new(field.clone(), config, seed).unwrap();
         let out = sim.run();
-        let w = sim.world_mut();
-        let mut q = w.query::<(&Agent, &AgentState, &Pose, &BelievedPose, &Teslisma, &MemorySlot, &Edaea)>();
-        let mems = w.resource::<Memories>();
-        for (a, s, p, b, t, slot, e) in q.iter(w) {
-            let m = &mems.0[slot.0];
-            eprintln!("{} {:?} {:?} bel {:?} {:?} {:?} rep={} frame {:?} entrance free {} corrections {} growths {}", a.id, s, p.0, b.0, t.role, t.filler.phase, t.reported, m.frame(), m.is_free(usar::field::Pos::ZERO), e.corrections, t.filler.growths);
+        assert_eq!(out.stop_reason, Some(StopReason::TeamDone), "field {seed}: the team finishes");
+        assert_eq!(out.coverage, 1.0, "field {seed}");
+        let world = sim.world_mut();
+        let mut agents = world.query::<(&Agent, &AgentState, &Teslisma)>();
+        for (a, state, t) in agents.iter(world) {
+            assert!(*state == AgentState::Docked && t.reported, "field {seed}: agent {} {state:?}", a.id);
         }
-        for (a, s, p, b, t, slot, e) in q.iter(w) {
-            if *s == AgentState::Finished {
-                let m = &mems.0[slot.0];
-                for y in (p.0.y - 4..=p.0.y + 4).rev() {
-                    let row: String = (p.0.x - 6..=p.0.x + 6).map(|x| { let c = usar::field::Pos::new(x, y); if c == p.0 { 'A' } else { let o = m.occupancy(c); if o == 0.0 { if m.visits(c) > 0 {'.'} else {','} } else if o == 1.0 { '#' } else if o == 0.5 { '?' } else { 'v' } } }).collect();
-                    let truth: String = (p.0.x - 6..=p.0.x + 6).map(|x| match w.resource::<usar::field::Field>().kind(usar::field::Pos::new(x, y)) { Some(usar::field::CellKind::Free) => '.', None => ' ', _ => '#' }).collect();
-                    eprintln!("{row}   {truth}");
+        let corrections: u32 = world.query::<&usar::strategy::edaea::Edaea>().iter(world).map(|e| e.corrections).sum();
+        let (global, index) = (world.resource::<GlobalMap>(), world.resource::<Field>());
+        let (mut stood, mut stood_wrong, mut known, mut wrong) = (0, 0, 0, 0);
+        for y in 0..50 {
+            for x in 0..50 {
+                let p = Pos::new(x, y);
+                if index.visits(p) > 0 {
+                    stood += 1;
+                    stood_wrong += (global.belief(p) != Some(true)) as u32;
                 }
-                let _ = (a, b, t, e);
+                if let Some(free) = global.belief(p) {
+                    known += 1;
+                    wrong += (free != (field.kind(p) == Some(CellKind::Free))) as u32;
+                }
             }
         }
-        let g = w.resource::<GlobalMap>();
-        eprintln!("steps {} cov {} reports {}", out.steps, out.coverage, g.reports.len());
+        assert!(stood > 0 && known >= stood);
+        assert_eq!((stood_wrong, wrong), (0, 0), "field {seed}: cells stood on and not held free, cells held wrong");
+        assert_eq!(corrections, 0, "field {seed}: without error models no belief moves");
     }
 }

@@ -250,10 +250,10 @@ impl MemoryGrid {
         self.recount();
     }
 
-    /// Automatic filling (§6.2.3, Fig 6.11): every group of unknown cells of the frame that
-    /// no pathway leads into is filled — as occupied (1) when real walls seal it, and with
-    /// `virtual_wall` (0.75) when it touches the frame's border inside the field, where the
-    /// agent cannot tell rubble from pathways beyond its virtual wall. Returns the cells
+    /// Automatic filling (§6.2.3, Fig 6.11): every group of unknown cells of the frame is
+    /// filled — as occupied (1) when real walls seal it, and with `virtual_wall` (0.75) when
+    /// it touches the frame's border inside the field or a pathway the agent could not reach
+    /// within its frame: there it cannot tell rubble from pathways. Returns the cells
     /// filled each way (real, virtual).
     pub fn fill_enclosed(&mut self, virtual_wall: f32) -> (usize, usize) {
         let mut seen = vec![false; self.occupancy.len()];
@@ -275,7 +275,8 @@ impl MemoryGrid {
                             seen[j] = true;
                             stack.push(q);
                         }
-                        Some(_) => {}
+                        // A pathway the agent could not reach inside its frame leads in.
+                        Some(j) => behind_virtual |= self.occupancy[j] == FREE,
                         None => behind_virtual |= q.cmpge(grid.0).all() && q.cmplt(grid.1).all(),
                     }
                 }

@@ -30,11 +30,16 @@ pub struct GlobalMap {
     width: i32,
     height: i32,
     log_odds: Vec<f64>,
+    /// The log-odds of the direct readings alone (sensed 0s and 1s, no virtual walls).
+    direct: Vec<f64>,
     visited: Vec<bool>,
     /// The log-odds at and above which a cell is held occupied: that of one direct reading.
     /// Cells only ever filled behind a virtual wall (0.75, even twice: 0.9) stay uncertain
     /// until an agent looks at them (Fig 6.11: "extra data must be provided").
     sure: f64,
+    /// Cells a team member has been sent toward: never twice, so that a cell the error
+    /// models keep attractive cannot hold the team in forever.
+    targeted: Vec<bool>,
     pub reports: Vec<Report>,
 }
 
@@ -48,8 +53,12 @@ impl GlobalMap {
         let cells = (width * height) as usize;
         self.log_odds.clear();
         self.log_odds.resize(cells, 0.0);
+        self.direct.clear();
+        self.direct.resize(cells, 0.0);
         self.visited.clear();
         self.visited.resize(cells, false);
+        self.targeted.clear();
+        self.targeted.resize(cells, false);
         self.reports.clear();
     }
 
@@ -72,7 +81,11 @@ impl GlobalMap {
             let (Some(i), Some((o, visits))) = (self.index(p), memory.recorded(p)) else { continue };
             if o != UNKNOWN {
                 let reading = (o as f64).clamp(1.0 - confidence, confidence);
-                self.log_odds[i] += (reading / (1.0 - reading)).ln();
+                let l = (reading / (1.0 - reading)).ln();
+                self.log_odds[i] += l;
+                if o == FREE || o == OCCUPIED {
+                    self.direct[i] += l;
+                }
             }
             self.visited[i] |= visits > 0;
         }
@@ -83,14 +96,18 @@ impl GlobalMap {
         self.index(p).map_or(1.0, |i| 1.0 - 1.0 / (1.0 + self.log_odds[i].exp()))
     }
 
-    /// What the map says of `p`: free (below 0.5), occupied (at least one direct reading's
-    /// worth), or unknown.
+    /// What the map decides of `p`: free, occupied, or unknown. The sensed readings decide — at least one reading's worth of
+    /// eq 6.6 either way; the virtual walls' 0.75s alone never do (Fig 6.11: "extra data must
+    /// be provided from another agent"), so such a cell stays unknown and attracts a new
+    /// team (their weight is in [`Self::probability`] all the same); a cell some agent
+    /// recorded standing on is a pathway unless the readings hold it occupied.
     pub fn belief(&self, p: Pos) -> Option<bool> {
-        let l = self.log_odds[self.index(p)?];
-        if l < 0.0 {
-            Some(true)
-        } else if l >= self.sure {
+        let i = self.index(p)?;
+        let l = self.direct[i];
+        if l >= self.sure {
             Some(false)
+        } else if self.visited[i] || l <= -self.sure {
+            Some(true)
         } else {
             None
         }
@@ -106,6 +123,18 @@ impl GlobalMap {
     pub fn is_attractive(&self, p: Pos) -> bool {
         self.belief(p) == Some(true)
             && (!self.visited(p) || NEIGHBOURS_8.iter().any(|&d| self.index(p + d).is_some() && self.belief(p + d).is_none()))
+    }
+
+    /// A member is sent toward `p`.
+    pub fn target(&mut self, p: Pos) {
+        if let Some(i) = self.index(p) {
+            self.targeted[i] = true;
+        }
+    }
+
+    /// Someone has been sent toward `p` before.
+    pub fn targeted(&self, p: Pos) -> bool {
+        self.index(p).is_some_and(|i| self.targeted[i])
     }
 
     /// The map as an agent's memory holds it: free, occupied or unknown, and visited.

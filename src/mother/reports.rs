@@ -73,6 +73,7 @@ fn receive(
         let Some(target) = nearest_attractive(&global, field.map().entrance(), &claimed) else { break };
         let frame = local_frame(target, tp, w, h);
         claimed.push(frame);
+        global.target(target);
         memories.0[slot.0].load(|p| global.cell_for_memory(p));
         t.filler = FillerState { phase: Phase::Travelling(target), frame: Some(frame), ..default() };
         t.reported = false;
@@ -82,14 +83,14 @@ fn receive(
     }
 }
 
-/// The attractive cell of the map nearest the entrance through known pathways, outside
-/// every frame claimed by a Filler.
+/// The attractive cell of the map nearest the entrance through known pathways, never a
+/// target before and outside every frame claimed by a Filler.
 fn nearest_attractive(global: &GlobalMap, entrance: Pos, claimed: &[(Pos, Pos)]) -> Option<Pos> {
     let inside = |p: Pos, (lo, end): (Pos, Pos)| p.cmpge(lo).all() && p.cmplt(end).all();
     let mut seen = std::collections::HashSet::from([entrance]);
     let mut queue = VecDeque::from([entrance]);
     while let Some(p) = queue.pop_front() {
-        if global.is_attractive(p) && !claimed.iter().any(|&f| inside(p, f)) {
+        if global.is_attractive(p) && !global.targeted(p) && !claimed.iter().any(|&f| inside(p, f)) {
             return Some(p);
         }
         for d in NEIGHBOURS_4 {

@@ -130,12 +130,23 @@ impl Context<'_> {
             && self.head_of(id).is_some_and(|h| chebyshev(h.pose, h.release_point) > self.params.local_frame as i32)
     }
 
+    /// A member of `id`'s chain is Lost, stepping to reconnect.
+    fn reconnecting(&self, id: u16) -> bool {
+        let front = self.chains.front[id as usize];
+        self.snap.iter().enumerate().any(|(m, s)| {
+            s.is_some_and(|s| s.role == Role::Lost && s.ahead.is_some()) && self.chains.front[m] == front && m != id as usize
+        })
+    }
+
     /// nnr (eq 6.5) for `id`'s chain, leaving the Head in it.
     fn nnr(&self, id: u16) -> usize {
         let len = self.chains.len[id as usize];
         TeslismaParams::release_count(len).min(len - 1)
     }
 }
+
+/// Steps a Lost member tries to reconnect before its part of the chain goes on alone.
+const RECONNECT_STEPS: u32 = 3;
 
 fn chebyshev(a: Pos, b: Pos) -> i32 {
     (a - b).abs().max_element()
@@ -211,7 +222,10 @@ pub(super) fn act(
             if let Some(k) = NEIGHBOURS_8.iter().position(|&d| d == pose.0 - last).filter(|k| k % 2 == 0) {
                 t.wall.heading = k / 2;
             }
-            t.waited = 0;
+            // A Head that moved is no longer blocked (a Lost one keeps counting its tries).
+            if t.role == Role::Head {
+                t.waited = 0;
+            }
         }
         t.last_pose = Some(pose.0);
         let me = Me { id: agent.id, pose: pose.0, window };
@@ -273,6 +287,17 @@ impl Me<'_> {
     }
 }
 
+impl Me<'_> {
+    /// Alg 16's step to reconnect: toward where the one ahead was last seen, and once there
+    /// on in the chain's heading (a 4-direction).
+    fn reconnect(&self, last_seen: Option<Pos>, heading: usize) -> Act {
+        match last_seen {
+            Some(p) if p != self.pose => self.toward(p),
+            _ => self.follow_open(self.pose + NEIGHBOURS_8[2 * heading]),
+        }
+    }
+}
+
 /// The end of a chain in sight that `me` may join: a member with nobody behind it.
 fn chain_end(me: &Me, ctx: &Context) -> Option<u16> {
     me.in_sight()
@@ -318,7 +343,9 @@ fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
     if t.avoid.is_some_and(|a| !me.sees(a)) {
         t.avoid = None;
     }
-    if me.in_sight().any(|id| ctx.member(id).is_some_and(|m| m.role == Role::Reversing)) {
+    // The chain is turning, or one of its members is reconnecting (it tells the chain,
+    // Alg 16): wait.
+    if me.in_sight().any(|id| ctx.member(id).is_some_and(|m| m.role == Role::Reversing)) || ctx.reconnecting(me.id) {
         return Act::Wait;
     }
     let behind = ctx.chains.behind[me.id as usize];
@@ -453,11 +480,8 @@ fn member(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
         t.role = Role::Head;
         return Act::Wait;
     }
-    // Alg 12: a Follower keeps the one behind in sight as well; while it is out of sight
-    // (reconnecting) the chain ahead of it waits.
-    if behind.is_some_and(|b| !me.sees(b)) {
-        return Act::Wait;
-    }
+    // Alg 12's second teammate in sight: a member left behind turns Lost and says so, and
+    // the Head then waits for it (see `head`).
     me.follow(ahead.pose)
 }
 
@@ -485,9 +509,11 @@ fn lost(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
         t.role = if behind.is_some() { Role::Follower } else { Role::Tail };
         return Act::Wait;
     }
-    if t.waited == 0 {
-        t.waited = 1;
-        return t.last_seen.map_or(Act::Wait, |p| me.toward(p));
+    // The chain ahead stops once it sees the signal, a step after the break: a few steps
+    // to where the one ahead was seen last, and on the way the chain went.
+    if t.waited < RECONNECT_STEPS {
+        t.waited += 1;
+        return me.reconnect(t.last_seen, t.wall.heading);
     }
     // Not reconnected: fewer than 3 fill, more go on as a new chain (Alg 16).
     t.ahead = None;

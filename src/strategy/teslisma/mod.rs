@@ -14,6 +14,8 @@
 pub mod chain;
 pub mod filler;
 pub mod wall;
+#[cfg(test)]
+mod behaviour;
 
 use bevy::prelude::*;
 use serde::{Deserialize, Serialize};
