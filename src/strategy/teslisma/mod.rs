@@ -98,8 +98,6 @@ pub struct Teslisma {
     /// it last released (Technique 2).
     pub since_release: u32,
     pub release_point: Pos,
-    /// The Head's start state, to know when its loop is closed (§6.2.1).
-    pub circuit: Option<(Pos, WallFollower)>,
     /// Cut off from a broken chain with fewer than 3 agents (Alg 16): its followers become
     /// Fillers too.
     pub split_off: bool,
