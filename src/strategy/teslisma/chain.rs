@@ -246,6 +246,9 @@ pub(super) fn act(
     }
 }
 
+/// How members step to a teammate's cell: in the 8-neighbourhood, never cutting a corner.
+const CHAIN_MOVES: Moves = Moves { eight: true, corner_cutting: false };
+
 /// The acting agent.
 struct Me<'a> {
     id: u16,
@@ -270,30 +273,34 @@ impl Me<'_> {
     /// a diagonal one only past free corners (SPEC §2).
     fn follow(&self, p: Pos) -> Act {
         let Some(k) = NEIGHBOURS_8.iter().position(|&d| d == p - self.pose) else { return Act::Wait };
-        let moves = Moves { eight: true, corner_cutting: false };
-        if moves.corner_ok(k, |j| terrain_free(self.window.0[j])) { Act::MoveTo(p) } else { Act::Wait }
+        if CHAIN_MOVES.corner_ok(k, |j| terrain_free(self.window.0[j])) { Act::MoveTo(p) } else { Act::Wait }
     }
 
     /// One step toward `p` through an open cell of the window (Alg 16's reconnection).
     fn toward(&self, p: Pos) -> Act {
-        let moves = Moves { eight: true, corner_cutting: false };
         let best = (0..8)
-            .filter(|&k| moves.can_move(self.window, k))
+            .filter(|&k| CHAIN_MOVES.can_move(self.window, k))
             .min_by_key(|&k| (chebyshev(self.pose + NEIGHBOURS_8[k], p), k));
         match best {
             Some(k) if chebyshev(self.pose + NEIGHBOURS_8[k], p) < chebyshev(self.pose, p) => Act::MoveTo(self.pose + NEIGHBOURS_8[k]),
             _ => Act::Wait,
         }
     }
-}
 
-impl Me<'_> {
     /// Alg 16's step to reconnect: toward where the one ahead was last seen, and once there
     /// on in the chain's heading (a 4-direction).
     fn reconnect(&self, last_seen: Option<Pos>, heading: usize) -> Act {
         match last_seen {
             Some(p) if p != self.pose => self.toward(p),
             _ => self.follow_open(self.pose + NEIGHBOURS_8[2 * heading]),
+        }
+    }
+
+    /// The move to the adjacent cell `p` if the window shows it open.
+    fn follow_open(&self, p: Pos) -> Act {
+        match NEIGHBOURS_8.iter().position(|&d| d == p - self.pose) {
+            Some(k) if CHAIN_MOVES.can_move(self.window, k) => Act::MoveTo(p),
+            _ => Act::Wait,
         }
     }
 }
@@ -330,7 +337,10 @@ fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
     if me.sees_victim() {
         return Act::Fill;
     }
-    let (step, _) = t.wall.next(me.window, t.avoid);
+    if t.avoid.is_some_and(|a| !me.sees(a)) {
+        t.avoid = None;
+    }
+    let step = t.wall.next(me.window, t.avoid).0;
     // Back at the mother, about to walk the same wall again: the loop is closed (§6.2.1)
     // and the Head delivers its interior memory, then fills.
     if me.pose == ctx.entrance
@@ -339,9 +349,6 @@ fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
     {
         t.deliver = true;
         return Act::Fill;
-    }
-    if t.avoid.is_some_and(|a| !me.sees(a)) {
-        t.avoid = None;
     }
     // The chain is turning, or one of its members is reconnecting (it tells the chain,
     // Alg 16): wait.
@@ -370,7 +377,7 @@ fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
     if ctx.splits_now(me.id) {
         t.release_point = me.pose;
     }
-    match t.wall.next(me.window, t.avoid).0 {
+    match step {
         WallStep::Enclosed => Act::Fill,
         WallStep::Move(k) => {
             let target = me.pose + NEIGHBOURS_8[k];
@@ -394,17 +401,6 @@ fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
                 }
                 None => Act::MoveTo(target),
             }
-        }
-    }
-}
-
-impl Me<'_> {
-    /// The move to the adjacent cell `p` if the window shows it open.
-    fn follow_open(&self, p: Pos) -> Act {
-        let moves = Moves { eight: true, corner_cutting: false };
-        match NEIGHBOURS_8.iter().position(|&d| d == p - self.pose) {
-            Some(k) if moves.can_move(self.window, k) => Act::MoveTo(p),
-            _ => Act::Wait,
         }
     }
 }
