@@ -384,6 +384,7 @@ fn sim_json(map: &FieldMap, c: Complexity, algorithm: Algorithm, agents: u32, se
         "reward": o.reward, "effectiveness": o.effectiveness, "pose_error": o.pose_error,
         "max_visits": o.max_visits,
         "frontier_reach": o.frontier_reach.map(|(episodes, reached)| json!({"episodes": episodes, "reached": reached})),
+        "mother_map": o.mother_map.map(|(right, known)| json!({"right": right, "known": known})),
         "coverage_trace": o.coverage_trace.iter().map(|&(step, cells)| json!({"step": step, "covered_cells": cells})).collect::<Vec<_>>(),
     })
 }

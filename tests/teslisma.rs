@@ -45,6 +45,7 @@ fn a_team_of_ten_covers_every_field_comes_home_and_the_mothers_map_is_true_where
         }
         assert!(stood > 0 && known >= stood);
         assert_eq!((stood_wrong, wrong), (0, 0), "field {seed}: cells stood on and not held free, cells held wrong");
+        assert_eq!(out.mother_map, Some((known, known)), "field {seed}: the run's map-accuracy metric");
         assert_eq!(corrections, 0, "field {seed}: without error models no belief moves");
     }
 }

@@ -68,7 +68,7 @@ fn csv_bytes(header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> Re
 /// A metric of a run as a number, where the run has it.
 type Metric = (&'static str, fn(&RunOutcome) -> Option<f64>);
 
-const METRICS: [Metric; 10] = [
+const METRICS: [Metric; 11] = [
     ("first_discovery_step", |o| o.first_discovery_step.map(|s| s as f64)),
     ("steps", |o| Some(o.steps as f64)),
     ("coverage", |o| Some(o.coverage)),
@@ -79,6 +79,7 @@ const METRICS: [Metric; 10] = [
     ("reward_per_step", RunOutcome::reward_per_step),
     ("pose_error", RunOutcome::mean_pose_error),
     ("frontier_reach", RunOutcome::frontier_reach_share),
+    ("mother_map_accuracy", RunOutcome::mother_map_accuracy),
 ];
 
 impl Campaign {
@@ -90,6 +91,7 @@ impl Campaign {
             "coverage", "coverage_50", "coverage_60", "coverage_90", "coverage_95", "coverage_100", "agent_steps",
             "p_ea", "q_ee", "hours", "area_m2", "q_ee_m2_per_hour", "r_sc_m2_per_hour", "pmf", "reward",
             "reward_per_step", "effectiveness", "pose_error", "max_visits", "frontier_episodes", "frontier_reached",
+            "mother_map_right", "mother_map_known",
         ];
         let rows = results.runs.iter().map(|r| {
             let team = &s.teams[r.key.team];
@@ -129,6 +131,8 @@ impl Campaign {
                 o.max_visits.to_string(),
                 opt(o.frontier_reach.map(|f| f.0)),
                 opt(o.frontier_reach.map(|f| f.1)),
+                opt(o.mother_map.map(|m| m.0)),
+                opt(o.mother_map.map(|m| m.1)),
             ]);
             row
         });

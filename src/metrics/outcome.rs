@@ -8,7 +8,9 @@ use crate::agent::{Agent, BelievedPose, Pose, StepsTaken};
 use crate::performance::Performance;
 use crate::strategy::edaea::Edaea;
 use crate::field::{Discovered, Field, Victim};
+use crate::mother::GlobalMap;
 use crate::sim::{RunClock, RunConfig, StopReason};
+use crate::strategy::Algorithm;
 
 /// Coverage fractions whose first step is reported (SPEC §8).
 pub const COVERAGE_MILESTONES: [f64; 5] = [0.5, 0.6, 0.9, 0.95, 1.0];
@@ -62,6 +64,10 @@ pub struct RunOutcome {
     pub frontier_reach: Option<(u32, u32)>,
     /// (step, agent, U^t, earned reward) samples, when the run asked for a trace.
     pub performance_trace: Vec<(u64, u16, f32, f32)>,
+    /// A TeSLiSMA team's mother's global map against the truth (SPEC §8): the cells she
+    /// holds right, and the cells she has decided on.
+    #[serde(default)]
+    pub mother_map: Option<(usize, usize)>,
 }
 
 impl RunOutcome {
@@ -109,6 +115,10 @@ impl RunOutcome {
             t.sort_unstable_by_key(|x| (x.0, x.1));
             t
         };
+        let mother_map = world.resource::<RunConfig>().team.contains(&Algorithm::Teslisma).then(|| {
+            let truth = world.resource::<Field>().map();
+            world.resource::<GlobalMap>().accuracy(truth)
+        });
         let covered = metrics.covered;
         let total_steps: u64 = agent_steps.iter().map(|&s| s as u64).sum();
         let percent = |num: usize, den: u64| if den == 0 { 0.0 } else { 100.0 * num as f64 / den as f64 };
@@ -140,6 +150,7 @@ impl RunOutcome {
             visit_histogram,
             frontier_reach,
             performance_trace,
+            mother_map,
         }
     }
 }
@@ -175,6 +186,11 @@ impl RunOutcome {
     /// The final believed-pose error, averaged over the team.
     pub fn mean_pose_error(&self) -> Option<f64> {
         mean(self.pose_error.iter().map(|&e| e as f64))
+    }
+
+    /// The share of the cells the mother has decided on that her map holds right.
+    pub fn mother_map_accuracy(&self) -> Option<f64> {
+        self.mother_map.and_then(|(right, known)| (known > 0).then(|| right as f64 / known as f64))
     }
 
     /// The share of EDAEA's information episodes that reached new ground (§5.4.2).

@@ -147,9 +147,8 @@ impl GlobalMap {
         (o, self.visited(p))
     }
 
-    /// Accuracy against the truth: of the cells the map has an opinion on, how many it gets
-    /// right (free = a pathway, occupied = rubble or a victim's part), and how many cells
-    /// it has an opinion on.
+    /// Accuracy against the truth (SPEC §8): of the cells the map decides, how many it holds
+    /// right (free = a pathway, occupied = rubble or a victim's part), and how many it decides.
     pub fn accuracy(&self, map: &FieldMap) -> (usize, usize) {
         let mut right = 0;
         let mut known = 0;

@@ -21,6 +21,9 @@ use crate::strategy::edaea::Edaea;
 use crate::strategy::teslisma::filler::{FillerState, Phase, local_frame};
 use crate::strategy::teslisma::{Role, Teslisma};
 
+/// Steps between the mother's looks at her map when nobody has delivered.
+const REVIEW_STEPS: u64 = 50;
+
 pub(super) fn plugin(app: &mut App) {
     app.init_resource::<GlobalMap>();
     app.add_systems(SimReset, clear.in_set(ResetSet::Board));
@@ -57,7 +60,10 @@ fn receive(
     }
     let Ok(mut mother) = mothers.single_mut() else { return };
     let waiting = |t: &Teslisma, s: AgentState| s == AgentState::Docked && t.reported && t.filler.phase == Phase::Done;
-    if !tp.redispatch || !(delivered || agents.iter().any(|(_, _, s, _, t, _)| waiting(t, *s))) {
+    // What is attractive changes with a delivery; a frame a lost Filler no longer claims is
+    // looked at again now and then (the search walks the whole map).
+    let look = delivered || clock.step.is_multiple_of(REVIEW_STEPS);
+    if !tp.redispatch || !look || !agents.iter().any(|(_, _, s, _, t, _)| waiting(t, *s)) {
         return;
     }
     let mut claimed: Vec<(Pos, Pos)> = agents
