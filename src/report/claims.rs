@@ -110,6 +110,15 @@ pub fn claims(campaign: &Campaign, results: &Results) -> Vec<Claim> {
                 out.push(claim("EDAEA against Hybrid B&M", "EDAEA deals with the uncertainty better", format!("EDAEA {e:.1}, Hybrid B&M {h:.1} steps"), format!("EDAEA {:.2} × Hybrid's time", e / h)));
             }
         }
+        "fig7_1_multiagent" => {
+            if let Some((team, mean)) = v.fastest_explorer() {
+                let t = v.discovery(Algorithm::Teslisma).unwrap_or(f64::NAN);
+                out.push(claim("fastest team to the first victim, 10 agents, 6.6 % odometry error", "TeSLiSMA (§7.1, Fig 7.1)", format!("{team} at {mean:.1} steps; TeSLiSMA {t:.1}"), format!("TeSLiSMA {:.2} × the fastest", t / mean)));
+            }
+            if let (Some(e), Some(h)) = (v.discovery(Algorithm::Eant), v.discovery(Algorithm::HybridBrickMortar)) {
+                out.push(claim("EANT against Hybrid B&M", "very close (§7.1)", format!("EANT {e:.1}, Hybrid B&M {h:.1} steps"), format!("EANT {:.2} × Hybrid's time", e / h)));
+            }
+        }
         "sec5_4_2_frontier_reach" => {
             if let Some(t) = v.team(Algorithm::Edaea) {
                 let xs = v.values(t, |o| o.frontier_reach_share());
