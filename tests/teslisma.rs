@@ -13,7 +13,7 @@ use usar::{RunConfig, Sim, StopRule};
 
 #[test]
 fn a_team_of_ten_covers_every_field_comes_home_and_the_mothers_map_is_true_where_it_went() {
-    for seed in 0..12u64 {
+    for seed in 0..24u64 {
         let field = Arc::new(generate(&GeneratorParams { victims: 4, ..GeneratorParams::new(50, 50) }, seed).unwrap().field);
         let mut config = RunConfig::new(vec![Algorithm::Teslisma; 10]);
         config.stop = StopRule::TeamDone;
