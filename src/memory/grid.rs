@@ -203,6 +203,11 @@ impl MemoryGrid {
         (self.lo, self.end)
     }
 
+    /// The frame of the whole grid.
+    pub fn whole(&self) -> (Pos, Pos) {
+        (Pos::ZERO, Pos::new(self.width, self.height))
+    }
+
     /// The cells of the frame, row by row.
     pub fn frame_cells(&self) -> impl Iterator<Item = Pos> + use<> {
         let (lo, end) = (self.lo, self.end);
@@ -214,7 +219,7 @@ impl MemoryGrid {
     /// report. What was recorded outside is kept and reads again once the frame includes it.
     /// The unknown counts and the unresolved count are rebuilt for the new frame.
     pub fn set_frame(&mut self, frame: Option<(Pos, Pos)>) {
-        let full = (Pos::ZERO, Pos::new(self.width, self.height));
+        let full = self.whole();
         let (lo, end) = frame.map_or(full, |(lo, end)| (lo.max(full.0), end.min(full.1)));
         (self.lo, self.end) = (lo, end.max(lo + Pos::ONE));
         self.recount();
@@ -258,7 +263,7 @@ impl MemoryGrid {
     pub fn fill_enclosed(&mut self, virtual_wall: f32) -> (usize, usize) {
         let mut seen = vec![false; self.occupancy.len()];
         let (mut real, mut virt) = (0, 0);
-        let grid = (Pos::ZERO, Pos::new(self.width, self.height));
+        let grid = self.whole();
         for start in self.frame_cells() {
             let i = self.index(start).expect("in the frame");
             if seen[i] || !self.is_unknown(start) {

@@ -51,7 +51,7 @@ fn receive(
         if docked || t.deliver {
             let memory = &memories.0[slot.0];
             global.merge(memory, tp.merge_confidence);
-            let frame = t.filler.frame.unwrap_or((Pos::ZERO, Pos::new(memory.width() as i32, memory.height() as i32)));
+            let frame = t.filler.frame.unwrap_or(memory.whole());
             global.reports.push(Report { agent: agent.id, step: clock.step, frame });
             t.reported |= docked;
             t.deliver = false;

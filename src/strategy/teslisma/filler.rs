@@ -124,7 +124,7 @@ pub(super) fn finish(config: Res<RunConfig>, mut memories: ResMut<Memories>, mut
         }
         let memory = &mut memories.0[slot.0];
         let (w, h) = (memory.width(), memory.height());
-        if explored_share(memory) <= tp.explored_share && memory.frame() != full(memory) {
+        if explored_share(memory) <= tp.explored_share && memory.frame() != memory.whole() {
             let frame = grown(memory.frame(), tp.frame_growth, w, h);
             memory.set_frame(Some(frame));
             t.filler.frame = Some(frame);
@@ -146,9 +146,6 @@ fn explored_share(memory: &MemoryGrid) -> f64 {
     memory.frame_cells().filter(|&p| !memory.is_unknown(p)).count() as f64 / cells
 }
 
-fn full(memory: &MemoryGrid) -> (Pos, Pos) {
-    (Pos::ZERO, Pos::new(memory.width() as i32, memory.height() as i32))
-}
 
 #[cfg(test)]
 mod tests {
