@@ -172,10 +172,11 @@ fn decide(
             continue;
         }
         let Some(memory) = a.begin(&memories, params) else { continue };
-        // A memory's frame is a virtual wall (a TeSLiSMA Filler's local frame, §6.2.3): the
-        // cells beyond it are no moves.
+        // A local frame's border is a virtual wall (a TeSLiSMA Filler's, §6.2.3): the cells
+        // beyond it are no moves. (A memory of the whole field leaves the window as sensed.)
         let here = a.believed.0;
-        let inside = |k: usize| memory.contains(here + NEIGHBOURS_8[k]);
+        let framed = memory.frame() != memory.whole();
+        let inside = |k: usize| !framed || memory.contains(here + NEIGHBOURS_8[k]);
         let window = Window(std::array::from_fn(|k| if inside(k) { a.window.0[k] } else { CellCode::OBSTACLE }));
         let situation = Situation {
             here,
