@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use usar::agent::{Agent, AgentState};
 use usar::field::{CellKind, Field, GeneratorParams, Pos, generate};
-use usar::mother::GlobalMap;
+use usar::mother::{GlobalMap, Topology};
 use usar::sim::StopReason;
 use usar::strategy::Algorithm;
 use usar::strategy::teslisma::Teslisma;
@@ -13,6 +13,7 @@ use usar::{RunConfig, Sim, StopRule};
 
 #[test]
 fn a_team_of_ten_covers_every_field_comes_home_and_the_mothers_map_is_true_where_it_went() {
+    let mut regions = 0;
     for seed in 0..24u64 {
         let field = Arc::new(generate(&GeneratorParams { victims: 4, ..GeneratorParams::new(50, 50) }, seed).unwrap().field);
         let mut config = RunConfig::new(vec![Algorithm::Teslisma; 10]);
@@ -47,5 +48,14 @@ fn a_team_of_ten_covers_every_field_comes_home_and_the_mothers_map_is_true_where
         assert_eq!((stood_wrong, wrong), (0, 0), "field {seed}: cells stood on and not held free, cells held wrong");
         assert_eq!(out.mother_map, Some((known, known)), "field {seed}: the run's map-accuracy metric");
         assert_eq!(corrections, 0, "field {seed}: without error models no belief moves");
+        // The topological map of her grid (Fig 6.12) has a region for every cell stood on and
+        // a Dijkstra route to each from the entrance.
+        let topology = Topology::extract(50, 50, |p| global.belief(p) == Some(true));
+        let entrance = field.entrance();
+        for p in (0..50).flat_map(|y| (0..50).map(move |x| Pos::new(x, y))).filter(|&p| index.visits(p) > 0) {
+            assert!(topology.route(entrance, p).is_some(), "field {seed}: no route to {p}");
+        }
+        regions += topology.graph.node_count();
     }
+    assert!(regions > 24 * 3, "critical lines cut the fields into regions: {regions} in 24 fields");
 }

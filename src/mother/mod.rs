@@ -5,12 +5,14 @@
 
 pub mod global;
 mod reports;
+pub mod topology;
 
 use std::collections::VecDeque;
 
 use bevy::prelude::*;
 
 pub use global::{GlobalMap, Report, bayes_update};
+pub use topology::Topology;
 
 use crate::agent::{Agent, AgentRng, AgentState, Arrived, Battery, BelievedPose, Pose};
 use crate::field::Field;

@@ -4,15 +4,15 @@
 //! never stood on or next to the unknown — she loads the map into a docked agent's memory
 //! and sends it in toward the nearest one that no Filler is working on.
 //!
-//! The dissertation guides the new team along the topological map extracted from the
-//! global grid (Dijkstra over its region graph); here the agent walks the shortest path
-//! through the loaded grid itself, which reaches the same places.
+//! She guides it along the topological map she extracts from her grid ([`Topology`],
+//! Fig 6.12): Dijkstra over the region graph gives the doors to pass, and the agent walks
+//! from door to door through the grid she loaded.
 
 use std::collections::VecDeque;
 
 use bevy::prelude::*;
 
-use super::{GlobalMap, Mother, Report};
+use super::{GlobalMap, Mother, Report, Topology};
 use crate::agent::{Agent, AgentState};
 use crate::field::{Field, NEIGHBOURS_4, Pos};
 use crate::memory::{Memories, MemorySlot};
@@ -25,12 +25,13 @@ use crate::strategy::teslisma::{Role, Teslisma};
 const REVIEW_STEPS: u64 = 50;
 
 pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<GlobalMap>();
+    app.init_resource::<GlobalMap>().init_resource::<Topology>();
     app.add_systems(SimReset, clear.in_set(ResetSet::Board));
     app.add_systems(SimStep, receive.in_set(StepSet::Dispatch).before(super::release));
 }
 
-fn clear(mut global: ResMut<GlobalMap>, field: Res<Field>, config: Res<RunConfig>) {
+fn clear(mut global: ResMut<GlobalMap>, mut topology: ResMut<Topology>, field: Res<Field>, config: Res<RunConfig>) {
+    *topology = Topology::default();
     global.reset(field.map().width(), field.map().height(), config.params.teslisma.merge_confidence);
 }
 
@@ -40,6 +41,7 @@ fn receive(
     field: Res<Field>,
     clock: Res<RunClock>,
     mut global: ResMut<GlobalMap>,
+    mut topology: ResMut<Topology>,
     mut memories: ResMut<Memories>,
     mut mothers: Query<&mut Mother>,
     mut agents: Query<(Entity, &Agent, &mut AgentState, &MemorySlot, &mut Teslisma, &mut Edaea)>,
@@ -72,17 +74,24 @@ fn receive(
         .filter_map(|(_, _, _, _, t, _)| t.filler.frame)
         .collect();
     let (w, h) = (field.map().width(), field.map().height());
+    if delivered || topology.graph.node_count() == 0 {
+        *topology = Topology::extract(w, h, |p| global.belief(p) == Some(true));
+    }
+    let entrance = field.map().entrance();
     for (entity, _, mut state, slot, mut t, mut e) in &mut agents {
         if !waiting(&t, *state) {
             continue;
         }
-        let Some(target) = nearest_attractive(&global, field.map().entrance(), &claimed) else { break };
+        let Some(target) = nearest_attractive(&global, entrance, &claimed) else { break };
         let frame = local_frame(target, tp, w, h);
         claimed.push(frame);
         global.target(target);
         memories.0[slot.0].load(|p| global.cell_for_memory(p));
         t.filler = FillerState { phase: Phase::Travelling(target), frame: Some(frame), ..default() };
         t.reported = false;
+        // The doors in the order passed, the next last.
+        t.route = topology.route(entrance, target).unwrap_or_default();
+        t.route.reverse();
         *e = Edaea::paused();
         *state = AgentState::WithMother;
         mother.again.push_back(entity);

@@ -94,12 +94,21 @@ pub(super) fn act(
         match t.filler.phase {
             Phase::Travelling(target) => {
                 a.intent.0 = None;
-                let route = (here != target)
-                    .then(|| search.nearest(memory, here, params.moves(), |p| memory.is_free(p), |p| p == target, None, &mut a.rng.rng))
+                // Door by door along the mother's route, then to the target.
+                while t.route.last().is_some_and(|&door| (door - here).abs().max_element() <= 1) {
+                    t.route.pop();
+                }
+                let goal = t.route.last().copied().unwrap_or(target);
+                let route = (here != goal)
+                    .then(|| search.nearest(memory, here, params.moves(), |p| memory.is_free(p), |p| p == goal, None, &mut a.rng.rng))
                     .flatten();
                 match route {
                     Some(route) if route.length > 1 => {
                         a.head(route.first, params.moves(), params, |_| true);
+                    }
+                    // A door its memory has no way to: on to the next.
+                    _ if goal != target => {
+                        t.route.pop();
                     }
                     // There, or next to it (it senses the target from here), or no way on.
                     _ => {

@@ -102,6 +102,9 @@ pub struct Teslisma {
     /// Fillers too.
     pub split_off: bool,
     pub filler: filler::FillerState,
+    /// Sent in again: the doors of the mother's topological route still to pass, the next
+    /// last (§6.2.5).
+    pub route: Vec<Pos>,
     /// Its memory is to be merged by the mother now (a Head that closed its loop at her).
     pub deliver: bool,
     /// Its memory has been merged since it last explored.
