@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 
 pub use estimate::{BenchmarkFit, ParamEstimate, benchmark_fit, estimate_params};
 pub use journal::{Entry, JOURNAL, Journal, JournalHeader, read_journal};
-pub use output::{Results, write_results};
+pub use output::{Comparison, Results, write_results};
 pub use progress::Progress;
 
 use crate::error::{Error, Result};
@@ -32,6 +32,8 @@ use crate::sim::Sim;
 #[derive(Debug, Clone)]
 pub struct CampaignField {
     pub index: usize,
+    /// The scenario's field group (`fields[group]`) it belongs to.
+    pub group: usize,
     /// `generated` or the file path.
     pub source: String,
     pub map: Arc<FieldMap>,
@@ -269,6 +271,7 @@ fn make_field(file: &ScenarioFile, index: usize, group: usize, k: u32, source: &
             let map = Arc::new(generated.field);
             Ok(CampaignField {
                 index,
+                group,
                 source: "generated".into(),
                 goals: vec![map.clone()],
                 map,
@@ -281,7 +284,7 @@ fn make_field(file: &ScenarioFile, index: usize, group: usize, k: u32, source: &
             let complexity = Complexity::of(&map);
             let map = Arc::new(map);
             let source = ScenarioFile::source_name(source);
-            Ok(CampaignField { index, source, goals: vec![map.clone()], map, complexity, attempts: 1 })
+            Ok(CampaignField { index, group, source, goals: vec![map.clone()], map, complexity, attempts: 1 })
         }
     }
 }

@@ -292,19 +292,29 @@ impl Campaign {
     }
 
     /// Every pair of teams compared on the first-discovery step (Fig 5.1): means, their ratio
-    /// and Welch's t-test.
+    /// and Welch's t-test, over all fields and, when the scenario has several field groups,
+    /// within each group (§8.1.1's complexity levels).
     pub fn comparisons(&self, results: &Results) -> Vec<Comparison> {
         let teams = self.file.scenario.teams.len();
-        let discovery = |t: usize| -> Vec<f64> {
-            self.group(results, t, None).iter().filter_map(|o| o.first_discovery_step.map(|s| s as f64)).collect()
-        };
-        let samples: Vec<Vec<f64>> = (0..teams).map(discovery).collect();
+        let groups = self.file.scenario.fields.len();
+        let scopes = std::iter::once(None).chain((groups > 1).then_some(0..groups).into_iter().flatten().map(Some));
         let mut out = Vec::new();
-        for a in 0..teams {
-            for b in a + 1..teams {
-                let (Some(sa), Some(sb)) = (Summary::of(&samples[a]), Summary::of(&samples[b])) else { continue };
-                if let Some((t, df, p)) = welch(&samples[a], &samples[b]) {
-                    out.push(Comparison { a, b, mean_a: sa.mean, mean_b: sb.mean, t, df, p });
+        for group in scopes {
+            let discovery = |t: usize| -> Vec<f64> {
+                results
+                    .runs
+                    .iter()
+                    .filter(|r| r.key.team == t && group.is_none_or(|g| self.fields[r.key.field].group == g))
+                    .filter_map(|r| r.outcome.first_discovery_step.map(|s| s as f64))
+                    .collect()
+            };
+            let samples: Vec<Vec<f64>> = (0..teams).map(discovery).collect();
+            for a in 0..teams {
+                for b in a + 1..teams {
+                    let (Some(sa), Some(sb)) = (Summary::of(&samples[a]), Summary::of(&samples[b])) else { continue };
+                    if let Some((t, df, p)) = welch(&samples[a], &samples[b]) {
+                        out.push(Comparison { group, a, b, mean_a: sa.mean, mean_b: sb.mean, t, df, p });
+                    }
                 }
             }
         }
@@ -316,7 +326,7 @@ impl Campaign {
         let teams = &self.file.scenario.teams;
         let rows = self.comparisons(results).into_iter().map(|c| {
             vec![
-                "first_discovery_step".to_string(),
+                c.group.map_or("first_discovery_step".to_string(), |g| format!("first_discovery_step fields[{g}]")),
                 teams[c.a].label(),
                 teams[c.b].label(),
                 c.mean_a.to_string(),
@@ -427,7 +437,8 @@ impl Campaign {
             for c in pairs {
                 let _ = writeln!(
                     out,
-                    "  {:<21} vs {:<21} mean ratio {:.3}, t = {:+.2} (df {:.0}), p = {:.2e}",
+                    "  {}{:<21} vs {:<21} mean ratio {:.3}, t = {:+.2} (df {:.0}), p = {:.2e}",
+                    c.group.map_or(String::new(), |g| format!("fields[{g}]: ")),
                     s.teams[c.a].label(),
                     s.teams[c.b].label(),
                     c.mean_a / c.mean_b,
@@ -459,6 +470,8 @@ impl Campaign {
 /// Two teams' first-discovery steps compared by Welch's t-test.
 #[derive(Debug, Clone, Copy)]
 pub struct Comparison {
+    /// The field group compared within, or all fields.
+    pub group: Option<usize>,
     pub a: usize,
     pub b: usize,
     pub mean_a: f64,

@@ -177,15 +177,34 @@ pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Resul
         }
         md.push('\n');
     }
-    let pairs = campaign.comparisons(results);
-    if !pairs.is_empty() {
+    let (all, within): (Vec<_>, Vec<_>) = campaign.comparisons(results).into_iter().partition(|c| c.group.is_none());
+    let row = |c: &crate::campaign::Comparison| {
+        format!("| {} | {} | {:.1} | {:.1} | {:.3} | {:+.2} | {:.0} | {:.2e} |", s.teams[c.a].label(), s.teams[c.b].label(), c.mean_a, c.mean_b, c.mean_a / c.mean_b, c.t, c.df, c.p)
+    };
+    if !all.is_empty() {
         let _ = writeln!(md, "## Teams compared (Welch's t-test on the first-discovery step)\n\n| team A | team B | mean A | mean B | A / B | t | df | p |\n| --- | --- | --- | --- | --- | --- | --- | --- |");
-        for c in pairs {
-            let _ = writeln!(md, "| {} | {} | {:.1} | {:.1} | {:.3} | {:+.2} | {:.0} | {:.2e} |", s.teams[c.a].label(), s.teams[c.b].label(), c.mean_a, c.mean_b, c.mean_a / c.mean_b, c.t, c.df, c.p);
+        for c in &all {
+            let _ = writeln!(md, "{}", row(c));
+        }
+        md.push('\n');
+    }
+    if !within.is_empty() {
+        let _ = writeln!(md, "## Teams compared within each field group\n\n| fields | team A | team B | mean A | mean B | A / B | t | df | p |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+        for c in &within {
+            let g = c.group.expect("within a group");
+            let _ = writeln!(md, "| {} {}", describe_group(&s.fields[g], g), row(c));
         }
         md.push('\n');
     }
     let path = dir.join("report.md");
     write_atomically(&path, md.as_bytes())?;
     Ok(path)
+}
+
+/// A field group as the report names it: its index and, for generated fields, their FDP band.
+fn describe_group(source: &crate::scenario::FieldSource, g: usize) -> String {
+    match source {
+        crate::scenario::FieldSource::Generate { fdp_band: Some((lo, hi)), .. } => format!("fields[{g}], FDP {lo}–{hi}"),
+        _ => format!("fields[{g}]"),
+    }
 }
