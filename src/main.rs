@@ -192,7 +192,7 @@ impl MemoryArgs {
         config.errors = ErrorModels {
             odometry: self.odometry.map(|every| Odometry::Periodic { every }),
             slip: self.slip,
-            kidnap: self.kidnap.map(|step| Kidnap { step, agent: 0, records: 10 }),
+            kidnap: self.kidnap.map(|step| Kidnap { step, agent: 0, records: 10, draw: None }),
         };
         config.memory = if self.shared_memory { MemoryMode::Shared } else { MemoryMode::Own };
         config.params.neighbourhood = self.neighbourhood;
@@ -385,6 +385,7 @@ fn sim_json(map: &FieldMap, c: Complexity, algorithm: Algorithm, agents: u32, se
         "max_visits": o.max_visits,
         "frontier_reach": o.frontier_reach.map(|(episodes, reached)| json!({"episodes": episodes, "reached": reached})),
         "mother_map": o.mother_map.map(|(right, known)| json!({"right": right, "known": known})),
+        "kidnap": o.kidnap.map(|(step, after)| json!({"step": step, "recovery_steps": after})),
         "coverage_trace": o.coverage_trace.iter().map(|&(step, cells)| json!({"step": step, "covered_cells": cells})).collect::<Vec<_>>(),
     })
 }

@@ -36,4 +36,5 @@ pub mod stream {
     pub const FDP_ATTEMPT: u64 = 4;
     pub const VICTIMS: u64 = 5;
     pub const WALK: u64 = 6;
+    pub const KIDNAP: u64 = 7;
 }

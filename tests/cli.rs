@@ -205,7 +205,7 @@ fn every_scene_validates_and_the_documented_example_parses() {
         assert!(!experiment || thesis.contains(&format!("\"{name}\"")), "scenes/thesis.ron does not list {name}");
     }
     let listed = usar(&["validate", scenes.join("thesis.ron").to_str().unwrap()]);
-    assert!(String::from_utf8_lossy(&listed.stdout).contains("21 scenes"));
+    assert!(String::from_utf8_lossy(&listed.stdout).contains("22 scenes"));
     let docs = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/scenarios.md")).unwrap();
     let example = docs.split("```ron\n").nth(1).and_then(|s| s.split("```").next()).expect("a RON example");
     usar::scenario::ScenarioFile::parse(example.as_bytes(), Path::new("docs/scenarios.md")).expect("the example parses");

@@ -246,7 +246,7 @@ fn slip_makes_believed_poses_drift() {
 fn a_kidnap_sends_the_belief_back_ten_records() {
     let map = Arc::new(files::from_rows(&["....................", "...................."]).unwrap());
     let mut c = config(Algorithm::Tree, 1, StopRule::MaxSteps, 15);
-    c.errors.kidnap = Some(Kidnap { step: 15, agent: 0, records: 10 });
+    c.errors.kidnap = Some(Kidnap { step: 15, agent: 0, records: 10, draw: None });
     let mut sim = Sim::new(map, c, 0).unwrap();
     sim.run();
     let w = sim.world_mut();
@@ -265,7 +265,7 @@ fn the_memory_completeness_count_stays_exact_under_errors() {
     let map = field(33, 2, 4);
     for errors in [
         ErrorModels { odometry: Some(Odometry::Periodic { every: 5 }), ..Default::default() },
-        ErrorModels { slip: Some(0.2), kidnap: Some(Kidnap { step: 150, agent: 1, records: 10 }), ..Default::default() },
+        ErrorModels { slip: Some(0.2), kidnap: Some(Kidnap { step: 150, agent: 1, records: 10, draw: None }), ..Default::default() },
     ] {
         let mut c = config(Algorithm::HybridBrickMortar, 3, StopRule::MaxSteps, 400);
         c.errors = errors;

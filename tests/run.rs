@@ -200,7 +200,7 @@ proptest! {
             0 => ErrorModels::default(),
             1 => ErrorModels { odometry: Some(Odometry::Periodic { every: 15 }), ..default() },
             2 => ErrorModels { slip: Some(0.15), ..default() },
-            _ => ErrorModels { kidnap: Some(Kidnap { step: 100, agent: 0, records: 10 }), slip: Some(0.15), ..default() },
+            _ => ErrorModels { kidnap: Some(Kidnap { step: 100, agent: 0, records: 10, draw: None }), slip: Some(0.15), ..default() },
         };
         let mut sim = Sim::new(field, config, run_seed).unwrap();
         check_invariants(&mut sim)?;

@@ -68,7 +68,7 @@ fn csv_bytes(header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> Re
 /// A metric of a run as a number, where the run has it.
 type Metric = (&'static str, fn(&RunOutcome) -> Option<f64>);
 
-const METRICS: [Metric; 11] = [
+const METRICS: [Metric; 12] = [
     ("first_discovery_step", |o| o.first_discovery_step.map(|s| s as f64)),
     ("steps", |o| Some(o.steps as f64)),
     ("coverage", |o| Some(o.coverage)),
@@ -80,6 +80,7 @@ const METRICS: [Metric; 11] = [
     ("pose_error", RunOutcome::mean_pose_error),
     ("frontier_reach", RunOutcome::frontier_reach_share),
     ("mother_map_accuracy", RunOutcome::mother_map_accuracy),
+    ("kidnap_recovery_steps", RunOutcome::kidnap_recovery_steps),
 ];
 
 impl Campaign {
@@ -91,7 +92,7 @@ impl Campaign {
             "coverage", "coverage_50", "coverage_60", "coverage_90", "coverage_95", "coverage_100", "agent_steps",
             "p_ea", "q_ee", "hours", "area_m2", "q_ee_m2_per_hour", "r_sc_m2_per_hour", "pmf", "reward",
             "reward_per_step", "effectiveness", "pose_error", "max_visits", "frontier_episodes", "frontier_reached",
-            "mother_map_right", "mother_map_known",
+            "mother_map_right", "mother_map_known", "kidnap_step", "kidnap_recovery_steps",
         ];
         let rows = results.runs.iter().map(|r| {
             let team = &s.teams[r.key.team];
@@ -133,6 +134,8 @@ impl Campaign {
                 opt(o.frontier_reach.map(|f| f.1)),
                 opt(o.mother_map.map(|m| m.0)),
                 opt(o.mother_map.map(|m| m.1)),
+                opt(o.kidnap.map(|k| k.0)),
+                opt(o.kidnap.and_then(|k| k.1)),
             ]);
             row
         });

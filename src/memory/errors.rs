@@ -7,10 +7,11 @@ use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
 use super::{Memories, MemorySlot, Recall, record};
-use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, StepsTaken, Window, direction_of};
+use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Led, Moves, Pose, StepsTaken, Window, direction_of};
 use crate::error::{Error, Result};
 use crate::field::NEIGHBOURS_8;
-use crate::sim::{RunClock, RunConfig, SimStep, StepSet};
+use crate::rng::{derive_seed, rng_from, stream};
+use crate::sim::{ResetSet, RunClock, RunConfig, RunSeed, SimReset, SimStep, StepSet};
 
 /// The systems of the error models `errors` names (every one for `None`): a run without
 /// errors steps none of them.
@@ -23,8 +24,13 @@ pub(super) fn plugin(app: &mut App, errors: Option<&ErrorModels>) {
     if has(|e| e.odometry.is_some()) {
         app.add_systems(SimStep, odometry.in_set(StepSet::Record).after(record).after(crate::metrics::record_arrivals));
     }
+    app.init_resource::<KidnapLog>();
     if has(|e| e.kidnap.is_some()) {
-        app.add_systems(SimStep, kidnap.in_set(StepSet::Record).after(record).after(crate::metrics::record_arrivals).after(odometry));
+        app.add_systems(SimReset, plan_kidnap.in_set(ResetSet::Board));
+        app.add_systems(
+            SimStep,
+            (kidnap, recovered).chain().in_set(StepSet::Record).after(record).after(crate::metrics::record_arrivals).after(odometry),
+        );
     }
 }
 
@@ -48,10 +54,15 @@ impl ErrorModels {
         {
             return Err(Error::input(format!("slip {p} must be in [0, 0.5] (it applies to each side)")));
         }
-        if let Some(k) = self.kidnap
-            && k.records as usize >= super::RECORDS_KEPT
-        {
-            return Err(Error::input(format!("kidnap: at most {} records", super::RECORDS_KEPT - 1)));
+        if let Some(k) = self.kidnap {
+            if k.records as usize >= super::RECORDS_KEPT {
+                return Err(Error::input(format!("kidnap: at most {} records", super::RECORDS_KEPT - 1)));
+            }
+            if let Some(d) = k.draw
+                && (d.every == 0 || d.last < k.step)
+            {
+                return Err(Error::input("kidnap: draw needs every >= 1 and last >= step"));
+            }
         }
         Ok(())
     }
@@ -67,7 +78,8 @@ pub enum Odometry {
 }
 
 /// A kidnap (§5.7, §6.3.2): at `step`, agent `agent` loses its last `records` memory records
-/// and its believed pose jumps back to where it was before them.
+/// and its believed pose jumps back to where it was before them. With `draw`, each run draws
+/// the step and the agent instead (Fig 6.16).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Kidnap {
@@ -76,6 +88,38 @@ pub struct Kidnap {
     pub agent: u16,
     #[serde(default = "ten")]
     pub records: u32,
+    #[serde(default)]
+    pub draw: Option<KidnapDraw>,
+}
+
+/// Fig 6.16's random time limit: the step is drawn from `step`, `step + every`, … up to
+/// `last` (15, 25, … 145), and the agent from those in the field at that step, Pebbles
+/// (white LED) excluded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KidnapDraw {
+    pub every: u64,
+    pub last: u64,
+}
+
+/// This run's kidnap: when, whom, and when the agent's belief was its true pose again
+/// (the recovery time of Fig 6.16).
+#[derive(Resource, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct KidnapLog {
+    pub step: u64,
+    /// Drawn at reset, used when `draw` is set.
+    pub draw: u64,
+    /// The agent kidnapped, once it is.
+    pub agent: Option<u16>,
+    /// Steps from the kidnap until its believed pose was its pose again.
+    pub recovered_after: Option<u64>,
+}
+
+impl KidnapLog {
+    /// The agent is still lost.
+    pub fn lost(&self, id: u16) -> bool {
+        self.agent == Some(id) && self.recovered_after.is_none()
+    }
 }
 
 fn ten() -> u32 {
@@ -160,20 +204,45 @@ fn odometry(
     }
 }
 
+/// Draws the run's kidnap step from its own stream (the same for every team of a run).
+fn plan_kidnap(config: Res<RunConfig>, seed: Res<RunSeed>, mut log: ResMut<KidnapLog>) {
+    *log = KidnapLog::default();
+    let Some(k) = config.errors.kidnap else { return };
+    let mut rng = rng_from(derive_seed(seed.0, &[stream::KIDNAP]));
+    log.draw = rng.random();
+    log.step = match k.draw {
+        Some(d) => k.step + d.every * rng.random_range(0..=(d.last - k.step) / d.every),
+        None => k.step,
+    };
+}
+
 /// The kidnap: the lost records are taken back from the agent's memory and its believed
 /// pose returns to the last record it keeps.
 fn kidnap(
     config: Res<RunConfig>,
     clock: Res<RunClock>,
+    mut log: ResMut<KidnapLog>,
     mut memories: ResMut<Memories>,
-    mut agents: Query<(&Agent, &MemorySlot, &AgentState, &mut Recall, &mut BelievedPose)>,
+    mut agents: Query<(&Agent, &MemorySlot, &AgentState, Option<&Led>, &mut Recall, &mut BelievedPose)>,
 ) {
     let Some(k) = config.errors.kidnap else { return };
-    if clock.step != k.step {
+    if clock.step != log.step {
         return;
     }
-    for (agent, slot, state, mut recall, mut believed) in &mut agents {
-        if agent.id != k.agent || !state.is_in_field() {
+    let chosen = match k.draw {
+        None => Some(k.agent),
+        Some(_) => {
+            let mut candidates: Vec<u16> = agents
+                .iter()
+                .filter(|(_, _, state, led, _, _)| state.is_in_field() && led.is_none_or(|l| *l != Led::White))
+                .map(|(a, ..)| a.id)
+                .collect();
+            candidates.sort_unstable();
+            (!candidates.is_empty()).then(|| candidates[(log.draw % candidates.len() as u64) as usize])
+        }
+    };
+    for (agent, slot, state, _, mut recall, mut believed) in &mut agents {
+        if Some(agent.id) != chosen || !state.is_in_field() {
             continue;
         }
         let memory = &mut memories.0[slot.0];
@@ -187,5 +256,15 @@ fn kidnap(
         if let Some(&back) = recall.records.back() {
             believed.0 = back;
         }
+        log.agent = Some(agent.id);
+    }
+}
+
+/// The kidnapped agent has recovered once its believed pose is its pose again (re-localised
+/// by its strategy: EDAEA's belief matching, a Pebble or a teammate for TeSLiSMA).
+fn recovered(clock: Res<RunClock>, mut log: ResMut<KidnapLog>, agents: Query<(&Agent, &Pose, &BelievedPose)>) {
+    let Some(id) = log.agent.filter(|&id| log.lost(id)) else { return };
+    if agents.iter().any(|(a, pose, believed)| a.id == id && pose.0 == believed.0) {
+        log.recovered_after = Some(clock.step - log.step);
     }
 }

@@ -16,11 +16,11 @@ use std::collections::VecDeque;
 use bevy::prelude::*;
 use serde::{Deserialize, Serialize};
 
-pub use errors::{ErrorModels, Kidnap, Odometry, Slip};
+pub use errors::{ErrorModels, Kidnap, KidnapDraw, KidnapLog, Odometry, Slip};
 pub use grid::{FREE, MemoryGrid, OCCUPIED, UNKNOWN};
 pub use path::{PathSearch, Route};
 
-use crate::agent::{AgentState, Arrived, BelievedPose, Window};
+use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Window};
 use crate::field::{Field, Pos};
 use crate::sim::{ResetSet, RunConfig, SimReset, SimStep, StepSet};
 
@@ -116,21 +116,37 @@ pub(crate) fn slot_for(mode: MemoryMode, id: u16) -> MemorySlot {
     })
 }
 
-/// Each agent writes its window into its memory around the cell it believes it is on.
-pub(crate) fn memorise(mut memories: ResMut<Memories>, agents: Query<(&MemorySlot, &BelievedPose, &Window, &AgentState)>) {
-    for (slot, believed, window, state) in &agents {
-        if state.is_in_field() {
+/// Each agent writes its window into its memory around the cell it believes it is on —
+/// except a kidnapped TeSLiSMA agent until it has re-localised: it knows it is lost (§6.3.2)
+/// and would write what it sees where it is not.
+pub(crate) fn memorise(
+    mut memories: ResMut<Memories>,
+    config: Res<RunConfig>,
+    kidnap: Res<KidnapLog>,
+    agents: Query<(&Agent, &MemorySlot, &BelievedPose, &Window, &AgentState)>,
+) {
+    for (agent, slot, believed, window, state) in &agents {
+        if state.is_in_field() && !knows_it_is_lost(&config, &kidnap, agent.id) {
             memories.0[slot.0].sense(believed.0, window);
         }
     }
 }
 
+fn knows_it_is_lost(config: &RunConfig, kidnap: &KidnapLog, id: u16) -> bool {
+    kidnap.lost(id) && config.team.get(id as usize) == Some(&crate::strategy::Algorithm::Teslisma)
+}
+
 /// Arrivals are recorded as visits of the believed cell; the strategies' marks are written.
 fn record(
     mut memories: ResMut<Memories>,
-    mut agents: Query<(&MemorySlot, &BelievedPose, &Arrived, &mut Recall, &mut Marks)>,
+    config: Res<RunConfig>,
+    kidnap: Res<KidnapLog>,
+    mut agents: Query<(&Agent, &MemorySlot, &BelievedPose, &Arrived, &mut Recall, &mut Marks)>,
 ) {
-    for (slot, believed, arrived, mut recall, mut marks) in &mut agents {
+    for (agent, slot, believed, arrived, mut recall, mut marks) in &mut agents {
+        if knows_it_is_lost(&config, &kidnap, agent.id) {
+            continue;
+        }
         let memory = &mut memories.0[slot.0];
         if let Some(p) = marks.wall.take() {
             memory.brick(p);

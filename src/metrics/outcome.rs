@@ -68,6 +68,10 @@ pub struct RunOutcome {
     /// holds right, and the cells she has decided on.
     #[serde(default)]
     pub mother_map: Option<(usize, usize)>,
+    /// A run with a kidnap (§5.7, Fig 6.16): the step it happened at, and the steps until the
+    /// agent's belief was its pose again (none if it never was).
+    #[serde(default)]
+    pub kidnap: Option<(u64, Option<u64>)>,
 }
 
 impl RunOutcome {
@@ -119,6 +123,10 @@ impl RunOutcome {
             let truth = world.resource::<Field>().map();
             world.resource::<GlobalMap>().accuracy(truth)
         });
+        let kidnap = world.resource::<RunConfig>().errors.kidnap.and_then(|_| {
+            let log = world.get_resource::<crate::memory::KidnapLog>()?;
+            log.agent.map(|_| (log.step, log.recovered_after))
+        });
         let covered = metrics.covered;
         let total_steps: u64 = agent_steps.iter().map(|&s| s as u64).sum();
         let percent = |num: usize, den: u64| if den == 0 { 0.0 } else { 100.0 * num as f64 / den as f64 };
@@ -151,6 +159,7 @@ impl RunOutcome {
             frontier_reach,
             performance_trace,
             mother_map,
+            kidnap,
         }
     }
 }
@@ -191,6 +200,11 @@ impl RunOutcome {
     /// The share of the cells the mother has decided on that her map holds right.
     pub fn mother_map_accuracy(&self) -> Option<f64> {
         self.mother_map.and_then(|(right, known)| (known > 0).then(|| right as f64 / known as f64))
+    }
+
+    /// Steps the kidnapped agent took to re-localise (Fig 6.16).
+    pub fn kidnap_recovery_steps(&self) -> Option<f64> {
+        self.kidnap.and_then(|(_, after)| after).map(|s| s as f64)
     }
 
     /// The share of EDAEA's information episodes that reached new ground (§5.4.2).

@@ -84,6 +84,11 @@ fn release(
     if mother.all_released() || !field.is_open(entrance) {
         return;
     }
+    // An agent sent in again waits while teammates walk home: meeting them head-on in a
+    // one-cell corridor, nobody could give way.
+    if mother.released >= mother.team.len() && agents.iter().any(|(_, state, ..)| *state == AgentState::Returning) {
+        return;
+    }
     let entity = if mother.released < mother.team.len() {
         mother.released += 1;
         mother.team[mother.released - 1]

@@ -20,7 +20,7 @@
 
 use bevy::prelude::*;
 
-use super::filler;
+use super::{filler, pebble};
 use super::wall::{Hand, WallFollower, WallStep};
 use super::{Role, Spreading, Teslisma, TeslismaParams};
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Intent, Moves, Pose, Window, terrain_free};
@@ -40,6 +40,9 @@ struct Member {
     split_off: bool,
     hand: Hand,
     reverse_to: Option<u16>,
+    since_pebble: u32,
+    /// Its cell would do for a Pebble (§6.3.2).
+    can_rest: bool,
 }
 
 /// The chains of the snapshot: who follows whom, and each member's place.
@@ -104,6 +107,12 @@ struct Context<'a> {
     entrance: Pos,
     /// The mother still has agents of the first team on board.
     aboard: bool,
+    /// Peb_steps (eq 6.7), and how many of the pna Pebbles are still to be left.
+    pebble_steps: u32,
+    pebbles_left: usize,
+    /// Somebody still explores: a teammate in the field that is no Pebble, or one the
+    /// mother has yet to send in.
+    exploring: bool,
 }
 
 impl Context<'_> {
@@ -128,6 +137,25 @@ impl Context<'_> {
         self.chains.len[id as usize] >= 2
             && self.params.spreading == Spreading::Technique2
             && self.head_of(id).is_some_and(|h| chebyshev(h.pose, h.release_point) > self.params.local_frame as i32)
+    }
+
+    /// A Pebble is left now (§6.3.2): the Head has walked Peb_steps since the last, a Pebble
+    /// is still due, the chain keeps at least two, and its Tail is next to a wall where it
+    /// blocks no way (and clear of the entrance).
+    fn drops_pebble_now(&self, id: u16) -> bool {
+        let (front, len) = (self.chains.front[id as usize], self.chains.len[id as usize]);
+        let tail = (0..self.snap.len())
+            .find(|&m| self.chains.front[m] == front && self.chains.rank[m] + 1 == len && self.member(m as u16).is_some_and(|s| s.role.in_chain()))
+            .and_then(|m| self.member(m as u16));
+        self.pebbles_left > 0
+            && len >= 3
+            && !self.releases_now(id)
+            && self.head_of(id).is_some_and(|h| h.since_pebble >= self.pebble_steps)
+            && tail.is_some_and(|t| t.can_rest && chebyshev(t.pose, self.entrance) > 1)
+    }
+
+    fn is_pebble(&self, id: u16) -> bool {
+        self.member(id).is_some_and(|m| m.role == Role::Pebble)
     }
 
     /// A member of `id`'s chain is Lost, stepping to reconnect.
@@ -171,7 +199,7 @@ pub(super) fn act(
         &Pose,
         &BelievedPose,
         &Window,
-        &AgentState,
+        &mut AgentState,
         &Arrived,
         &MemorySlot,
         &mut Intent,
@@ -179,7 +207,7 @@ pub(super) fn act(
     )>,
 ) {
     let mut snap: Vec<Option<Member>> = Vec::new();
-    for (agent, pose, _, _, state, _, _, _, t) in &agents {
+    for (agent, pose, _, window, state, _, _, _, t) in &agents {
         if *state != AgentState::Active {
             continue;
         }
@@ -196,21 +224,36 @@ pub(super) fn act(
             split_off: t.split_off,
             hand: t.wall.hand,
             reverse_to: t.reverse_to,
+            since_pebble: t.since_pebble,
+            can_rest: pebble::can_rest(window),
         });
     }
     let chains = Chains::of(&snap);
     let params = &config.params.teslisma;
+    let nf_max = field.map().width().max(field.map().height());
+    let pebbles = snap.iter().flatten().filter(|m| m.role == Role::Pebble).count();
     let ctx = Context {
         snap: &snap,
         chains: &chains,
         params,
-        nns: params.release_steps(field.map().width().max(field.map().height()), config.team.len()),
+        nns: params.release_steps(nf_max, config.team.len()),
         patience: config.params.patience,
         entrance: field.map().entrance(),
         aboard: mothers.iter().any(|m| m.released < m.team.len()),
+        pebble_steps: params.pebble_steps(nf_max, config.team.len()),
+        pebbles_left: params.pebble_count(config.team.len()).saturating_sub(pebbles),
+        exploring: snap.iter().flatten().any(|m| m.role != Role::Pebble) || mothers.iter().any(|m| !m.all_released()),
     };
-    for (agent, pose, believed, window, state, arrived, slot, mut intent, mut t) in &mut agents {
+    for (agent, pose, believed, window, mut state, arrived, slot, mut intent, mut t) in &mut agents {
         if *state != AgentState::Active || t.role == Role::Filler {
+            continue;
+        }
+        if t.role == Role::Pebble {
+            // Nobody left to re-localise: home.
+            intent.0 = None;
+            if !ctx.exploring {
+                *state = AgentState::Returning;
+            }
             continue;
         }
         intent.0 = None;
@@ -236,7 +279,7 @@ pub(super) fn act(
             Role::Lost => lost(t, &me, &ctx),
             Role::Reversing => reversing(t, &me, &ctx),
             Role::Idle => idle(t, &me, &ctx),
-            Role::Filler => Act::Wait,
+            Role::Filler | Role::Pebble => Act::Wait,
         };
         match act {
             Act::Wait => {}
@@ -340,12 +383,13 @@ fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
     if t.avoid.is_some_and(|a| !me.sees(a)) {
         t.avoid = None;
     }
-    let step = t.wall.next(me.window, t.avoid).0;
+    let avoid = t.avoid;
+    let step = t.wall.next(me.window, |id| Some(id) == avoid || ctx.is_pebble(id)).0;
     // Back at the mother, about to walk the same wall again: the loop is closed (§6.2.1)
     // and the Head delivers its interior memory, then fills.
     if me.pose == ctx.entrance
         && t.previous.is_some()
-        && step == WallFollower::start(me.window, t.wall.hand).next(me.window, None).0
+        && step == WallFollower::start(me.window, t.wall.hand).next(me.window, |_| false).0
     {
         t.deliver = true;
         return Act::Fill;
@@ -376,6 +420,11 @@ fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
     }
     if ctx.splits_now(me.id) {
         t.release_point = me.pose;
+    }
+    if ctx.drops_pebble_now(me.id) {
+        t.since_pebble = 0;
+    } else {
+        t.since_pebble += 1;
     }
     match step {
         WallStep::Enclosed => Act::Fill,
@@ -453,6 +502,11 @@ fn member(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
     t.last_seen = Some(ahead.pose);
     t.role = if behind.is_some() { Role::Follower } else { Role::Tail };
     let from_tail = ctx.chains.from_tail(me.id);
+    if from_tail == 0 && ctx.drops_pebble_now(me.id) {
+        t.role = Role::Pebble;
+        t.ahead = None;
+        return Act::Wait;
+    }
     if ctx.releases_now(me.id) {
         let leaving = match ctx.params.spreading {
             Spreading::Technique3 => ctx.nnr(me.id),

@@ -10,9 +10,12 @@
 //!   to the mother, who merges their grids by eq 6.6 and sends them in again toward what is
 //!   still unexplored (`crate::mother`, §6.2.4–6.2.5, §6.6).
 //! - Roles show on the LEDs (Table 6.1) and are what teammates see of each other.
+//! - Optionally the chain leaves Pebbles by the wall, and a kidnapped agent re-localises at
+//!   one or at a teammate ([`pebble`], §6.3.2).
 
 pub mod chain;
 pub mod filler;
+pub mod pebble;
 pub mod wall;
 #[cfg(test)]
 mod behaviour;
@@ -29,8 +32,9 @@ use crate::field::Pos;
 use crate::sim::{SimStep, StepSet};
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(SimStep, (chain::act, filler::act, show_leds).chain().in_set(Decider::Teslisma));
+    app.add_systems(SimStep, (chain::act, filler::act, pebble::relocalise, show_leds).chain().in_set(Decider::Teslisma));
     app.add_systems(SimStep, filler::finish.in_set(StepSet::Decide).after(Decider::Eant).before(Decider::Home));
+    app.add_systems(SimStep, pebble::walk_lost.in_set(StepSet::Decide).after(Decider::Home));
 }
 
 /// A team member's state (Table 6.1, Alg 10).
@@ -53,6 +57,9 @@ pub enum Role {
     Reversing,
     /// Exploring a local frame with EDAEA, or travelling to one (§6.2.3).
     Filler,
+    /// Left by the chain next to the wall as a static landmark for kidnapped teammates
+    /// (§6.3.2); it goes home once nobody explores any more.
+    Pebble,
 }
 
 impl Role {
@@ -70,6 +77,7 @@ impl Role {
             Self::Lost | Self::Reversing => Led::Blue,
             Self::Idle => Led::Purple,
             Self::Filler => Led::Off,
+            Self::Pebble => Led::White,
         }
     }
 }
@@ -98,6 +106,8 @@ pub struct Teslisma {
     /// it last released (Technique 2).
     pub since_release: u32,
     pub release_point: Pos,
+    /// Head: steps since its chain last left a Pebble (eq 6.7).
+    pub since_pebble: u32,
     /// Cut off from a broken chain with fewer than 3 agents (Alg 16): its followers become
     /// Fillers too.
     pub split_off: bool,
@@ -109,6 +119,8 @@ pub struct Teslisma {
     pub deliver: bool,
     /// Its memory has been merged since it last explored.
     pub reported: bool,
+    /// Steps it has walked the wall finding no way home (see `pebble::walk_lost`).
+    pub lost_steps: u32,
 }
 
 /// How Fillers are spread inside the field (§6.2.4).
@@ -149,6 +161,8 @@ pub struct TeslismaParams {
     pub merge_confidence: f64,
     /// The mother sends agents in again toward what her map leaves unexplored (§6.2.4, §6.6).
     pub redispatch: bool,
+    /// The share of the team left as Pebbles, pna = share · tna (§6.3.2: 20 %; 0 leaves none).
+    pub pebbles: f64,
 }
 
 impl Default for TeslismaParams {
@@ -164,6 +178,7 @@ impl Default for TeslismaParams {
             virtual_wall: 0.75,
             merge_confidence: 0.95,
             redispatch: true,
+            pebbles: 0.0,
         }
     }
 }
@@ -180,7 +195,21 @@ impl TeslismaParams {
         (ana / 2).max(1)
     }
 
+    /// pna of §6.3.2: the share of tna, rounded, at least one when the share is not 0.
+    pub fn pebble_count(&self, tna: usize) -> usize {
+        if self.pebbles == 0.0 { 0 } else { ((self.pebbles * tna as f64).round() as usize).max(1) }
+    }
+
+    /// Peb_steps of eq 6.7: 3·N_s / pna, N_s read as NF_max (the field's larger side, as
+    /// Technique 1 takes the size estimated from outside; docs/interpretations.md).
+    pub fn pebble_steps(&self, nf_max: u32, tna: usize) -> u32 {
+        (3 * nf_max) / self.pebble_count(tna).max(1) as u32
+    }
+
     pub fn validate(&self) -> Result<()> {
+        if !(0.0..1.0).contains(&self.pebbles) {
+            return Err(Error::input(format!("params: teslisma pebbles {} must be in [0, 1)", self.pebbles)));
+        }
         if self.local_frame < 3 {
             return Err(Error::input(format!("params: teslisma local_frame {} must be at least 3", self.local_frame)));
         }
@@ -224,5 +253,10 @@ mod tests {
         assert_eq!(p.release_steps(50, 30), 20);
         assert_eq!(TeslismaParams::release_count(7), 3);
         assert_eq!(TeslismaParams::release_count(1), 1);
+        // Eq 6.7 with 20 % of 10 agents: pna = 2, Peb_steps = 3·50/2.
+        let p = TeslismaParams { pebbles: 0.2, ..p };
+        assert_eq!((p.pebble_count(10), p.pebble_steps(50, 10)), (2, 75));
+        assert_eq!(p.pebble_count(3), 1);
+        assert_eq!(TeslismaParams::default().pebble_count(10), 0);
     }
 }

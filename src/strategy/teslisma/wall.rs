@@ -6,7 +6,7 @@
 //! move in the 4-neighbourhood, in which every search field is connected, so the diagonal
 //! steps of Alg 18 become a left turn and a step; its `counter > 3` (four turns without a
 //! move) is the stuck agent of Alg 17. Teammates are not walls — the agent waits for them —
-//! except one it has been told to treat as an obstacle (the Idle Head of Fig 6.4).
+//! except those it has been told to treat as obstacles (the Idle Head of Fig 6.4, Pebbles).
 
 use crate::agent::Window;
 use crate::field::Seen;
@@ -49,7 +49,7 @@ impl WallFollower {
         };
         let on_wall = |heading| {
             let f = Self { heading, hand };
-            is_wall(window, Self::k(f.side()), None).then_some(f)
+            is_wall(window, Self::k(f.side()), |_| false).then_some(f)
         };
         on_wall(headings[0]).or_else(|| on_wall(headings[1])).unwrap_or(Self { heading: headings[0], hand })
     }
@@ -84,8 +84,8 @@ impl WallFollower {
 
     /// The next step by the window: the wall ended on the followed side → turn toward it;
     /// no wall on that side at all (contact lost) → straight on until one is met; the way
-    /// ahead walled → turn away and look again. `avoid` is a teammate that counts as a wall.
-    pub fn next(&self, window: &Window, avoid: Option<u16>) -> (WallStep, WallFollower) {
+    /// ahead walled → turn away and look again. `avoid` says which teammates count as walls.
+    pub fn next(&self, window: &Window, avoid: impl Fn(u16) -> bool + Copy) -> (WallStep, WallFollower) {
         let mut f = *self;
         for _ in 0..4 {
             let side_wall = is_wall(window, Self::k(f.side()), avoid);
@@ -107,11 +107,11 @@ impl WallFollower {
     }
 }
 
-/// Rubble, a victim, the border, or the teammate to avoid.
-pub fn is_wall(window: &Window, k: usize, avoid: Option<u16>) -> bool {
+/// Rubble, a victim, the border, or a teammate to avoid.
+pub fn is_wall(window: &Window, k: usize, avoid: impl Fn(u16) -> bool) -> bool {
     match window.seen(k) {
         Seen::Free => false,
-        Seen::Agent(id) => Some(id) == avoid,
+        Seen::Agent(id) => avoid(id),
         Seen::Obstacle | Seen::Victim | Seen::Outside => true,
     }
 }
@@ -140,7 +140,7 @@ mod tests {
         let mut start = None;
         let mut path = vec![p];
         for steps in 0..10_000 {
-            match f.next(&window(&map, p), None) {
+            match f.next(&window(&map, p), |_| false) {
                 (WallStep::Move(k), g) => {
                     p += NEIGHBOURS_8[k];
                     f = g;
@@ -180,8 +180,8 @@ mod tests {
         let mut w = window(&map, Pos::new(1, 0));
         w.0[2] = CellCode::agent(4);
         // North is a teammate: not a wall, so the step is north (and waits for it)...
-        assert_eq!(f.next(&w, None).0, WallStep::Move(2));
+        assert_eq!(f.next(&w, |_| false).0, WallStep::Move(2));
         // ...unless it is the one to avoid: then back south, but south is the border.
-        assert_eq!(f.next(&w, Some(4)).0, WallStep::Enclosed);
+        assert_eq!(f.next(&w, |id| id == 4).0, WallStep::Enclosed);
     }
 }

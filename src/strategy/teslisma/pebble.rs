@@ -1,0 +1,120 @@
+//! Pebble tracking and kidnap recovery (§5.7, §6.3.2, Fig 6.16).
+//!
+//! Every Peb_steps (eq 6.7) the chain's Tail stays behind next to the wall as a Pebble
+//! (white LED), until pna = 20 % of the team are (see `chain`). A kidnapped agent — its
+//! last records lost, its belief thrown back (`crate::memory::Kidnap`) — leaves its task,
+//! follows the wall, and re-localises as soon as a Pebble or a teammate is in its window:
+//! its belief becomes the helper's belief plus the offset it sees between them (both come
+//! from the same start point, §6.3.2). The recovery time is the steps until its belief is
+//! its pose again.
+
+use bevy::prelude::*;
+
+use super::wall::WallStep;
+use super::{Role, Teslisma};
+use crate::agent::{Agent, AgentState, BelievedPose, Intent, Pose, Window, terrain_free};
+use crate::field::{Field, NEIGHBOURS_8, Pos};
+use crate::memory::KidnapLog;
+use crate::sim::RunConfig;
+use crate::strategy::edaea::Edaea;
+
+/// A cell where an agent may rest as a Pebble: next to a wall (an orthogonal neighbour is
+/// rubble or the border) and blocking no way — the open cells of its ring that it could
+/// step to form a single run, so that they stay joined without it.
+pub fn can_rest(window: &Window) -> bool {
+    let open: [bool; 8] = std::array::from_fn(|k| terrain_free(window.0[k]));
+    // A diagonal cell between two closed orthogonal ones is no neighbour (no corner cutting).
+    let open: [bool; 8] = std::array::from_fn(|k| open[k] && (k % 2 == 0 || open[(k + 1) % 8] || open[(k + 7) % 8]));
+    let runs = (0..8).filter(|&k| open[k] && !open[(k + 7) % 8]).count();
+    let walled = (0..4).any(|d| !terrain_free(window.0[2 * d]));
+    walled && runs == 1
+}
+
+/// The kidnapped agent: re-localised by a Pebble or teammate in sight, else it follows the
+/// wall (Pebbles count as wall, so it walks up to them) with EDAEA paused.
+#[allow(clippy::type_complexity)]
+pub(super) fn relocalise(
+    log: Res<KidnapLog>,
+    mut agents: Query<(&Agent, &Pose, &mut BelievedPose, &Window, &AgentState, &mut Intent, &mut Teslisma, &mut Edaea)>,
+) {
+    let Some(id) = log.agent.filter(|&id| log.lost(id)) else { return };
+    let mates: Vec<(u16, Pos, Pos, Role)> =
+        agents.iter().filter(|m| m.4.is_in_field()).map(|(a, pose, believed, _, _, _, t, _)| (a.id, pose.0, believed.0, t.role)).collect();
+    for (agent, pose, mut believed, window, state, mut intent, mut t, mut e) in &mut agents {
+        if agent.id != id || *state != AgentState::Active {
+            continue;
+        }
+        let helper = window
+            .0
+            .iter()
+            .filter_map(|c| c.agent_id())
+            .filter_map(|m| mates.iter().find(|x| x.0 == m))
+            .min_by_key(|x| (x.3 != Role::Pebble, x.0));
+        if let Some(&(_, at, their_belief, _)) = helper {
+            believed.0 = their_belief + (pose.0 - at);
+            continue;
+        }
+        e.paused = true;
+        let pebble = |m: u16| mates.iter().any(|x| x.0 == m && x.3 == Role::Pebble);
+        intent.0 = match t.wall.next(window, pebble) {
+            (WallStep::Move(k), f) => {
+                t.wall = f;
+                Some(pose.0 + NEIGHBOURS_8[k])
+            }
+            (WallStep::Enclosed, _) => None,
+        };
+    }
+}
+
+/// An agent that finds no way home in its memory — a kidnap's or an odometry error's
+/// phantom rubble across its path (§5.7) — does not stop where it stands, where in a
+/// one-cell corridor it would block the team for good: it follows the wall, sensing as it
+/// goes, and looks for a way home again next step; for at most 4·(W + H) steps.
+pub(super) fn walk_lost(
+    config: Res<RunConfig>,
+    field: Res<Field>,
+    mut agents: Query<(&Pose, &Window, &mut AgentState, &mut Intent, &mut Teslisma)>,
+) {
+    if !config.params.return_home {
+        return;
+    }
+    let (w, h) = (field.map().width(), field.map().height());
+    for (pose, window, mut state, mut intent, mut t) in &mut agents {
+        if *state != AgentState::Finished || pose.0 == field.map().entrance() || t.lost_steps >= 4 * (w + h) {
+            continue;
+        }
+        t.lost_steps += 1;
+        *state = AgentState::Returning;
+        intent.0 = match t.wall.next(window, |_| false) {
+            (WallStep::Move(k), f) => {
+                t.wall = f;
+                Some(pose.0 + NEIGHBOURS_8[k])
+            }
+            (WallStep::Enclosed, _) => None,
+        };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::field::CellCode;
+
+    fn ring(open: [bool; 8]) -> Window {
+        Window(open.map(|o| if o { CellCode::FREE } else { CellCode::OBSTACLE }))
+    }
+
+    #[test]
+    fn a_pebble_rests_against_a_wall_and_never_in_a_corridor() {
+        // Against a straight wall (S, SW, SE closed): one run of five open cells.
+        assert!(can_rest(&ring([true, true, true, true, true, false, false, false])));
+        // In a one-cell corridor (E and W open, the rest closed): two runs, it would block.
+        assert!(!can_rest(&ring([true, false, false, false, true, false, false, false])));
+        // In the open, with no wall beside it: no.
+        assert!(!can_rest(&ring([true; 8])));
+        // A dead end (only E open) is a single run against walls: it blocks nobody.
+        assert!(can_rest(&ring([true, false, false, false, false, false, false, false])));
+        // A diagonal opening between closed orthogonals is no way out: still one run.
+        assert!(can_rest(&ring([true, false, false, true, false, false, false, false])));
+    }
+}
