@@ -52,13 +52,18 @@ fn is_chain(members: &[&(u16, Pos, AgentState, Teslisma)]) -> bool {
 }
 
 /// The run ends with every cell covered, every agent back and its grid merged.
-fn assert_done(sim: &mut Sim) {
+fn assert_home(sim: &mut Sim) {
     let outcome = sim.run();
     assert_eq!(outcome.stop_reason, Some(crate::sim::StopReason::TeamDone), "no deadlock: the team finishes");
     assert_eq!(outcome.coverage, 1.0);
     for (id, _, state, t) in team(sim) {
         assert!(state == AgentState::Docked && t.reported, "agent {id} is {state:?}, reported {}", t.reported);
     }
+}
+
+/// [`assert_home`], and the mother's map holds every cell stood on as free.
+fn assert_done(sim: &mut Sim) {
+    assert_home(sim);
     assert_eq!(sim.world().resource::<GlobalMap>().visited_but_not_free(), 0);
 }
 
@@ -184,4 +189,107 @@ fn a_filler_boxed_in_by_rubble_grows_its_frame() {
     assert_eq!(t.filler.phase, Phase::Done);
     assert!(t.filler.filled.0 > 0, "the rubble it cannot see into is filled as occupied");
     assert_eq!(sim.outcome().coverage, 1.0);
+}
+
+/// A generated 50×50 field (Alg 1) and a team of 10 that leaves 20 % as Pebbles.
+fn pebbled(seed: u64, kidnap: bool) -> Sim {
+    use crate::field::{GeneratorParams, generate};
+    let field = generate(&GeneratorParams { victims: 1, generators: 2, ..GeneratorParams::new(50, 50) }, seed).unwrap().field;
+    let mut config = RunConfig::new(vec![Algorithm::Teslisma; 10]);
+    config.stop = StopRule::TeamDone;
+    config.max_steps = 20_000;
+    config.params.teslisma.pebbles = 0.2;
+    if kidnap {
+        // The kidnap systems; the kidnap itself is done by hand.
+        config.errors.kidnap = Some(crate::memory::Kidnap { step: u64::MAX, agent: 0, records: 10, draw: None });
+    }
+    Sim::new(Arc::new(field), config, seed).unwrap()
+}
+
+#[test]
+fn the_chain_leaves_pebbles_by_the_wall_that_stay_put_and_come_home_last() {
+    let mut dropped = 0;
+    for seed in 0..10 {
+        let mut sim = pebbled(seed, false);
+        let mut seen: Vec<(u16, Pos)> = Vec::new();
+        while sim.stopped().is_none() {
+            sim.step();
+            for (id, pose, state, t) in team(&mut sim) {
+                if t.role != Role::Pebble || state != AgentState::Active {
+                    continue;
+                }
+                assert_eq!(*sim.world().get::<Led>(entity(&sim, id)).unwrap(), Led::White);
+                match seen.iter().find(|s| s.0 == id) {
+                    Some(&(_, at)) => assert_eq!(at, pose, "a Pebble stays where it was left"),
+                    None => {
+                        let window = *sim.world().get::<crate::agent::Window>(entity(&sim, id)).unwrap();
+                        assert!(super::pebble::can_rest(&window), "field {seed}: Pebble {id} at {pose} blocks a way or is off the wall");
+                        seen.push((id, pose));
+                    }
+                }
+            }
+        }
+        assert!(seen.len() <= 2, "field {seed}: at most pna = 20 % of 10: {seen:?}");
+        dropped += seen.len();
+        assert_done(&mut sim);
+    }
+    assert!(dropped >= 5, "the chains left {dropped} Pebbles on 10 fields");
+}
+
+#[test]
+fn a_kidnapped_filler_stops_mapping_follows_the_wall_and_relocalises_at_a_pebble_or_teammate() {
+    use crate::agent::{BelievedPose, Window};
+    use crate::memory::{KidnapLog, Memories};
+    let (mut recovered, mut helped) = (0, 0);
+    for seed in 0..10 {
+        let mut sim = pebbled(seed, true);
+        // Run until a Pebble stands and some Filler is filling out of everyone's sight.
+        let victim = loop {
+            sim.step();
+            if sim.stopped().is_some() {
+                break None;
+            }
+            let all = team(&mut sim);
+            if !all.iter().any(|m| m.3.role == Role::Pebble) {
+                continue;
+            }
+            let alone = all.iter().find(|m| {
+                m.3.role == Role::Filler
+                    && m.3.filler.phase == Phase::Filling
+                    && m.2 == AgentState::Active
+                    && sim.world().get::<Window>(entity(&sim, m.0)).unwrap().0.iter().all(|c| c.agent_id().is_none())
+            });
+            if let Some(m) = alone {
+                break Some(m.0);
+            }
+        };
+        let Some(victim) = victim else { continue };
+        let e = entity(&sim, victim);
+        let pose = sim.world().get::<Pose>(e).unwrap().0;
+        sim.world_mut().get_mut::<BelievedPose>(e).unwrap().0 = pose + Pos::new(if pose.x >= 3 { -3 } else { 3 }, 0);
+        let now = sim.steps();
+        *sim.world_mut().resource_mut::<KidnapLog>() = KidnapLog { step: now, draw: 0, agent: Some(victim), recovered_after: None };
+        let cells = |sim: &Sim| {
+            let memory = &sim.world().resource::<Memories>().0[victim as usize];
+            (0..50).flat_map(|y| (0..50).map(move |x| Pos::new(x, y))).map(|p| memory.recorded_occupancy(p)).collect::<Vec<_>>()
+        };
+        let before = cells(&sim);
+        while sim.world().resource::<KidnapLog>().lost(victim) && sim.steps() < now + 2000 {
+            let now_cells = cells(&sim);
+            let diff: Vec<_> = (0..2500).filter(|&i| now_cells[i] != before[i]).map(|i| (i % 50, i / 50, before[i], now_cells[i])).take(5).collect();
+            // (EDAEA's belief matching may still move a recorded visit, §5.7.)
+            assert!(diff.is_empty(), "field {seed}: a lost agent senses nothing: {diff:?} at step {} of {now}", sim.steps());
+            sim.step();
+        }
+        let after = sim.world().resource::<KidnapLog>().recovered_after;
+        assert!(after.is_some_and(|s| s >= 1), "field {seed}: it re-localises, out of sight at first: {after:?}");
+        assert_eq!(sim.world().get::<Pose>(e).unwrap().0, sim.world().get::<BelievedPose>(e).unwrap().0, "field {seed}");
+        helped += sim.world().get::<Window>(e).unwrap().0.iter().any(|c| c.agent_id().is_some()) as usize;
+        recovered += 1;
+        // Not assert_done: a visit EDAEA's belief matching moved while the agent was lost
+        // may be merged onto rubble — a kidnap does cost the map.
+        assert_home(&mut sim);
+    }
+    assert!(recovered >= 5, "{recovered} of 10 fields had a lone Filler to kidnap");
+    assert!(helped * 2 >= recovered, "{helped} of {recovered} re-localised by a Pebble or teammate in sight");
 }
