@@ -59,3 +59,25 @@ fn a_team_of_ten_covers_every_field_comes_home_and_the_mothers_map_is_true_where
     }
     assert!(regions > 24 * 3, "critical lines cut the fields into regions: {regions} in 24 fields");
 }
+
+#[test]
+fn with_rf_teammates_merge_grids_fillers_negotiate_links_and_the_team_still_covers_every_field() {
+    let mut links = 0;
+    for seed in 0..8u64 {
+        let field = Arc::new(generate(&GeneratorParams { victims: 1, generators: 2, ..GeneratorParams::new(50, 50) }, seed).unwrap().field);
+        let mut config = RunConfig::new(vec![Algorithm::Teslisma; 10]);
+        config.stop = StopRule::TeamDone;
+        config.max_steps = 50_000;
+        config.params.teslisma.rf_range = 3;
+        let mut sim = Sim::new(field, config, seed).unwrap();
+        let out = sim.run();
+        assert_eq!((out.stop_reason, out.coverage), (Some(StopReason::TeamDone), 1.0), "field {seed}");
+        let world = sim.world_mut();
+        let mut agents = world.query::<(&AgentState, &Teslisma)>();
+        for (state, t) in agents.iter(world) {
+            assert_eq!(*state, AgentState::Docked, "field {seed}");
+            links += t.links;
+        }
+    }
+    assert!(links > 0, "Fillers that met formed Link chains (§6.3.1)");
+}

@@ -403,6 +403,36 @@ impl MemoryGrid {
         }
     }
 
+    /// RF merging (§6.3.1): what `other` (a grid of the same size) records is combined with
+    /// this grid by eq 6.6 read as the mother reads it: a cell unknown here takes the other's
+    /// value; a sensed 0 or 1 outweighs a filled-in probability (0.75); two sensed readings
+    /// that disagree cancel (eq 6.6 with equal confidence gives 0.5, unknown); of two filled-in
+    /// probabilities the larger stays — agents in range exchange every step, and fusing the
+    /// same guess again and again by eq 6.6 would drive it to certainty. Visits stay the
+    /// agent's own.
+    pub fn merge_from(&mut self, other: &MemoryGrid) {
+        let sensed = |v: f32| v == FREE || v == OCCUPIED;
+        for y in 0..self.height.min(other.height) {
+            for x in 0..self.width.min(other.width) {
+                let p = Pos::new(x, y);
+                // What each recorded, a frame's virtual walls aside.
+                let (a, b) = (self.recorded_occupancy(p), other.recorded_occupancy(p));
+                if b == UNKNOWN || a == b || (sensed(a) && !sensed(b)) {
+                    continue;
+                }
+                let merged = if a == UNKNOWN || sensed(b) && !sensed(a) {
+                    b
+                } else if sensed(a) {
+                    UNKNOWN
+                } else {
+                    a.max(b)
+                };
+                // Inside this grid's frame only (a Filler's world is its frame).
+                self.set_occupancy(p, merged);
+            }
+        }
+    }
+
     /// Marks `p` as a virtual wall (§5.3 "visited").
     pub fn brick(&mut self, p: Pos) {
         if let Some(i) = self.index(p) {
@@ -493,5 +523,26 @@ mod tests {
         assert_eq!(m.unresolved(), m.count_unresolved());
         assert!(m.is_wall(Pos::new(3, 0)) && !m.is_accessible(Pos::new(3, 0)));
         assert_eq!(m.occupancy(Pos::new(-1, 0)), OCCUPIED, "beyond the frame is closed");
+    }
+
+    #[test]
+    fn rf_merging_takes_the_unknown_keeps_sensed_over_filled_and_cancels_disagreement() {
+        let cells = [FREE, UNKNOWN, OCCUPIED, 0.75, FREE, 0.75];
+        let other = [UNKNOWN, OCCUPIED, FREE, 0.75, 0.75, FREE];
+        let grid = |values: [f32; 6]| {
+            let mut m = MemoryGrid::new(6, 1);
+            m.load(|p| (values[p.x as usize], false));
+            m
+        };
+        let mut a = grid(cells);
+        a.merge_from(&grid(other));
+        let got: Vec<f32> = (0..6).map(|x| a.occupancy(Pos::new(x, 0))).collect();
+        // Unknown there: kept; unknown here: taken; sensed 1 vs 0: cancel; 0.75 twice: 0.75
+        // (no double counting); sensed 0 vs filled 0.75: the sensed stays; filled vs sensed
+        // 0: the sensed wins.
+        assert_eq!(got, [FREE, OCCUPIED, UNKNOWN, 0.75, FREE, FREE]);
+        let mut b = grid([0.75, 0.9, UNKNOWN, UNKNOWN, UNKNOWN, UNKNOWN]);
+        b.merge_from(&grid([0.9, 0.75, UNKNOWN, UNKNOWN, UNKNOWN, UNKNOWN]));
+        assert_eq!((b.occupancy(Pos::new(0, 0)), b.occupancy(Pos::new(1, 0))), (0.9, 0.9));
     }
 }

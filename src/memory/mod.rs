@@ -137,7 +137,7 @@ fn knows_it_is_lost(config: &RunConfig, kidnap: &KidnapLog, id: u16) -> bool {
 }
 
 /// Arrivals are recorded as visits of the believed cell; the strategies' marks are written.
-fn record(
+pub(crate) fn record(
     mut memories: ResMut<Memories>,
     config: Res<RunConfig>,
     kidnap: Res<KidnapLog>,

@@ -72,7 +72,7 @@ impl Chains {
         for id in 0..n as u16 {
             // A front: no chain member ahead of it that has it as its follower.
             let Some(m) = member(id) else { continue };
-            if m.ahead.is_some_and(|a| behind[a as usize] == Some(id)) {
+            if m.ahead.is_some_and(|a| behind.get(a as usize) == Some(&Some(id))) {
                 continue;
             }
             let mut list = vec![id];
@@ -488,7 +488,7 @@ fn member(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
         Some(_) => {}
     }
     // Another agent follows the same one: join again wherever there is room.
-    if ctx.chains.behind[a as usize] != Some(me.id) {
+    if ctx.chains.behind.get(a as usize) != Some(&Some(me.id)) {
         t.role = Role::Joining;
         t.ahead = None;
         return Act::Wait;

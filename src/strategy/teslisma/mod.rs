@@ -11,11 +11,13 @@
 //!   still unexplored (`crate::mother`, §6.2.4–6.2.5, §6.6).
 //! - Roles show on the LEDs (Table 6.1) and are what teammates see of each other.
 //! - Optionally the chain leaves Pebbles by the wall, and a kidnapped agent re-localises at
-//!   one or at a teammate ([`pebble`], §6.3.2).
+//!   one or at a teammate ([`pebble`], §6.3.2); agents in radio range merge grids and
+//!   meeting Fillers negotiate Links ([`rf`], §6.3.1).
 
 pub mod chain;
 pub mod filler;
 pub mod pebble;
+pub mod rf;
 pub mod wall;
 #[cfg(test)]
 mod behaviour;
@@ -32,9 +34,10 @@ use crate::field::Pos;
 use crate::sim::{SimStep, StepSet};
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(SimStep, (chain::act, filler::act, pebble::relocalise, show_leds).chain().in_set(Decider::Teslisma));
+    app.add_systems(SimStep, (rf::negotiate, chain::act, filler::act, pebble::relocalise, show_leds).chain().in_set(Decider::Teslisma));
     app.add_systems(SimStep, filler::finish.in_set(StepSet::Decide).after(Decider::Eant).before(Decider::Home));
     app.add_systems(SimStep, pebble::walk_lost.in_set(StepSet::Decide).after(Decider::Home));
+    app.add_systems(SimStep, rf::merge.in_set(StepSet::Record).after(crate::memory::record));
 }
 
 /// A team member's state (Table 6.1, Alg 10).
@@ -121,6 +124,8 @@ pub struct Teslisma {
     pub reported: bool,
     /// Steps it has walked the wall finding no way home (see `pebble::walk_lost`).
     pub lost_steps: u32,
+    /// Times it left its frame in a Link chain (§6.3.1).
+    pub links: u32,
 }
 
 /// How Fillers are spread inside the field (§6.2.4).
@@ -163,6 +168,9 @@ pub struct TeslismaParams {
     pub redispatch: bool,
     /// The share of the team left as Pebbles, pna = share · tna (§6.3.2: 20 %; 0 leaves none).
     pub pebbles: f64,
+    /// RF range in cells (Chebyshev); within it agents merge grids and Fillers negotiate
+    /// Links (§6.3.1). 0: no RF.
+    pub rf_range: u32,
 }
 
 impl Default for TeslismaParams {
@@ -179,6 +187,7 @@ impl Default for TeslismaParams {
             merge_confidence: 0.95,
             redispatch: true,
             pebbles: 0.0,
+            rf_range: 0,
         }
     }
 }
