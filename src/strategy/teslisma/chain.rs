@@ -176,6 +176,9 @@ impl Context<'_> {
 /// Steps a Lost member tries to reconnect before its part of the chain goes on alone.
 const RECONNECT_STEPS: u32 = 3;
 
+/// Turns of its chain a Head makes between two releases before it fills instead.
+const MAX_REVERSALS: u32 = 2;
+
 fn chebyshev(a: Pos, b: Pos) -> i32 {
     (a - b).abs().max_element()
 }
@@ -271,6 +274,9 @@ pub(super) fn act(
             }
         }
         t.last_pose = Some(pose.0);
+        if t.role != Role::Head {
+            t.lap = None;
+        }
         let me = Me { id: agent.id, pose: pose.0, window };
         let act = match t.role {
             Role::Joining => join(t, &me, &ctx),
@@ -394,6 +400,18 @@ fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
         t.deliver = true;
         return Act::Fill;
     }
+    // Back where it began to lead, heading the same way: the wall it follows is a closed
+    // loop (an island of rubble, or the whole field), walked once — the loop is closed
+    // (§6.2.1) and the Head fills; the next member leads on.
+    let here = (me.pose, t.wall.heading);
+    match t.lap {
+        Some((p, h, led)) if (p, h) == here && led > 0 => {
+            t.lap = None;
+            return Act::Fill;
+        }
+        Some(_) => {}
+        None => t.lap = Some((here.0, here.1, 0)),
+    }
     // The chain is turning, or one of its members is reconnecting (it tells the chain,
     // Alg 16): wait.
     if me.in_sight().any(|id| ctx.member(id).is_some_and(|m| m.role == Role::Reversing)) || ctx.reconnecting(me.id) {
@@ -413,6 +431,9 @@ fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
         _ => {}
     }
     let len = ctx.chains.len[me.id as usize];
+    if ctx.releases_now(me.id) || ctx.splits_now(me.id) {
+        t.reversals = 0;
+    }
     if ctx.releases_now(me.id) {
         t.since_release = 0;
     } else {
@@ -432,7 +453,15 @@ fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
             let target = me.pose + NEIGHBOURS_8[k];
             match me.window.0[k].agent_id() {
                 Some(id) if Some(id) == behind && len >= 2 => {
-                    // The only way on is back through the chain: turn it around (Fig 6.9).
+                    // The only way on is back through the chain: turn it around (Fig 6.9) —
+                    // unless it has turned it twice since the chain last released: the
+                    // chain is caught in a space it fills (a ring as long as itself), and
+                    // the Head fills there instead.
+                    if t.reversals >= MAX_REVERSALS {
+                        t.reversals = 0;
+                        return Act::Fill;
+                    }
+                    t.reversals += 1;
                     t.role = Role::Reversing;
                     t.reverse_to = behind;
                     Act::Wait
@@ -448,7 +477,12 @@ fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
                         Act::MoveTo(target)
                     }
                 }
-                None => Act::MoveTo(target),
+                None => {
+                    if let Some(lap) = &mut t.lap {
+                        lap.2 += 1;
+                    }
+                    Act::MoveTo(target)
+                }
             }
         }
     }
@@ -467,8 +501,12 @@ fn member(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
         Some(m) if m.role == Role::Idle && me.sees(a) => return take_over(t, me, ctx, Some(a)),
         Some(m) if m.role == Role::Reversing && me.sees(a) => {
             if behind.is_none() {
-                // The Tail leads the turned chain out (Fig 6.9).
-                t.wall = t.wall.reversed();
+                // The Tail leads the turned chain out (Fig 6.9), facing away from it (its
+                // own last heading may be any: a Tail just released has not moved yet).
+                match NEIGHBOURS_8.iter().position(|&d| d == me.pose - m.pose).filter(|k| k % 2 == 0) {
+                    Some(k) => t.wall.heading = k / 2,
+                    None => t.wall = t.wall.reversed(),
+                }
                 return take_over(t, me, ctx, None);
             }
             t.role = Role::Reversing;

@@ -37,7 +37,7 @@ pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, (rf::negotiate, chain::act, filler::act, pebble::relocalise, show_leds).chain().in_set(Decider::Teslisma));
     app.add_systems(SimStep, filler::finish.in_set(StepSet::Decide).after(Decider::Eant).before(Decider::Home));
     app.add_systems(SimStep, pebble::walk_lost.in_set(StepSet::Decide).after(Decider::Home));
-    app.add_systems(SimStep, rf::merge.in_set(StepSet::Record).after(crate::memory::record));
+    app.add_systems(SimStep, rf::merge.in_set(StepSet::Record).before(crate::memory::record));
 }
 
 /// A team member's state (Table 6.1, Alg 10).
@@ -126,6 +126,11 @@ pub struct Teslisma {
     pub lost_steps: u32,
     /// Times it left its frame in a Link chain (§6.3.1).
     pub links: u32,
+    /// Head: its cell and heading when it began to lead, and the steps it has led since —
+    /// back in that state it has walked its wall's whole loop.
+    pub lap: Option<(Pos, usize, u32)>,
+    /// Head: chains it has turned around since its chain last released.
+    pub reversals: u32,
 }
 
 /// How Fillers are spread inside the field (§6.2.4).
