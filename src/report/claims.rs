@@ -42,6 +42,23 @@ impl View<'_> {
         self.campaign.correlations(self.results).into_iter().find(|c| c.team == t && c.against == against).map(|c| (c.r, c.p))
     }
 
+    /// The team of `a` with `agents` agents.
+    fn team_of(&self, a: Algorithm, agents: u32) -> Option<usize> {
+        self.campaign.file.scenario.teams.iter().position(|t| t.algorithm == a && t.agents == agents)
+    }
+
+    /// Mean of a metric over team `t`'s runs, restricted to field group `group` if given.
+    fn mean(&self, t: usize, group: Option<usize>, f: impl Fn(&crate::metrics::RunOutcome) -> Option<f64>) -> Option<f64> {
+        let xs: Vec<f64> = self
+            .results
+            .runs
+            .iter()
+            .filter(|r| r.key.team == t && group.is_none_or(|g| self.campaign.fields[r.key.field].group == g))
+            .filter_map(|r| f(&r.outcome))
+            .collect();
+        Summary::of(&xs).map(|s| s.mean)
+    }
+
     /// The team with the lowest mean discovery among all but the Oracle.
     fn fastest_explorer(&self) -> Option<(String, f64)> {
         let teams = &self.campaign.file.scenario.teams;
@@ -52,6 +69,20 @@ impl View<'_> {
             .filter_map(|(i, t)| Summary::of(&self.values(i, |o| o.first_discovery_step.map(|s| s as f64))).map(|s| (t.label(), s.mean)))
             .min_by(|a, b| a.1.total_cmp(&b.1))
     }
+}
+
+/// Steps to full coverage (Fig 6.13–6.15), to 60 % (§6.4).
+fn full(o: &crate::metrics::RunOutcome) -> Option<f64> {
+    o.coverage_steps[4].map(|s| s as f64)
+}
+
+fn sixty(o: &crate::metrics::RunOutcome) -> Option<f64> {
+    o.coverage_steps[1].map(|s| s as f64)
+}
+
+/// Steps as hours (a step is 36 s, §3.1).
+fn hours(steps: f64) -> f64 {
+    steps * 36.0 / 3600.0
 }
 
 fn claim(what: &str, dissertation: &str, ours: String, difference: String) -> Claim {
@@ -108,6 +139,74 @@ pub fn claims(campaign: &Campaign, results: &Results) -> Vec<Claim> {
         "fig5_4_odometry_error" => {
             if let (Some(e), Some(h)) = (v.discovery(Algorithm::Edaea), v.discovery(Algorithm::HybridBrickMortar)) {
                 out.push(claim("EDAEA against Hybrid B&M", "EDAEA deals with the uncertainty better", format!("EDAEA {e:.1}, Hybrid B&M {h:.1} steps"), format!("EDAEA {:.2} × Hybrid's time", e / h)));
+            }
+        }
+        "fig6_13_tech1_50" | "fig6_14_tech2_50" => {
+            let (e, t4, t12) = (v.team_of(Algorithm::Edaea, 1), v.team_of(Algorithm::Teslisma, 4), v.team_of(Algorithm::Teslisma, 12));
+            if let (Some(e), Some(t4), Some(t12)) = (e.and_then(|t| v.mean(t, None, full)), t4.and_then(|t| v.mean(t, None, full)), t12.and_then(|t| v.mean(t, None, full))) {
+                out.push(claim(
+                    "full-coverage time, one EDAEA agent against TeSLiSMA teams of 4 and 12 (50x50)",
+                    "the teams faster than the single agent (§6.2.6)",
+                    format!("EDAEA-1 {e:.0}, TeSLiSMA-4 {t4:.0}, TeSLiSMA-12 {t12:.0} steps"),
+                    format!("TeSLiSMA-12 {:.2} × the single agent's time", t12 / e),
+                ));
+            }
+            if let Some(t) = v.team_of(Algorithm::Teslisma, 12) {
+                out.push(claim("TeSLiSMA-12 runs reaching full coverage", "every run (Fig 6.13–6.14)", pct(v.mean(t, None, |o| Some((o.coverage >= 1.0) as u32 as f64)).unwrap_or(0.0)), "–".into()));
+            }
+        }
+        "fig6_15_tech1_100" => {
+            if let Some(t) = v.team_of(Algorithm::Teslisma, 30).and_then(|t| v.mean(t, None, full)) {
+                out.push(claim("full-coverage time of 30 agents on 100x100", "about 12 hours (§6.3)", format!("{t:.0} steps = {:.1} hours", hours(t)), format!("{:.2} × the stated time", hours(t) / 12.0)));
+            }
+        }
+        "fig6_16_kidnap" => {
+            let xs: Vec<f64> = v.results.runs.iter().filter_map(|r| r.outcome.kidnap_recovery_steps()).collect();
+            if let Some(s) = Summary::of(&xs) {
+                let max = xs.iter().copied().fold(0.0, f64::max);
+                out.push(claim("kidnap recovery time, mean", "47 steps once the team has spread (§6.3.2)", format!("{:.1} steps over {} kidnaps", s.mean, s.n), format!("{:+.1} steps", s.mean - 47.0)));
+                out.push(claim("kidnap recovery time, longest", "54 steps", format!("{max:.0} steps"), format!("{:+.0} steps", max - 54.0)));
+            }
+        }
+        "fig6_17_18_percentage" => {
+            for (agents, groups, size) in [(8, 0..3, "50x50"), (26, 3..6, "100x100")] {
+                let Some(t) = v.team_of(Algorithm::Teslisma, agents) else { continue };
+                let means: Vec<String> = groups.filter_map(|g| v.mean(t, Some(g), sixty)).map(|m| format!("{m:.0}")).collect();
+                out.push(claim(&format!("steps to 60 % coverage, {agents} agents on {size} (three levels)"), "under 530 steps on every field (§6.4)", means.join(", "), "–".into()));
+            }
+        }
+        "table6_3_6_4_efficiency" => {
+            for (agents, group, stated) in [(24, 0, "TeSLiSMA 2.48, TREE 1.37 (Table 6.3)"), (8, 1, "TeSLiSMA 2.61, TREE 1.24 (Table 6.4)")] {
+                let q = |a| v.team_of(a, agents).and_then(|t| v.mean(t, Some(group), |o| o.q_ee_m2_per_hour));
+                let r = |a| v.team_of(a, agents).and_then(|t| v.mean(t, Some(group), |o| o.r_sc_m2_per_hour));
+                if let (Some(qt), Some(qr), Some(rt), Some(rr)) = (q(Algorithm::Teslisma), q(Algorithm::Tree), r(Algorithm::Teslisma), r(Algorithm::Tree)) {
+                    out.push(claim(
+                        &format!("Q_EE in m²/hour, {agents} agents"),
+                        stated,
+                        format!("TeSLiSMA {qt:.3}, TREE {qr:.3}; R_SC {rt:.2} and {rr:.2}"),
+                        format!("TeSLiSMA {:.2} × TREE (stated {:.2} ×)", qt / qr, if agents == 24 { 2.48 / 1.37 } else { 2.61 / 1.24 }),
+                    ));
+                }
+            }
+        }
+        "fig7_2_team_size" => {
+            for a in [Algorithm::HybridBrickMortar, Algorithm::Eant, Algorithm::Teslisma] {
+                let at = |n| v.team_of(a, n).and_then(|t| v.mean(t, None, |o| o.first_discovery_step.map(|s| s as f64)));
+                if let (Some(five), Some(twenty)) = (at(5), at(20)) {
+                    out.push(claim(&format!("{a:?} discovery with 5 and with 20 agents"), "Hybrid B&M and EANT change most with team size (§7.1)", format!("{five:.1} and {twenty:.1} steps"), format!("20 agents: {:.2} × the time of 5", twenty / five)));
+                }
+            }
+        }
+        "sec8_1_1_pvalues" => {
+            let stated = ["< 0.2", "< 0.023", "< 0.042"];
+            for c in campaign.comparisons(results).into_iter().filter(|c| c.group.is_some()) {
+                let g = c.group.expect("a level");
+                out.push(claim(
+                    &format!("TeSLiSMA against Hybrid B&M, level {}", g + 1),
+                    &format!("TeSLiSMA faster, p {} (§8.1.1)", stated.get(g).unwrap_or(&"–")),
+                    format!("Hybrid B&M {:.1}, TeSLiSMA {:.1} steps, p = {:.2e}", c.mean_a, c.mean_b, c.p),
+                    if c.mean_b < c.mean_a { "TeSLiSMA faster".into() } else { format!("TeSLiSMA {:.2} × Hybrid's time", c.mean_b / c.mean_a) },
+                ));
             }
         }
         "fig7_1_multiagent" => {
