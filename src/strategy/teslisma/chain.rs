@@ -400,17 +400,20 @@ fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
         t.deliver = true;
         return Act::Fill;
     }
-    // Back where it began to lead, heading the same way: the wall it follows is a closed
-    // loop (an island of rubble, or the whole field), walked once — the loop is closed
-    // (§6.2.1) and the Head fills; the next member leads on.
+    // Back in a state of its walk (cell and heading) it was in before: wall following is
+    // deterministic, so the wall it follows is a closed loop (an island of rubble, or the
+    // whole field) that it has walked once — the loop is closed (§6.2.1) and the Head fills;
+    // the next member leads on. The state is re-anchored after 1, 2, 4 … steps led (Brent),
+    // which finds any loop the walk enters, not only one through where it began.
     let here = (me.pose, t.wall.heading);
-    match t.lap {
-        Some((p, h, led)) if (p, h) == here && led > 0 => {
+    match &mut t.lap {
+        Some((p, h, led, at)) if (*p, *h) == here && *led > *at => {
             t.lap = None;
             return Act::Fill;
         }
+        Some((p, h, led, at)) if *led > *at && led.is_power_of_two() => (*p, *h, *at) = (here.0, here.1, *led),
         Some(_) => {}
-        None => t.lap = Some((here.0, here.1, 0)),
+        None => t.lap = Some((here.0, here.1, 0, 0)),
     }
     // The chain is turning, or one of its members is reconnecting (it tells the chain,
     // Alg 16): wait.

@@ -104,7 +104,19 @@ pub(super) fn act(
                     .flatten();
                 match route {
                     Some(route) if route.length > 1 => {
-                        a.head(route.first, params.moves(), params, |_| true);
+                        // Blocked on its way in by teammates (walking home head-on in a
+                        // one-cell corridor, none can give way): it turns back home too.
+                        if a.head(route.first, params.moves(), params, |_| true).is_none() {
+                            t.waited += 1;
+                            if t.waited > 2 * params.patience {
+                                t.waited = 0;
+                                t.filler.phase = Phase::Done;
+                                t.route.clear();
+                                *a.state = AgentState::Returning;
+                            }
+                        } else {
+                            t.waited = 0;
+                        }
                     }
                     // A door its memory has no way to: on to the next.
                     _ if goal != target => {

@@ -126,9 +126,10 @@ pub struct Teslisma {
     pub lost_steps: u32,
     /// Times it left its frame in a Link chain (§6.3.1).
     pub links: u32,
-    /// Head: its cell and heading when it began to lead, and the steps it has led since —
-    /// back in that state it has walked its wall's whole loop.
-    pub lap: Option<(Pos, usize, u32)>,
+    /// Head: a cell and heading of its walk (re-anchored after 1, 2, 4, 8 … steps led, as
+    /// in Brent's cycle detection), the steps it has led, and the step count at the anchor —
+    /// back in the anchored state it is walking a closed loop.
+    pub lap: Option<(Pos, usize, u32, u32)>,
     /// Head: chains it has turned around since its chain last released.
     pub reversals: u32,
 }
