@@ -57,9 +57,14 @@ struct Mask {
     cells: Vec<bool>,
 }
 
+/// The index of `p` in a row-major `width` × `height` grid, if inside.
+fn index_in(width: i32, height: i32, p: Pos) -> Option<usize> {
+    (p.x >= 0 && p.y >= 0 && p.x < width && p.y < height).then(|| (p.y * width + p.x) as usize)
+}
+
 impl Mask {
     fn index(&self, p: Pos) -> Option<usize> {
-        (p.x >= 0 && p.y >= 0 && p.x < self.width && p.y < self.height).then(|| (p.y * self.width + p.x) as usize)
+        index_in(self.width, self.height, p)
     }
 
     fn get(&self, p: Pos) -> bool {
@@ -113,7 +118,7 @@ impl Topology {
     }
 
     fn index(&self, p: Pos) -> Option<usize> {
-        (p.x >= 0 && p.y >= 0 && p.x < self.width && p.y < self.height).then(|| (p.y * self.width + p.x) as usize)
+        index_in(self.width, self.height, p)
     }
 
     /// The region holding `p`, if it is free.

@@ -10,7 +10,7 @@
 
 use bevy::prelude::*;
 
-use super::wall::WallStep;
+use super::wall::{WallFollower, WallStep};
 use super::{Role, Teslisma};
 use crate::agent::{Agent, AgentState, BelievedPose, Intent, Pose, Window, terrain_free};
 use crate::field::{Field, NEIGHBOURS_8, Pos};
@@ -56,13 +56,7 @@ pub(super) fn relocalise(
         }
         e.paused = true;
         let pebble = |m: u16| mates.iter().any(|x| x.0 == m && x.3 == Role::Pebble);
-        intent.0 = match t.wall.next(window, pebble) {
-            (WallStep::Move(k), f) => {
-                t.wall = f;
-                Some(pose.0 + NEIGHBOURS_8[k])
-            }
-            (WallStep::Enclosed, _) => None,
-        };
+        intent.0 = wall_step(&mut t.wall, pose.0, window, pebble);
     }
 }
 
@@ -85,13 +79,18 @@ pub(super) fn walk_lost(
         }
         t.lost_steps += 1;
         *state = AgentState::Returning;
-        intent.0 = match t.wall.next(window, |_| false) {
-            (WallStep::Move(k), f) => {
-                t.wall = f;
-                Some(pose.0 + NEIGHBOURS_8[k])
-            }
-            (WallStep::Enclosed, _) => None,
-        };
+        intent.0 = wall_step(&mut t.wall, pose.0, window, |_| false);
+    }
+}
+
+/// The next cell along the wall (Alg 18), the follower turned as it goes; none if enclosed.
+fn wall_step(wall: &mut WallFollower, at: Pos, window: &Window, avoid: impl Fn(u16) -> bool + Copy) -> Option<Pos> {
+    match wall.next(window, avoid) {
+        (WallStep::Move(k), f) => {
+            *wall = f;
+            Some(at + NEIGHBOURS_8[k])
+        }
+        (WallStep::Enclosed, _) => None,
     }
 }
 
