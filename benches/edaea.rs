@@ -48,7 +48,7 @@ fn decision(c: &mut Criterion) {
             .map(|(e, w, b, s)| (e.clone(), *w, b.0, s.0))
             .unwrap();
         let memory = world.resource::<Memories>().0[0].clone();
-        let params = world.resource::<RunConfig>().params;
+        let params = *world.resource::<usar::strategy::StrategyParams>();
         let situation = Situation {
             here: believed,
             window: &window,

@@ -304,7 +304,8 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             let mut sim = Sim::new(map.clone(), config, seed)?;
             let outcome = sim.run();
             if let Some(path) = &memory_map {
-                sim.world().get_resource::<usar::memory::Memories>().ok_or_else(|| Error::input("this team keeps no memory"))?.write_ros(path)?;
+                // The team's merged memory: the mother's eq 6.6 map (§6.2.5).
+                usar::mother::team_map(sim.world()).ok_or_else(|| Error::input("this team keeps no memory"))?.write_ros(path)?;
             }
             if json {
                 println!("{}", sim_json(&map, complexity, algorithm, agents, seed, &outcome));

@@ -10,7 +10,7 @@ use usar::agent::{Agent, AgentState, BelievedPose, Pose};
 use usar::field::{CellKind, FieldMap, GeneratorParams, NEIGHBOURS_8, files, generate, victim_cells};
 use usar::memory::{ErrorModels, Kidnap, Memories, MemoryMode, Odometry};
 use usar::metrics::RunOutcome;
-use usar::sim::StopReason;
+use usar::schedule::StopReason;
 use usar::strategy::Algorithm;
 use usar::{RunConfig, Sim, StopRule};
 

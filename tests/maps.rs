@@ -9,7 +9,7 @@ use bevy::math::IVec2;
 use proptest::prelude::*;
 use usar::field::import::{ImportOptions, VictimSource};
 use usar::field::{CellKind, FieldMap, GeneratorParams, NEIGHBOURS_4, files, generate, stage};
-use usar::sim::StopReason;
+use usar::schedule::StopReason;
 use usar::strategy::Algorithm;
 use usar::{RunConfig, Sim, StopRule};
 

@@ -8,7 +8,7 @@ use proptest::prelude::*;
 use usar::agent::{Agent, AgentState, Pose};
 use usar::field::{CellKind, Field, FieldMap, GeneratorParams, files, generate};
 use usar::memory::{ErrorModels, Kidnap, MemoryMode, Odometry};
-use usar::sim::{SimReset, SimStep, StopReason};
+use usar::schedule::{SimReset, SimStep, StopReason};
 use usar::strategy::Algorithm;
 use usar::{RunConfig, Sim, StopRule};
 
@@ -184,7 +184,7 @@ proptest! {
     fn agents_never_collide_or_enter_rubble(
         field_seed in 0u64..10_000,
         run_seed in any::<u64>(),
-        team in prop::collection::vec(prop::sample::select(Algorithm::ALL.to_vec()), 1..12),
+        team in prop::collection::vec(prop::sample::select(Algorithm::all()), 1..12),
         errors in 0usize..4,
         shared in any::<bool>(),
     ) {

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use usar::agent::{Agent, AgentState};
 use usar::field::{CellKind, Field, GeneratorParams, Pos, generate};
 use usar::mother::{GlobalMap, Topology};
-use usar::sim::StopReason;
+use usar::schedule::StopReason;
 use usar::strategy::Algorithm;
 use usar::strategy::teslisma::Teslisma;
 use usar::{RunConfig, Sim, StopRule};

@@ -7,18 +7,23 @@ mod sensing;
 
 use bevy::prelude::*;
 
+pub use motion::Slip;
 pub use moves::{Moves, direction_of, terrain_free};
-pub(crate) use sensing::sense;
 pub use sensing::Window;
 
 use crate::brownian::BoxMuller;
 use crate::field::Pos;
 use crate::rng::SimRng;
-use crate::sim::{ResetSet, SimReset};
+use crate::schedule::{ClearSet, SimReset};
 
-pub(super) fn plugin(app: &mut App) {
-    app.add_plugins((sensing::plugin, motion::plugin));
-    app.add_systems(SimReset, despawn_agents.in_set(ResetSet::Clear));
+/// Sensing, motion, and the old agents going at each reset.
+pub struct AgentPlugin;
+
+impl Plugin for AgentPlugin {
+    fn build(&self, app: &mut App) {
+        app.add_plugins((sensing::plugin, motion::plugin));
+        app.add_systems(SimReset, despawn_agents.in_set(ClearSet::Forget));
+    }
 }
 
 /// A search agent: a millibot-sized robot with a unique id (§3.1), given in release order.
@@ -112,7 +117,7 @@ pub struct AgentRng {
     pub normal: BoxMuller,
 }
 
-pub(crate) fn despawn_agents(mut commands: Commands, agents: Query<Entity, With<Agent>>) {
+fn despawn_agents(mut commands: Commands, agents: Query<Entity, With<Agent>>) {
     for e in &agents {
         commands.entity(e).despawn();
     }

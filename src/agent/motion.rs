@@ -8,8 +8,7 @@ use bevy::prelude::*;
 
 use super::{Agent, AgentState, Arrived, Battery, BelievedPose, Intent, Pose, StepsTaken};
 use crate::field::Field;
-use crate::memory::Slip;
-use crate::sim::{SimStep, StepSet};
+use crate::schedule::{SimStep, StepSet};
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, (claim_cells.in_set(StepSet::Resolve), move_agents.in_set(StepSet::Move)));
@@ -190,5 +189,21 @@ mod tests {
         world.run_system_once(move_agents).unwrap();
         assert_eq!(world.get::<Pose>(head).unwrap().0, IVec2::new(3, 0));
         assert_eq!(world.get::<Pose>(middle).unwrap().0, IVec2::new(2, 0));
+    }
+}
+
+/// Actuation noise on an agent's moves (the slip error model, SPEC §5): `deviation` is how
+/// far this step's real move lands from the intended one, so that dead reckoning records the
+/// intended cell; a slip never cuts a corner the run's moves may not.
+#[derive(Component, Debug, Clone, Copy, PartialEq)]
+pub struct Slip {
+    pub probability: f64,
+    pub corner_cutting: bool,
+    pub deviation: IVec2,
+}
+
+impl Slip {
+    pub fn new(probability: f64, corner_cutting: bool) -> Self {
+        Self { probability, corner_cutting, deviation: IVec2::ZERO }
     }
 }

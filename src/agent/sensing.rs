@@ -4,10 +4,10 @@ use bevy::prelude::*;
 
 use super::{Agent, AgentState, Pose};
 use crate::field::{CellCode, Field, Seen};
-use crate::sim::{SimStep, StepSet};
+use crate::schedule::{SenseSet, SimStep};
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(SimStep, sense.in_set(StepSet::Sense));
+    app.add_systems(SimStep, sense.in_set(SenseSet::Window));
 }
 
 /// The 8-cell window, in the order of [`crate::field::NEIGHBOURS_8`] (E, NE, N, NW, W, SW,

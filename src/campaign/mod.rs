@@ -26,7 +26,7 @@ use crate::field::{Complexity, FieldMap, generate, relocate_victims};
 use crate::metrics::RunOutcome;
 use crate::rng::{derive_seed, stream};
 use crate::scenario::{FieldSource, ScenarioFile};
-use crate::sim::Sim;
+use crate::run::Sim;
 
 /// A field of the campaign with where it came from and its complexity.
 #[derive(Debug, Clone)]

@@ -17,10 +17,15 @@ pub use generator::{GeneratorParams, GeneratorStop, generate, max_victims, place
 pub use grid::{CellKind, FieldMap, NEIGHBOURS_4, NEIGHBOURS_8, Pos, victim_cells};
 pub use index::{CellCode, Field, MAX_AGENTS, MAX_VICTIMS_PER_FIELD, Seen, spawn_field};
 
-use crate::sim::SimReset;
+use crate::schedule::{ClearSet, SimReset};
 
-pub(super) fn plugin(app: &mut App) {
-    app.add_systems(SimReset, clear_dynamic_state.in_set(crate::sim::ResetSet::Clear));
+/// The field's dynamic state (visits, discoveries) is cleared at each reset.
+pub struct FieldPlugin;
+
+impl Plugin for FieldPlugin {
+    fn build(&self, app: &mut App) {
+        app.add_systems(SimReset, clear_dynamic_state.in_set(ClearSet::Forget));
+    }
 }
 
 /// A cell of the grid as an entity, for inspection and drawing; its kind never changes in a

@@ -131,7 +131,8 @@ fn cell_colours(live: &mut Live) -> Vec<u8> {
         world.get_resource::<Memories>()?.0.get(slot.0).cloned()
     });
     let memory = memory.flatten();
-    let merged = live.merged_overlay.then(|| world.get_resource::<Memories>()).flatten();
+    // The team's merged memory is the mother's eq 6.6 map (§6.2.5).
+    let merged = live.merged_overlay.then(|| crate::mother::team_map(world)).flatten();
     let mut pixels = vec![0u8; (w * h * 4) as usize];
     for y in 0..h {
         for x in 0..w {
@@ -156,8 +157,8 @@ fn cell_colours(live: &mut Live) -> Vec<u8> {
                     colour = [90, 110, 230, 255];
                 }
             }
-            if let Some(memories) = merged {
-                match memories.merged(p) {
+            if let Some(global) = &merged {
+                match global.belief(p) {
                     None => colour = colour.map(|c| c / 3),
                     Some(false) if map.kind(p) == Some(CellKind::Free) => colour = [90, 110, 230, 255],
                     _ => {}

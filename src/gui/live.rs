@@ -13,7 +13,8 @@ use crate::memory::{ErrorModels, MemoryMode, Odometry};
 use crate::metrics::RunMetrics;
 use crate::rng::{derive_seed, stream};
 use crate::scenario::{FieldSource, Scenario, ScenarioFile, Team};
-use crate::sim::{RunConfig, Sim, StopRule};
+use crate::metrics::StopRule;
+use crate::run::{RunConfig, Sim};
 use crate::performance::Performance;
 use crate::strategy::Algorithm;
 

@@ -14,7 +14,7 @@ use crate::field::Field;
 use crate::memory::MemoryMode;
 use crate::metrics::{RunMetrics, STEP_SECONDS};
 use crate::scenario::ScenarioFile;
-use crate::sim::StopRule;
+use crate::metrics::StopRule;
 use crate::performance::Performance;
 use crate::strategy::Algorithm;
 use crate::strategy::daea::Daea;
@@ -180,7 +180,7 @@ fn team_section(ui: &mut Ui, live: &mut Live) {
         egui::Grid::new("team").num_columns(2).show(ui, |ui| {
             ui.label("strategy");
             egui::ComboBox::from_id_salt("strategy").selected_text(s.algorithm.name()).show_ui(ui, |ui| {
-                for a in Algorithm::ALL {
+                for a in Algorithm::all() {
                     ui.selectable_value(&mut s.algorithm, a, a.name());
                 }
             });

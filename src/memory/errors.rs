@@ -6,12 +6,12 @@ use bevy::prelude::*;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
-use super::{Memories, MemorySlot, Recall, record};
-use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Led, Moves, Pose, StepsTaken, Window, direction_of};
+use super::{Memories, MemorySlot, Recall};
+use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Led, Moves, Pose, Slip, StepsTaken, Window, direction_of};
 use crate::error::{Error, Result};
 use crate::field::NEIGHBOURS_8;
 use crate::rng::{derive_seed, rng_from, stream};
-use crate::sim::{ResetSet, RunClock, RunConfig, RunSeed, SimReset, SimStep, StepSet};
+use crate::schedule::{BoardSet, RecordSet, RunClock, RunSeed, SimReset, SimStep, StepSet};
 
 /// The systems of the error models `errors` names (every one for `None`): a run without
 /// errors steps none of them.
@@ -20,22 +20,19 @@ pub(super) fn plugin(app: &mut App, errors: Option<&ErrorModels>) {
     if has(|e| e.slip.is_some()) {
         app.add_systems(SimStep, slip.in_set(StepSet::Slip));
     }
-    // After the arrivals are scored at the poses they were recorded at.
+    // After the arrivals are scored at the poses they were recorded at, and written.
     if has(|e| e.odometry.is_some()) {
-        app.add_systems(SimStep, odometry.in_set(StepSet::Record).after(record).after(crate::metrics::record_arrivals));
+        app.add_systems(SimStep, odometry.in_set(RecordSet::Errors));
     }
     app.init_resource::<KidnapLog>();
     if has(|e| e.kidnap.is_some()) {
-        app.add_systems(SimReset, plan_kidnap.in_set(ResetSet::Board));
-        app.add_systems(
-            SimStep,
-            (kidnap, recovered).chain().in_set(StepSet::Record).after(record).after(crate::metrics::record_arrivals).after(odometry),
-        );
+        app.add_systems(SimReset, plan_kidnap.in_set(BoardSet::Prepare));
+        app.add_systems(SimStep, (kidnap, recovered).chain().in_set(RecordSet::Errors).after(odometry));
     }
 }
 
 /// Which errors corrupt the memory-based agents of a run.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Resource, Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ErrorModels {
     pub odometry: Option<Odometry>,
@@ -126,29 +123,12 @@ fn ten() -> u32 {
     10
 }
 
-/// Actuation noise on an agent's moves: `deviation` is how far this step's real move lands
-/// from the intended one, so that dead reckoning records the intended cell (SPEC §5).
-#[derive(Component, Debug, Clone, Copy, PartialEq)]
-pub struct Slip {
-    pub probability: f64,
-    pub deviation: IVec2,
-}
-
-impl Slip {
-    pub fn new(probability: f64) -> Self {
-        Self { probability, deviation: IVec2::ZERO }
-    }
-}
-
 /// A move deviates to each of the two neighbouring directions with the slip probability, if
 /// the window shows that cell open (and no corner is cut); the agent's odometry still
 /// records the intended move.
-fn slip(
-    config: Res<RunConfig>,
-    mut agents: Query<(&Pose, &Window, &AgentState, &mut Intent, &mut Slip, &mut AgentRng)>,
-) {
-    let moves = Moves { eight: true, corner_cutting: config.params.corner_cutting };
+fn slip(mut agents: Query<(&Pose, &Window, &AgentState, &mut Intent, &mut Slip, &mut AgentRng)>) {
     for (pose, window, state, mut intent, mut slip, mut rng) in &mut agents {
+        let moves = Moves { eight: true, corner_cutting: slip.corner_cutting };
         slip.deviation = IVec2::ZERO;
         let Some(target) = intent.0 else { continue };
         if !state.is_in_field() {
@@ -174,11 +154,11 @@ fn slip(
 /// §5.4.4's periodic error: every `every` steps of its own, each memory-based agent records
 /// a random cell of its frontier as visited and explored.
 fn odometry(
-    config: Res<RunConfig>,
+    errors: Res<ErrorModels>,
     mut memories: ResMut<Memories>,
     mut agents: Query<(&MemorySlot, &StepsTaken, &AgentState, &mut AgentRng)>,
 ) {
-    let Some(Odometry::Periodic { every }) = config.errors.odometry else { return };
+    let Some(Odometry::Periodic { every }) = errors.odometry else { return };
     for (slot, steps, state, mut rng) in &mut agents {
         if !state.is_in_field() || steps.0 == 0 || !steps.0.is_multiple_of(every) {
             continue;
@@ -205,9 +185,9 @@ fn odometry(
 }
 
 /// Draws the run's kidnap step from its own stream (the same for every team of a run).
-fn plan_kidnap(config: Res<RunConfig>, seed: Res<RunSeed>, mut log: ResMut<KidnapLog>) {
+fn plan_kidnap(errors: Res<ErrorModels>, seed: Res<RunSeed>, mut log: ResMut<KidnapLog>) {
     *log = KidnapLog::default();
-    let Some(k) = config.errors.kidnap else { return };
+    let Some(k) = errors.kidnap else { return };
     let mut rng = rng_from(derive_seed(seed.0, &[stream::KIDNAP]));
     log.draw = rng.random();
     log.step = match k.draw {
@@ -219,13 +199,13 @@ fn plan_kidnap(config: Res<RunConfig>, seed: Res<RunSeed>, mut log: ResMut<Kidna
 /// The kidnap: the lost records are taken back from the agent's memory and its believed
 /// pose returns to the last record it keeps.
 fn kidnap(
-    config: Res<RunConfig>,
+    errors: Res<ErrorModels>,
     clock: Res<RunClock>,
     mut log: ResMut<KidnapLog>,
     mut memories: ResMut<Memories>,
     mut agents: Query<(&Agent, &MemorySlot, &AgentState, Option<&Led>, &mut Recall, &mut BelievedPose)>,
 ) {
-    let Some(k) = config.errors.kidnap else { return };
+    let Some(k) = errors.kidnap else { return };
     if clock.step != log.step {
         return;
     }

@@ -8,6 +8,7 @@
 //! agent learns is written by the systems here, in the Sense and Record parts of the step.
 
 mod errors;
+pub mod frame;
 mod grid;
 mod path;
 
@@ -16,27 +17,31 @@ use std::collections::VecDeque;
 use bevy::prelude::*;
 use serde::{Deserialize, Serialize};
 
-pub use errors::{ErrorModels, Kidnap, KidnapDraw, KidnapLog, Odometry, Slip};
+pub use errors::{ErrorModels, Kidnap, KidnapDraw, KidnapLog, Odometry};
 pub use grid::{FREE, MemoryGrid, OCCUPIED, UNKNOWN};
 pub use path::{PathSearch, Route};
 
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Window};
 use crate::field::{Field, Pos};
-use crate::sim::{ResetSet, RunConfig, SimReset, SimStep, StepSet};
+use crate::schedule::{BoardSet, RecordSet, SenseSet, SimReset, SimStep};
 
 /// Memories, and the systems of the error models `errors` names (all for `None`).
-pub(super) fn plugin(app: &mut App, errors: Option<&ErrorModels>) {
-    app.init_resource::<Memories>();
-    app.add_systems(SimReset, (prepare.in_set(ResetSet::Board), record.in_set(ResetSet::Record)));
-    app.add_systems(
-        SimStep,
-        (memorise.in_set(StepSet::Sense).after(crate::agent::sense), record.in_set(StepSet::Record)),
-    );
-    errors::plugin(app, errors);
+#[derive(Debug, Clone, Default)]
+pub struct MemoryPlugin {
+    pub errors: Option<ErrorModels>,
+}
+
+impl Plugin for MemoryPlugin {
+    fn build(&self, app: &mut App) {
+        app.init_resource::<Memories>();
+        app.add_systems(SimReset, (prepare.in_set(BoardSet::Prepare), record.in_set(RecordSet::Memory)));
+        app.add_systems(SimStep, (memorise.in_set(SenseSet::Memorise), record.in_set(RecordSet::Memory)));
+        errors::plugin(app, self.errors.as_ref());
+    }
 }
 
 /// Whether each agent keeps its own memory or the team shares one.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Resource, Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum MemoryMode {
     /// Each agent its own memory, no information sharing (§5.3: "no team work").
     #[default]
@@ -88,13 +93,16 @@ pub struct Marks {
     pub ceded: Option<Pos>,
 }
 
-/// One empty memory per agent (or one for the team) over the field's frame.
-fn prepare(mut memories: ResMut<Memories>, config: Res<RunConfig>, field: Res<Field>) {
+/// An agent that knows when it has been kidnapped (TeSLiSMA's, §6.3.2) senses and records
+/// nothing until it has re-localised: it would write what it sees where it is not.
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct KnowsWhenLost;
+
+/// One empty memory per agent (or one for the team) over the field's frame: as many as the
+/// slots the team's agents point at.
+fn prepare(mut memories: ResMut<Memories>, field: Res<Field>, slots: Query<&MemorySlot>) {
     let (w, h) = (field.map().width(), field.map().height());
-    let count = match config.memory {
-        MemoryMode::Own => config.team.len(),
-        MemoryMode::Shared => 1,
-    };
+    let count = slots.iter().map(|s| s.0 + 1).max().unwrap_or(0);
     memories.0.truncate(count);
     for m in &mut memories.0 {
         if (m.width(), m.height()) == (w, h) {
@@ -117,34 +125,27 @@ pub(crate) fn slot_for(mode: MemoryMode, id: u16) -> MemorySlot {
 }
 
 /// Each agent writes its window into its memory around the cell it believes it is on —
-/// except a kidnapped TeSLiSMA agent until it has re-localised: it knows it is lost (§6.3.2)
-/// and would write what it sees where it is not.
-pub(crate) fn memorise(
+/// except one that [`KnowsWhenLost`] until it has re-localised.
+fn memorise(
     mut memories: ResMut<Memories>,
-    config: Res<RunConfig>,
     kidnap: Res<KidnapLog>,
-    agents: Query<(&Agent, &MemorySlot, &BelievedPose, &Window, &AgentState)>,
+    agents: Query<(&Agent, &MemorySlot, &BelievedPose, &Window, &AgentState, Has<KnowsWhenLost>)>,
 ) {
-    for (agent, slot, believed, window, state) in &agents {
-        if state.is_in_field() && !knows_it_is_lost(&config, &kidnap, agent.id) {
+    for (agent, slot, believed, window, state, knows) in &agents {
+        if state.is_in_field() && !(knows && kidnap.lost(agent.id)) {
             memories.0[slot.0].sense(believed.0, window);
         }
     }
 }
 
-fn knows_it_is_lost(config: &RunConfig, kidnap: &KidnapLog, id: u16) -> bool {
-    kidnap.lost(id) && config.team.get(id as usize) == Some(&crate::strategy::Algorithm::Teslisma)
-}
-
 /// Arrivals are recorded as visits of the believed cell; the strategies' marks are written.
-pub(crate) fn record(
+fn record(
     mut memories: ResMut<Memories>,
-    config: Res<RunConfig>,
     kidnap: Res<KidnapLog>,
-    mut agents: Query<(&Agent, &MemorySlot, &BelievedPose, &Arrived, &mut Recall, &mut Marks)>,
+    mut agents: Query<(&Agent, &MemorySlot, &BelievedPose, &Arrived, &mut Recall, &mut Marks, Has<KnowsWhenLost>)>,
 ) {
-    for (agent, slot, believed, arrived, mut recall, mut marks) in &mut agents {
-        if knows_it_is_lost(&config, &kidnap, agent.id) {
+    for (agent, slot, believed, arrived, mut recall, mut marks, knows) in &mut agents {
+        if knows && kidnap.lost(agent.id) {
             continue;
         }
         let memory = &mut memories.0[slot.0];
@@ -160,27 +161,5 @@ pub(crate) fn record(
             }
             recall.push(believed.0);
         }
-    }
-}
-
-impl Memories {
-    /// What the team's memories say of `p` together: free, occupied, or unknown (`None`) —
-    /// the mean of the occupancies known, a tie counting as unknown. (A stand-in for the
-    /// mother's log-odds merge of eq 6.6, which comes with TeSLiSMA.)
-    pub fn merged(&self, p: Pos) -> Option<bool> {
-        let known: Vec<f32> = self.0.iter().map(|m| m.occupancy(p)).filter(|&o| o != UNKNOWN).collect();
-        if known.is_empty() {
-            return None;
-        }
-        let mean = known.iter().sum::<f32>() / known.len() as f32;
-        (mean != 0.5).then_some(mean < 0.5)
-    }
-
-    /// Writes the merged memories as a ROS map_server map (what a rescue team would load).
-    pub fn write_ros(&self, path: &std::path::Path) -> crate::Result<()> {
-        let Some(first) = self.0.first() else {
-            return Err(crate::Error::input("this run's team keeps no memory to export"));
-        };
-        crate::field::ros::write_grid(first.width(), first.height(), |p| self.merged(p), path, "")
     }
 }

@@ -4,6 +4,7 @@
 
 pub mod benchmark;
 mod outcome;
+mod rules;
 
 use bevy::prelude::*;
 
@@ -13,17 +14,25 @@ use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Pose, StepsTaken};
 use crate::performance::Performance;
 use crate::field::{Discovered, Discovery, Field};
 use crate::mother::Mother;
-use crate::sim::{ResetSet, RunClock, RunConfig, SimReset, SimStep, StepSet, StopReason, StopRule};
+use crate::performance::Effectiveness;
+use crate::schedule::{ClearSet, RecordSet, RunClock, SimReset, SimStep, StepSet, StopReason};
+
+pub use rules::{RunRules, StopRule};
 
 /// Seconds of robot time per step (§3.1.3, Millibot).
 pub const STEP_SECONDS: f64 = 36.0;
 /// Floor area of one cell in m² (0.1 m × 0.1 m, §3.2).
 pub const CELL_AREA_M2: f64 = 0.01;
 
-pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<RunMetrics>();
-    app.add_systems(SimReset, (clear.in_set(ResetSet::Clear), record_arrivals.in_set(ResetSet::Record)));
-    app.add_systems(SimStep, (record_arrivals.in_set(StepSet::Record), check_stop.in_set(StepSet::Stop)));
+/// The run's measures, recorded at every arrival, and the stop rule.
+pub struct MetricsPlugin;
+
+impl Plugin for MetricsPlugin {
+    fn build(&self, app: &mut App) {
+        app.init_resource::<RunMetrics>();
+        app.add_systems(SimReset, (clear.in_set(ClearSet::Forget), record_arrivals.in_set(RecordSet::Arrivals)));
+        app.add_systems(SimStep, (record_arrivals.in_set(RecordSet::Arrivals), check_stop.in_set(StepSet::Stop)));
+    }
 }
 
 /// What the Record systems have gathered so far in this run.
@@ -64,19 +73,19 @@ fn clear(mut metrics: ResMut<RunMetrics>) {
 
 /// Counts arrivals (coverage, visits), victim discoveries, milestones, pmf slots and traces,
 /// and scores each agent's step ([`Performance::track`]).
-pub(crate) fn record_arrivals(
+fn record_arrivals(
     mut field: ResMut<Field>,
     clock: Res<RunClock>,
-    config: Res<RunConfig>,
+    rules: Res<RunRules>,
+    e: Res<Effectiveness>,
     mut metrics: ResMut<RunMetrics>,
     mut agents: Query<(&Agent, &Pose, &BelievedPose, &AgentState, &Arrived, &StepsTaken, &mut Performance)>,
     mut victims: Query<&mut Discovered>,
 ) {
     let now = clock.step;
     let mut agent_steps = 0u64;
-    let e = config.params.effectiveness();
     let frame = (field.map().width(), field.map().height());
-    let trace = config.trace_every.is_some_and(|every| now.is_multiple_of(every as u64)).then_some(now);
+    let trace = rules.trace_every.is_some_and(|every| now.is_multiple_of(every as u64)).then_some(now);
     for (agent, pose, believed, state, arrived, taken, mut perf) in &mut agents {
         perf.track(&e, frame, believed.0, arrived.0, taken.0, state.is_done(), trace);
         agent_steps += taken.0 as u64;
@@ -114,13 +123,13 @@ pub(crate) fn record_arrivals(
             *reached = Some(now);
         }
     }
-    if now > 0 && now.is_multiple_of(config.pmf_slot as u64) {
+    if now > 0 && now.is_multiple_of(rules.pmf_slot as u64) {
         let p = metrics.open_slot().unwrap_or(0.0);
         metrics.pmf.push(p);
         metrics.slot_new = 0;
         metrics.slot_start_agent_steps = agent_steps;
     }
-    if let Some(every) = config.trace_every
+    if let Some(every) = rules.trace_every
         && now.is_multiple_of(every as u64)
     {
         metrics.coverage_trace.push((now, covered));
@@ -131,7 +140,7 @@ pub(crate) fn record_arrivals(
 /// any more), or at the step cap.
 fn check_stop(
     mut clock: ResMut<RunClock>,
-    config: Res<RunConfig>,
+    rules: Res<RunRules>,
     metrics: Res<RunMetrics>,
     field: Res<Field>,
     mothers: Query<&Mother>,
@@ -140,7 +149,7 @@ fn check_stop(
     let victims = field.map().victims().len();
     // With every agent released and done nothing can change any more, whatever the rule.
     let team_done = || mothers.iter().all(Mother::all_released) && agents.iter().all(|s| s.is_done());
-    let reason = match config.stop {
+    let reason = match rules.stop {
         StopRule::FirstVictim => (metrics.discovered >= 1).then_some(StopReason::FirstVictim),
         StopRule::AllVictims => (victims > 0 && metrics.discovered == victims).then_some(StopReason::AllVictims),
         StopRule::Coverage(f) => (metrics.covered as f64 >= (f * field.reachable_count() as f64).ceil())
@@ -148,5 +157,5 @@ fn check_stop(
         StopRule::TeamDone | StopRule::MaxSteps => None,
     };
     let reason = reason.or_else(|| team_done().then_some(StopReason::TeamDone));
-    clock.stopped = reason.or_else(|| (clock.step >= config.max_steps).then_some(StopReason::MaxSteps));
+    clock.stopped = reason.or_else(|| (clock.step >= rules.max_steps).then_some(StopReason::MaxSteps));
 }

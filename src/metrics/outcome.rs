@@ -8,9 +8,9 @@ use crate::agent::{Agent, BelievedPose, Pose, StepsTaken};
 use crate::performance::Performance;
 use crate::strategy::edaea::Edaea;
 use crate::field::{Discovered, Field, Victim};
-use crate::mother::GlobalMap;
-use crate::sim::{RunClock, RunConfig, StopReason};
-use crate::strategy::Algorithm;
+use crate::memory::{ErrorModels, KidnapLog};
+use crate::mother::{GlobalMap, Mother, team_reports};
+use crate::schedule::{RunClock, StopReason};
 
 /// Coverage fractions whose first step is reported (SPEC §8).
 pub const COVERAGE_MILESTONES: [f64; 5] = [0.5, 0.6, 0.9, 0.95, 1.0];
@@ -78,7 +78,7 @@ impl RunOutcome {
     pub fn of(world: &mut World) -> Self {
         let RunClock { step: steps, stopped: stop_reason } = *world.resource::<RunClock>();
         let metrics = world.resource::<RunMetrics>().clone();
-        let tna = world.resource::<RunConfig>().team.len();
+        let tna: usize = world.query::<&Mother>().iter(world).map(|m| m.team.len()).sum();
         let field = world.resource::<Field>();
         let reachable_cells = field.reachable_count();
         let mut victims: Vec<(usize, Option<u64>)> = world
@@ -119,12 +119,12 @@ impl RunOutcome {
             t.sort_unstable_by_key(|x| (x.0, x.1));
             t
         };
-        let mother_map = world.resource::<RunConfig>().team.contains(&Algorithm::Teslisma).then(|| {
+        let mother_map = team_reports(world).then(|| {
             let truth = world.resource::<Field>().map();
             world.resource::<GlobalMap>().accuracy(truth)
         });
-        let kidnap = world.resource::<RunConfig>().errors.kidnap.and_then(|_| {
-            let log = world.get_resource::<crate::memory::KidnapLog>()?;
+        let kidnap = world.resource::<ErrorModels>().kidnap.and_then(|_| {
+            let log = world.get_resource::<KidnapLog>()?;
             log.agent.map(|_| (log.step, log.recovered_after))
         });
         let covered = metrics.covered;

@@ -113,6 +113,12 @@ impl GlobalMap {
         }
     }
 
+    /// Writes what the map decides (free, rubble, unknown) as a ROS map_server map (what a
+    /// rescue team would load).
+    pub fn write_ros(&self, path: &std::path::Path) -> crate::Result<()> {
+        crate::field::ros::write_grid(self.width as u32, self.height as u32, |p| self.belief(p), path, "")
+    }
+
     /// Some reporting agent recorded standing on `p`.
     pub fn visited(&self, p: Pos) -> bool {
         self.index(p).is_some_and(|i| self.visited[i])

@@ -1,7 +1,8 @@
 //! The mother robot (§3.2, SPEC §2): she waits outside the entrance and releases the team
-//! into (0,0) one agent at a time, whenever the entrance is empty. For a TeSLiSMA team she
-//! also holds the global memory grid, merges what her agents deliver into it and sends them
-//! in again toward what is still unexplored (§6.2.4–6.2.5, [`reports`]).
+//! into (0,0) one agent at a time, whenever the entrance is empty. For a team whose agents
+//! report to her (TeSLiSMA's) she also holds the global memory grid, merges what they deliver
+//! into it and sends them in again toward what is still unexplored (§6.2.4–6.2.5,
+//! [`reports`]): deliveries and orders are messages, and she knows nothing of the strategy.
 
 pub mod global;
 mod reports;
@@ -12,24 +13,38 @@ use std::collections::VecDeque;
 use bevy::prelude::*;
 
 pub use global::{GlobalMap, Report, bayes_update};
+pub use reports::{Delivery, Dispatching, Orders, Reporter, team_map, team_reports};
 pub use topology::Topology;
 
 use crate::agent::{Agent, AgentRng, AgentState, Arrived, Battery, BelievedPose, Pose};
 use crate::field::Field;
 use crate::rng::{derive_seed, rng_from, stream};
-use crate::sim::{ResetSet, RunConfig, RunSeed, SimReset, SimStep, StepSet};
-use crate::strategy;
+use crate::schedule::{BoardSet, ClearSet, DispatchSet, ResetSet, RunSeed, SimReset, SimStep};
 
-/// The mother; `merging`: she also receives TeSLiSMA reports (a team with TeSLiSMA agents).
-pub(super) fn plugin(app: &mut App, merging: bool) {
-    app.add_systems(
-        SimReset,
-        (recall_team.in_set(ResetSet::Clear), board_team.in_set(ResetSet::Board), release.in_set(ResetSet::Start)),
-    );
-    app.add_systems(SimStep, release.in_set(StepSet::Dispatch));
-    if merging {
-        reports::plugin(app);
+/// The mother; `merging`: she also receives reports (a team whose agents report to her).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct MotherPlugin {
+    pub merging: bool,
+}
+
+impl Plugin for MotherPlugin {
+    fn build(&self, app: &mut App) {
+        app.add_systems(
+            SimReset,
+            (recall_team.in_set(ClearSet::Forget), board_team.in_set(BoardSet::Spawn), release.in_set(ResetSet::Start)),
+        );
+        app.add_systems(SimStep, release.in_set(DispatchSet::Release));
+        if self.merging {
+            reports::plugin(app);
+        }
     }
+}
+
+/// The team she takes on board: how many agents, and the step budget of each (ENERGY-LIM).
+#[derive(Resource, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Boarding {
+    pub agents: usize,
+    pub battery: Option<u32>,
 }
 
 /// The mother: her team in release order (agent id = position), how many she has released,
@@ -58,17 +73,16 @@ fn recall_team(mut commands: Commands, mut mothers: Query<&mut Mother>) {
 }
 
 /// Every agent of the team is an entity from the start, carried by the mother until released;
-/// spawning them here keeps the step schedule free of structural changes.
-fn board_team(mut commands: Commands, config: Res<RunConfig>, seed: Res<RunSeed>, mut mothers: Query<&mut Mother>) {
+/// spawning them here keeps the step schedule free of structural changes. Their strategies
+/// equip them next ([`BoardSet::Equip`]).
+fn board_team(mut commands: Commands, boarding: Res<Boarding>, seed: Res<RunSeed>, mut mothers: Query<&mut Mother>) {
     let Ok(mut mother) = mothers.single_mut() else { return };
-    for (id, &algorithm) in config.team.iter().enumerate() {
-        let id = id as u16;
+    for id in 0..boarding.agents as u16 {
         let rng = rng_from(derive_seed(seed.0, &[stream::AGENT, id as u64]));
         let mut agent = commands.spawn((Agent { id }, AgentState::WithMother, AgentRng { rng, normal: Default::default() }));
-        if let Some(budget) = config.battery {
+        if let Some(budget) = boarding.battery {
             agent.insert(Battery(budget));
         }
-        strategy::equip(algorithm, id, &config, &mut agent);
         mother.team.push(agent.id());
     }
 }

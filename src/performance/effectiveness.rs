@@ -2,7 +2,7 @@
 //! eq 5.1): an agent's on-line measure of how well its steps cover new ground.
 
 /// The two parameters of eq 4.9 and 5.1, fitted in §4.3.2 (`usar estimate-params`).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(bevy::prelude::Resource, Debug, Clone, Copy, PartialEq)]
 pub struct Effectiveness {
     /// P: the probability that a cell is revisited (§4.3.2: P̄ = 0.83).
     pub p: f64,

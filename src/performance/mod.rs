@@ -11,11 +11,16 @@ use bevy::prelude::*;
 pub use effectiveness::Effectiveness;
 
 use crate::field::Pos;
-use crate::sim::{ResetSet, SimReset};
+use crate::schedule::{ClearSet, ResetSet, SimReset};
 
-pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<SpareFrames>();
-    app.add_systems(SimReset, (keep_frames.in_set(ResetSet::Clear).before(crate::agent::despawn_agents), hand_out_frames.in_set(ResetSet::Start)));
+/// Every agent's visit-count frame, kept across resets.
+pub struct PerformancePlugin;
+
+impl Plugin for PerformancePlugin {
+    fn build(&self, app: &mut App) {
+        app.init_resource::<SpareFrames>();
+        app.add_systems(SimReset, (keep_frames.in_set(ClearSet::Keep), hand_out_frames.in_set(ResetSet::Start)));
+    }
 }
 
 /// The visit-count frames of the previous run's agents, for the next run's: a new frame

@@ -10,7 +10,8 @@ use crate::error::{Error, Result, read_input};
 use crate::field::import::ImportOptions;
 use crate::field::{GeneratorParams, GeneratorStop};
 use crate::memory::{ErrorModels, Kidnap, MemoryMode, Odometry};
-use crate::sim::{RunConfig, StopRule};
+use crate::metrics::StopRule;
+use crate::run::RunConfig;
 use crate::strategy::{Algorithm, StrategyParams};
 
 /// One experiment: fields × runs × teams, with the rules every run follows.

@@ -4,12 +4,14 @@
 
 use bevy::prelude::*;
 
+use crate::strategy::StrategyParams;
+
 use super::{Decider, Explorer};
 use crate::agent::{Moves, Window, terrain_free};
 use crate::field::Pos;
 use crate::memory::{Memories, MemoryGrid};
 use crate::rng::SimRng;
-use crate::sim::{RunConfig, SimStep};
+use crate::schedule::SimStep;
 use crate::strategy::TieBreak;
 
 pub(super) fn plugin(app: &mut App) {
@@ -45,8 +47,8 @@ pub(crate) fn least_visited(
     choice
 }
 
-fn decide(config: Res<RunConfig>, memories: Res<Memories>, mut agents: Query<Explorer, With<Ant>>) {
-    let params = &config.params;
+fn decide(params: Res<StrategyParams>, memories: Res<Memories>, mut agents: Query<Explorer, With<Ant>>) {
+    let params = &*params;
     let moves = params.moves();
     for mut a in &mut agents {
         if !a.is_active() {

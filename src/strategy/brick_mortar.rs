@@ -15,12 +15,14 @@
 
 use bevy::prelude::*;
 
+use crate::strategy::StrategyParams;
+
 use super::ant::least_visited;
 use super::{Decider, Explorer};
 use crate::agent::Moves;
 use crate::field::{NEIGHBOURS_4, NEIGHBOURS_8, Pos};
 use crate::memory::{Marks, Memories, MemoryGrid, PathSearch};
-use crate::sim::{RunConfig, SimStep};
+use crate::schedule::SimStep;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, decide.in_set(Decider::BrickMortar));
@@ -67,12 +69,12 @@ fn walls_around(memory: &MemoryGrid, cell: Pos, bricked: Option<Pos>) -> u32 {
 }
 
 fn decide(
-    config: Res<RunConfig>,
+    params: Res<StrategyParams>,
     memories: Res<Memories>,
     mut search: Local<PathSearch>,
     mut agents: Query<(Explorer, &mut Marks, &mut BrickMortar)>,
 ) {
-    let params = &config.params;
+    let params = &*params;
     for (mut a, mut marks, mut bm) in &mut agents {
         if !a.is_active() {
             continue;

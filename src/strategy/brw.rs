@@ -7,7 +7,7 @@ use crate::agent::{AgentRng, AgentState, Intent, Pose, Window};
 use crate::brownian::Segment;
 use crate::field::{Field, NEIGHBOURS_4};
 use super::Decider;
-use crate::sim::SimStep;
+use crate::schedule::SimStep;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, walk.in_set(Decider::Brw));

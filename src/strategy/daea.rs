@@ -17,13 +17,15 @@
 
 use bevy::prelude::*;
 
+use crate::strategy::StrategyParams;
+
 use super::{Decider, Explorer};
 use crate::agent::terrain_free;
 use crate::field::{NEIGHBOURS_8, Pos};
 use crate::memory::{Memories, MemoryGrid, PathSearch};
 use crate::strategy::frontier::Frontier;
 use crate::performance::Performance;
-use crate::sim::{RunConfig, SimStep};
+use crate::schedule::SimStep;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, decide.in_set(Decider::Daea));
@@ -99,12 +101,12 @@ pub(crate) fn to_frontier(
 }
 
 fn decide(
-    config: Res<RunConfig>,
+    params: Res<StrategyParams>,
     memories: Res<Memories>,
     mut search: Local<PathSearch>,
     mut agents: Query<(Explorer, &Performance, &mut Daea)>,
 ) {
-    let params = &config.params;
+    let params = &*params;
     let moves = params.moves();
     for (mut a, perf, mut daea) in &mut agents {
         let Some(memory) = a.begin(&memories, params) else { continue };

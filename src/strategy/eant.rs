@@ -12,12 +12,14 @@
 
 use bevy::prelude::*;
 
+use crate::strategy::StrategyParams;
+
 use super::{Decider, Explorer};
 use crate::agent::{AgentRng, Moves, terrain_free};
 use crate::brownian::Segment;
 use crate::field::{Field, NEIGHBOURS_8};
 use crate::memory::Memories;
-use crate::sim::{RunConfig, SimStep};
+use crate::schedule::SimStep;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, decide.in_set(Decider::Eant));
@@ -80,12 +82,12 @@ impl Eant {
 }
 
 fn decide(
-    config: Res<RunConfig>,
+    params: Res<StrategyParams>,
     field: Res<Field>,
     memories: Res<Memories>,
     mut agents: Query<(Explorer, &mut Eant)>,
 ) {
-    let params = &config.params;
+    let params = &*params;
     let eight = Moves { eight: true, corner_cutting: params.corner_cutting };
     let cap = field.map().width().max(field.map().height());
     for (mut a, mut eant) in &mut agents {

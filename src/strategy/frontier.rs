@@ -6,10 +6,12 @@
 
 use bevy::prelude::*;
 
+use crate::strategy::StrategyParams;
+
 use super::{Decider, Explorer};
 use crate::field::Pos;
 use crate::memory::{Memories, PathSearch, Route};
-use crate::sim::{RunConfig, SimStep};
+use crate::schedule::SimStep;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, decide.in_set(Decider::Frontier));
@@ -49,12 +51,12 @@ impl Frontier {
 }
 
 fn decide(
-    config: Res<RunConfig>,
+    params: Res<StrategyParams>,
     memories: Res<Memories>,
     mut search: Local<PathSearch>,
     mut agents: Query<(Explorer, &mut Frontier)>,
 ) {
-    let params = &config.params;
+    let params = &*params;
     let moves = params.moves();
     for (mut a, mut frontier) in &mut agents {
         if !a.is_active() {

@@ -3,11 +3,13 @@
 
 use bevy::prelude::*;
 
+use crate::strategy::StrategyParams;
+
 use super::{Decider, Explorer};
 use crate::agent::AgentState;
 use crate::field::Field;
 use crate::memory::{Memories, PathSearch};
-use crate::sim::{RunConfig, SimStep};
+use crate::schedule::SimStep;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, walk_home.in_set(Decider::Home));
@@ -17,14 +19,14 @@ pub(super) fn plugin(app: &mut App) {
 /// is. An agent that believes it is home but is not (its pose drifted), or finds no way home
 /// in its memory, is lost and stops.
 fn walk_home(
-    config: Res<RunConfig>,
+    params: Res<StrategyParams>,
     mut field: ResMut<Field>,
     memories: Res<Memories>,
     mut search: Local<PathSearch>,
     mut agents: Query<Explorer>,
 ) {
     let entrance = field.map().entrance();
-    let params = &config.params;
+    let params = &*params;
     let moves = params.moves();
     for mut a in &mut agents {
         if *a.state != AgentState::Returning {

@@ -1,5 +1,6 @@
 //! Exploration strategies (SPEC §6), one plugin each, adding its components and its systems
-//! in [`crate::sim::StepSet::Decide`]. Agents of different strategies can share a run.
+//! in [`crate::schedule::StepSet::Decide`]; the [`registry`] names them and lets strategies
+//! from outside the crate join. Agents of different strategies can share a run.
 
 pub mod ant;
 pub mod brick_mortar;
@@ -11,85 +12,63 @@ pub mod frontier;
 mod home;
 pub mod oracle;
 mod params;
+pub mod registry;
 pub mod teslisma;
 pub mod tree;
 
-use std::fmt;
-use std::str::FromStr;
-
 use bevy::prelude::*;
-use serde::{Deserialize, Serialize};
 
 pub use params::{StrategyParams, TieBreak};
+pub use registry::{Algorithm, Strategy, add_once, register};
 
 use rand::RngExt;
 
 use bevy::ecs::query::QueryData;
 
-use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, StepsTaken, Waiting, Window};
+use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, Slip, StepsTaken, Waiting, Window};
 use crate::field::NEIGHBOURS_8;
-use crate::memory::{Memories, MemoryGrid, MemorySlot};
-use crate::error::Error;
+use crate::memory::{ErrorModels, Memories, MemoryGrid, MemoryMode, MemorySlot};
 use crate::rng::SimRng;
-use crate::memory::{Marks, Recall, Slip, slot_for};
-use crate::sim::{RunConfig, SimStep, StepSet};
+use crate::memory::{Marks, Recall, slot_for};
+use crate::schedule::{BoardSet, SimReset, SimStep, StepSet};
 
-/// The strategies of `algorithms` (all of them for `None`), and the walk home.
-pub(crate) fn plugin(app: &mut App, algorithms: Option<&[Algorithm]>) {
-    let has = |a: Algorithm| algorithms.is_none_or(|list| list.contains(&a));
-    // Each strategy decides for its own agents only, so their order does not matter; fixing
-    // it keeps the ambiguity check meaningful for everything else they touch.
-    app.configure_sets(
-        SimStep,
-        (
-            Decider::Brw,
-            Decider::Ant,
-            Decider::Tree,
-            Decider::Oracle,
-            Decider::BrickMortar,
-            Decider::Frontier,
-            Decider::Daea,
-            Decider::Teslisma,
-            Decider::Edaea,
-            Decider::Eant,
-            Decider::Home,
-        )
-            .chain()
-            .in_set(StepSet::Decide),
-    );
-    if has(Algorithm::Brw) {
-        app.add_plugins(brw::plugin);
-    }
-    if has(Algorithm::Ant) {
-        app.add_plugins(ant::plugin);
-    }
-    if has(Algorithm::Tree) {
-        app.add_plugins(tree::plugin);
-    }
-    if has(Algorithm::Oracle) {
-        app.add_plugins(oracle::plugin);
-    }
-    if has(Algorithm::BrickMortar) || has(Algorithm::HybridBrickMortar) {
-        app.add_plugins(brick_mortar::plugin);
-    }
-    if has(Algorithm::Frontier) {
-        app.add_plugins(frontier::plugin);
-    }
-    if has(Algorithm::Daea) {
-        app.add_plugins(daea::plugin);
-    }
-    // TeSLiSMA's Fillers explore with EDAEA.
-    if has(Algorithm::Edaea) || has(Algorithm::Teslisma) {
-        app.add_plugins(edaea::plugin);
-    }
-    if has(Algorithm::Teslisma) {
-        app.add_plugins(teslisma::plugin);
-    }
-    if has(Algorithm::Eant) {
-        app.add_plugins(eant::plugin);
-    }
-    if Algorithm::ALL.into_iter().any(|a| has(a) && a.uses_memory()) {
-        app.add_plugins(home::plugin);
+/// The strategies of a run's team (or every registered one, for the app), equipping the
+/// agents the mother boards, and the walk home.
+#[derive(Debug, Clone, Default)]
+pub struct StrategiesPlugin {
+    pub algorithms: Vec<Algorithm>,
+}
+
+impl Plugin for StrategiesPlugin {
+    fn build(&self, app: &mut App) {
+        // Each strategy decides for its own agents only, so their order does not matter;
+        // fixing it keeps the ambiguity check meaningful for everything else they touch.
+        app.configure_sets(
+            SimStep,
+            (
+                Decider::Brw,
+                Decider::Ant,
+                Decider::Tree,
+                Decider::Oracle,
+                Decider::BrickMortar,
+                Decider::Frontier,
+                Decider::Daea,
+                Decider::Teslisma,
+                Decider::Edaea,
+                Decider::Eant,
+                Decider::Other,
+                Decider::Home,
+            )
+                .chain()
+                .in_set(StepSet::Decide),
+        );
+        for a in &self.algorithms {
+            a.strategy().build(app);
+        }
+        if self.algorithms.iter().any(|a| a.uses_memory()) {
+            app.add_plugins(home::plugin);
+        }
+        app.add_systems(SimReset, equip.in_set(BoardSet::Equip));
     }
 }
 
@@ -107,113 +86,35 @@ pub enum Decider {
     Teslisma,
     Edaea,
     Eant,
+    /// Strategies registered from outside the crate.
+    Other,
     /// Agents whose strategy is done walk home (§5.5).
     Home,
 }
 
-/// The strategies usar runs. In scenario files they are written as here (`BrickMortar`); on
-/// the command line in kebab case (`brick-mortar`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-pub enum Algorithm {
-    /// Brownian random walk, §3.1.3, Alg 4.
-    Brw,
-    /// Least-visited neighbour, §3.3, Alg 2.
-    Ant,
-    /// On-line spanning-tree coverage, §3.3, Alg 3.
-    Tree,
-    /// Knows the map and the victims: the shortest path, §3.3.
-    Oracle,
-    /// Brick & Mortar, §5.3, Alg 7.
-    BrickMortar,
-    /// Brick & Mortar falling back to ANT when trapped, §2.3.1, §5.4.4.
-    HybridBrickMortar,
-    /// Frontier-based exploration (Yamauchi), §5.2.
-    Frontier,
-    /// Directed Ahead Exploration Agent: reward by effectiveness of coverage, §5.1–5.2, Alg 6.
-    Daea,
-    /// Extended DAEA: Bayes belief over its pose and a dual-mode controller, §5.4, Alg 8.
-    Edaea,
-    /// Extended ANT, §7.1, Alg 9.
-    Eant,
-    /// The self-organised chain team with its mother, Ch 6, App E, Alg 10–18.
-    Teslisma,
-}
+/// The run's team in release order: agent id = position.
+#[derive(Resource, Debug, Clone, Default, PartialEq, Eq)]
+pub struct Team(pub Vec<Algorithm>);
 
-impl Algorithm {
-    pub const ALL: [Algorithm; 11] = [
-        Algorithm::Brw,
-        Algorithm::Ant,
-        Algorithm::Tree,
-        Algorithm::Oracle,
-        Algorithm::BrickMortar,
-        Algorithm::HybridBrickMortar,
-        Algorithm::Frontier,
-        Algorithm::Daea,
-        Algorithm::Edaea,
-        Algorithm::Eant,
-        Algorithm::Teslisma,
-    ];
-
-    /// The command-line name (SPEC §10).
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Brw => "brw",
-            Self::Ant => "ant",
-            Self::Tree => "tree",
-            Self::Oracle => "oracle",
-            Self::BrickMortar => "brick-mortar",
-            Self::HybridBrickMortar => "hybrid-brick-mortar",
-            Self::Frontier => "frontier",
-            Self::Daea => "daea",
-            Self::Edaea => "edaea",
-            Self::Eant => "eant",
-            Self::Teslisma => "teslisma",
-        }
-    }
-
-    /// Keeps an occupancy grid memory, and so is subject to the error models (SPEC §5).
-    pub fn uses_memory(self) -> bool {
-        !matches!(self, Self::Brw | Self::Oracle)
-    }
-}
-
-impl fmt::Display for Algorithm {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl FromStr for Algorithm {
-    type Err = Error;
-
-    fn from_str(s: &str) -> Result<Self, Error> {
-        Self::ALL.into_iter().find(|a| a.name() == s).ok_or_else(|| {
-            let names: Vec<_> = Self::ALL.iter().map(|a| a.name()).collect();
-            Error::input(format!("unknown algorithm '{s}' (available: {})", names.join(", ")))
-        })
-    }
-}
-
-/// Gives a newly boarded agent its strategy's components, and a memory-based one its memory
-/// and the error models of the run.
-pub(crate) fn equip(algorithm: Algorithm, id: u16, config: &RunConfig, agent: &mut EntityCommands) {
-    match algorithm {
-        Algorithm::Brw => agent.insert(brw::BrownianWalk::default()),
-        Algorithm::Ant => agent.insert(ant::Ant),
-        Algorithm::Tree => agent.insert(tree::Tree::default()),
-        Algorithm::Oracle => agent.insert(oracle::Oracle),
-        Algorithm::BrickMortar => agent.insert(brick_mortar::BrickMortar::default()),
-        Algorithm::HybridBrickMortar => agent.insert(brick_mortar::BrickMortar { hybrid: true, ..default() }),
-        Algorithm::Frontier => agent.insert(frontier::Frontier::default()),
-        Algorithm::Daea => agent.insert(daea::Daea::default()),
-        Algorithm::Edaea => agent.insert(edaea::Edaea::default()),
-        Algorithm::Eant => agent.insert(eant::Eant::new(id)),
-        Algorithm::Teslisma => agent.insert((teslisma::Teslisma::default(), edaea::Edaea::paused())),
-    };
-    if algorithm.uses_memory() {
-        agent.insert((slot_for(config.memory, id), Recall::default(), Marks::default()));
-        if let Some(p) = config.errors.slip {
-            agent.insert(Slip::new(p));
+/// Gives each agent the mother has boarded its strategy's components, and a memory-based one
+/// its memory slot and the error models of the run.
+fn equip(
+    mut commands: Commands,
+    team: Res<Team>,
+    memory: Res<MemoryMode>,
+    errors: Res<ErrorModels>,
+    params: Res<StrategyParams>,
+    agents: Query<(Entity, &Agent), Added<Agent>>,
+) {
+    for (entity, agent) in &agents {
+        let algorithm = team.0[agent.id as usize];
+        let mut e = commands.entity(entity);
+        algorithm.strategy().equip(agent.id, &mut e);
+        if algorithm.uses_memory() {
+            e.insert((slot_for(*memory, agent.id), Recall::default(), Marks::default()));
+            if let Some(p) = errors.slip {
+                e.insert(Slip::new(p, params.corner_cutting));
+            }
         }
     }
 }

@@ -7,10 +7,12 @@ use std::collections::VecDeque;
 
 use bevy::prelude::*;
 
+use crate::strategy::StrategyParams;
+
 use super::{Decider, Traffic};
 use crate::agent::{Agent, AgentRng, AgentState, Intent, Moves, Pose, Waiting, Window, terrain_free};
 use crate::field::{CellKind, Discovered, Field, FieldMap, NEIGHBOURS_8, Victim};
-use crate::sim::{RunConfig, SimStep};
+use crate::schedule::SimStep;
 
 pub(super) fn plugin(app: &mut App) {
     app.init_resource::<OracleMap>().add_systems(SimStep, decide.in_set(Decider::Oracle));
@@ -83,14 +85,14 @@ pub fn distances(field: &Field, targets: u64, moves: Moves) -> Vec<u32> {
 
 #[allow(clippy::type_complexity)]
 fn decide(
-    config: Res<RunConfig>,
+    params: Res<StrategyParams>,
     field: Res<Field>,
     mut map: ResMut<OracleMap>,
     victims: Query<(&Victim, &Discovered)>,
     mut agents: Query<(&Agent, &Pose, &Window, &mut AgentState, &mut Intent, &mut Waiting, &mut AgentRng), With<Oracle>>,
 ) {
     let targets = victims.iter().filter(|(_, d)| d.0.is_none()).fold(0u64, |m, (v, _)| m | 1 << v.index);
-    let moves = config.params.moves();
+    let moves = params.moves();
     map.update(&field, targets, moves);
     let terrain = field.map();
     for (agent, pose, window, mut state, mut intent, mut waiting, mut rng) in &mut agents {
@@ -110,7 +112,7 @@ fn decide(
             .find(|&k| nearer(k) && moves.can_move(window, k))
             .or_else(|| moves.directions().find(|&k| nearer(k) && terrain_free(window.0[k])));
         if let Some(k) = step
-            && let Some(moved) = Traffic::new(agent.id, &config.params).step(k, window, moves, &mut waiting, &mut rng.rng, |_| true)
+            && let Some(moved) = Traffic::new(agent.id, &params).step(k, window, moves, &mut waiting, &mut rng.rng, |_| true)
         {
             intent.0 = Some(pose.0 + NEIGHBOURS_8[moved]);
         }

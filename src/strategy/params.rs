@@ -38,7 +38,7 @@ impl TieBreak {
 }
 
 /// Strategy parameters of a run.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(bevy::prelude::Resource, Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct StrategyParams {
     /// 8 (default, §3.3 ANT) or 4: the moves of ANT, Oracle, Frontier, Hybrid B&M's ANT

@@ -7,11 +7,13 @@
 
 use bevy::prelude::*;
 
+use crate::strategy::StrategyParams;
+
 use super::{Decider, Explorer};
 use crate::agent::{Moves, direction_of, terrain_free};
 use crate::field::{NEIGHBOURS_8, Pos};
 use crate::memory::Memories;
-use crate::sim::{RunConfig, SimStep};
+use crate::schedule::SimStep;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, decide.in_set(Decider::Tree));
@@ -34,8 +36,8 @@ enum Pending {
     Back { to: Pos },
 }
 
-fn decide(config: Res<RunConfig>, memories: Res<Memories>, mut agents: Query<(Explorer, &mut Tree)>) {
-    let params = &config.params;
+fn decide(params: Res<StrategyParams>, memories: Res<Memories>, mut agents: Query<(Explorer, &mut Tree)>) {
+    let params = &*params;
     for (mut a, mut tree) in &mut agents {
         if !a.is_active() {
             continue;

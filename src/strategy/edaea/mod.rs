@@ -21,6 +21,8 @@ mod transition;
 
 use bevy::prelude::*;
 
+use crate::strategy::StrategyParams;
+
 pub use belief::Belief;
 pub use controller::{Choice, Situation};
 pub use transition::Transition;
@@ -32,13 +34,13 @@ use crate::field::{CellCode, Field, NEIGHBOURS_8, Pos};
 use crate::memory::{Memories, MemorySlot, OCCUPIED, PathSearch};
 use crate::strategy::frontier::Frontier;
 use crate::performance::FrameValues;
-use crate::sim::{RunConfig, SimStep, StepSet};
+use crate::schedule::{SenseSet, SimStep};
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(
         SimStep,
         (
-            localise.in_set(StepSet::Sense).after(crate::agent::sense).before(crate::memory::memorise),
+            localise.in_set(SenseSet::Localise),
             decide.in_set(Decider::Edaea),
         ),
     );
@@ -98,11 +100,11 @@ type Localising = (&'static MemorySlot, &'static Window, &'static AgentState, &'
 /// recorded, corrects it by the window, and the agent books the arrival fractionally.
 fn localise(
     field: Res<Field>,
-    config: Res<RunConfig>,
+    params: Res<StrategyParams>,
     mut memories: ResMut<Memories>,
     mut agents: Query<Localising, With<Agent>>,
 ) {
-    let params = &config.params;
+    let params = &*params;
     let t = Transition { side: params.transition_side };
     let (w, h) = (field.map().width(), field.map().height());
     for (slot, window, state, arrived, mut believed, mut e) in &mut agents {
@@ -160,12 +162,12 @@ fn localise(
 }
 
 fn decide(
-    config: Res<RunConfig>,
+    params: Res<StrategyParams>,
     memories: Res<Memories>,
     mut search: Local<PathSearch>,
     mut agents: Query<(Explorer, &mut Edaea)>,
 ) {
-    let params = &config.params;
+    let params = &*params;
     let moves = params.moves();
     for (mut a, mut e) in &mut agents {
         if e.paused {

@@ -55,7 +55,7 @@ fn is_chain(members: &[&(u16, Pos, AgentState, Teslisma)]) -> bool {
 /// mother's map holds every cell stood on as free.
 fn assert_done(sim: &mut Sim) {
     let outcome = sim.run();
-    assert_eq!(outcome.stop_reason, Some(crate::sim::StopReason::TeamDone), "no deadlock: the team finishes");
+    assert_eq!(outcome.stop_reason, Some(crate::schedule::StopReason::TeamDone), "no deadlock: the team finishes");
     assert_eq!(outcome.coverage, 1.0);
     for (id, _, state, t) in team(sim) {
         assert!(state == AgentState::Docked && t.reported, "agent {id} is {state:?}, reported {}", t.reported);
@@ -288,7 +288,7 @@ fn a_kidnapped_filler_stops_mapping_follows_the_wall_and_relocalises_at_a_pebble
         // may be merged onto rubble, and a cell it walked then may stay uncovered — a kidnap
         // does cost the map. Most teams still come home (docs/results.md: Fig 6.16's stalls).
         let outcome = sim.run();
-        if outcome.stop_reason == Some(crate::sim::StopReason::TeamDone) {
+        if outcome.stop_reason == Some(crate::schedule::StopReason::TeamDone) {
             assert!(outcome.coverage > 0.99, "field {seed}: {}", outcome.coverage);
             assert!(team(&mut sim).iter().all(|m| m.2 == AgentState::Docked), "field {seed}");
             home += 1;

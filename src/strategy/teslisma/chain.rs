@@ -20,6 +20,8 @@
 
 use bevy::prelude::*;
 
+use crate::strategy::{StrategyParams, Team};
+
 use super::{filler, pebble};
 use super::wall::{Hand, WallFollower, WallStep};
 use super::{Role, Spreading, Teslisma, TeslismaParams};
@@ -27,7 +29,6 @@ use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Intent, Moves, Pose
 use crate::field::{Field, NEIGHBOURS_8, Pos, Seen};
 use crate::memory::{Memories, MemorySlot};
 use crate::mother::Mother;
-use crate::sim::RunConfig;
 
 /// What the team sees of one agent this step.
 #[derive(Debug, Clone, Copy)]
@@ -193,7 +194,8 @@ enum Act {
 
 #[allow(clippy::type_complexity)]
 pub(super) fn act(
-    config: Res<RunConfig>,
+    params: Res<StrategyParams>,
+    team: Res<Team>,
     field: Res<Field>,
     mothers: Query<&Mother>,
     mut memories: ResMut<Memories>,
@@ -232,19 +234,21 @@ pub(super) fn act(
         });
     }
     let chains = Chains::of(&snap);
-    let params = &config.params.teslisma;
+    let patience = params.patience;
+    let params = &params.teslisma;
+    let tna = team.0.len();
     let nf_max = field.map().width().max(field.map().height());
     let pebbles = snap.iter().flatten().filter(|m| m.role == Role::Pebble).count();
     let ctx = Context {
         snap: &snap,
         chains: &chains,
         params,
-        nns: params.release_steps(nf_max, config.team.len()),
-        patience: config.params.patience,
+        nns: params.release_steps(nf_max, tna),
+        patience,
         entrance: field.map().entrance(),
         aboard: mothers.iter().any(|m| m.released < m.team.len()),
-        pebble_steps: params.pebble_steps(nf_max, config.team.len()),
-        pebbles_left: params.pebble_count(config.team.len()).saturating_sub(pebbles),
+        pebble_steps: params.pebble_steps(nf_max, tna),
+        pebbles_left: params.pebble_count(tna).saturating_sub(pebbles),
         exploring: snap.iter().flatten().any(|m| m.role != Role::Pebble) || mothers.iter().any(|m| !m.all_released()),
     };
     for (agent, pose, believed, window, mut state, arrived, slot, mut intent, mut t) in &mut agents {

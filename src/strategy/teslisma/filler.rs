@@ -9,13 +9,15 @@
 
 use bevy::prelude::*;
 
+use crate::strategy::StrategyParams;
+
 use super::{Role, Teslisma, TeslismaParams};
 use crate::field::Pos;
 use crate::agent::AgentState;
+use crate::memory::frame::grown;
 use crate::memory::{Memories, MemoryGrid, MemorySlot, PathSearch};
 use crate::strategy::Explorer;
 use crate::strategy::edaea::Edaea;
-use crate::sim::RunConfig;
 
 /// Where a Filler is in its task.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -47,23 +49,7 @@ pub struct FillerState {
 
 /// The M′×M′ frame with `at` at (x0, y0) inside it, moved into the field if it sticks out.
 pub fn local_frame(at: Pos, params: &TeslismaParams, width: u32, height: u32) -> (Pos, Pos) {
-    let side = params.local_frame as i32;
-    let lo = at - Pos::splat(params.frame_offset as i32);
-    place((lo, lo + Pos::splat(side)), width, height)
-}
-
-/// A frame of the same size (at most the field's) moved inside the field.
-fn place((lo, end): (Pos, Pos), width: u32, height: u32) -> (Pos, Pos) {
-    let field = Pos::new(width as i32, height as i32);
-    let size = (end - lo).min(field);
-    let lo = lo.min(field - size).max(Pos::ZERO);
-    (lo, lo + size)
-}
-
-/// The frame grown by `growth` cells in width and height, about its centre.
-fn grown((lo, end): (Pos, Pos), growth: u32, width: u32, height: u32) -> (Pos, Pos) {
-    let g = growth as i32;
-    place((lo - Pos::splat(g / 2), end + Pos::splat(g - g / 2)), width, height)
+    params.frame_shape().around(at, width, height)
 }
 
 /// The agent leaves the chain (or arrives where it was sent) and starts filling its frame.
@@ -76,12 +62,12 @@ pub(super) fn start(t: &mut Teslisma, memory: &mut MemoryGrid, at: Pos, params: 
 }
 
 pub(super) fn act(
-    config: Res<RunConfig>,
+    params: Res<StrategyParams>,
     mut memories: ResMut<Memories>,
     mut search: Local<PathSearch>,
     mut agents: Query<(Explorer, &mut Teslisma, &mut Edaea)>,
 ) {
-    let params = &config.params;
+    let params = &*params;
     let tp = &params.teslisma;
     for (mut a, mut t, mut e) in &mut agents {
         let filling = t.role == Role::Filler && t.filler.phase == Phase::Filling && a.is_active();
@@ -137,8 +123,8 @@ pub(super) fn act(
 /// After EDAEA has decided: a Filler it found done (its frame holds nothing more it can
 /// reach) must have explored over half of the frame, else the frame grows and it goes on;
 /// then enclosed cells are filled automatically and it walks home.
-pub(super) fn finish(config: Res<RunConfig>, mut memories: ResMut<Memories>, mut agents: Query<(&MemorySlot, &mut AgentState, &mut Teslisma)>) {
-    let tp = &config.params.teslisma;
+pub(super) fn finish(params: Res<StrategyParams>, mut memories: ResMut<Memories>, mut agents: Query<(&MemorySlot, &mut AgentState, &mut Teslisma)>) {
+    let tp = &params.teslisma;
     for (slot, mut state, mut t) in &mut agents {
         if t.role != Role::Filler || t.filler.phase != Phase::Filling || !matches!(*state, AgentState::Returning | AgentState::Finished) {
             continue;
@@ -156,7 +142,7 @@ pub(super) fn finish(config: Res<RunConfig>, mut memories: ResMut<Memories>, mut
         t.filler.filled = memory.fill_enclosed(tp.virtual_wall as f32);
         memory.set_frame(None);
         t.filler.phase = Phase::Done;
-        *state = if config.params.return_home { AgentState::Returning } else { AgentState::Finished };
+        *state = if params.return_home { AgentState::Returning } else { AgentState::Finished };
     }
 }
 

@@ -17,6 +17,7 @@
 pub mod chain;
 pub mod filler;
 pub mod pebble;
+mod reports;
 pub mod rf;
 pub mod wall;
 #[cfg(test)]
@@ -27,17 +28,26 @@ use serde::{Deserialize, Serialize};
 
 pub use wall::{Hand, WallFollower};
 
-use super::Decider;
+use super::{Decider, edaea};
 use crate::agent::Led;
 use crate::error::{Error, Result};
 use crate::field::Pos;
-use crate::sim::{SimStep, StepSet};
+use crate::memory::KnowsWhenLost;
+use crate::mother::Reporter;
+use crate::schedule::{DispatchSet, RecordSet, SimStep, StepSet};
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, (rf::negotiate, chain::act, filler::act, pebble::relocalise, show_leds).chain().in_set(Decider::Teslisma));
     app.add_systems(SimStep, filler::finish.in_set(StepSet::Decide).after(Decider::Eant).before(Decider::Home));
     app.add_systems(SimStep, pebble::walk_lost.in_set(StepSet::Decide).after(Decider::Home));
-    app.add_systems(SimStep, rf::merge.in_set(StepSet::Record).before(crate::memory::record));
+    app.add_systems(SimStep, (reports::deliver.in_set(DispatchSet::Deliver), reports::obey.in_set(DispatchSet::Obey)));
+    app.add_systems(SimStep, rf::merge.in_set(RecordSet::Merges));
+}
+
+/// A boarded TeSLiSMA agent: its state, EDAEA for when it fills, and what it shows the
+/// mother; it knows when it has been kidnapped (§6.3.2).
+pub(super) fn equip(agent: &mut EntityCommands) {
+    agent.insert((Teslisma::default(), edaea::Edaea::paused(), KnowsWhenLost, Reporter::default()));
 }
 
 /// A team member's state (Table 6.1, Alg 10).
@@ -199,6 +209,11 @@ impl Default for TeslismaParams {
 }
 
 impl TeslismaParams {
+    /// Where a Filler's local frame sits around its merging point (§6.2.3).
+    pub fn frame_shape(&self) -> crate::memory::frame::FrameShape {
+        crate::memory::frame::FrameShape { side: self.local_frame, offset: self.frame_offset }
+    }
+
     /// nns of eq 6.2–6.3: 2·NF_max·M′ / (k·tna), at least `min_release_steps`.
     pub fn release_steps(&self, nf_max: u32, tna: usize) -> u32 {
         let nns = 2.0 * nf_max as f64 * self.local_frame as f64 / (self.k * tna.max(1) as f64);

@@ -10,12 +10,13 @@
 
 use bevy::prelude::*;
 
+use crate::strategy::StrategyParams;
+
 use super::wall::{WallFollower, WallStep};
 use super::{Role, Teslisma};
 use crate::agent::{Agent, AgentState, BelievedPose, Intent, Pose, Window, terrain_free};
 use crate::field::{Field, NEIGHBOURS_8, Pos};
 use crate::memory::KidnapLog;
-use crate::sim::RunConfig;
 use crate::strategy::edaea::Edaea;
 
 /// A cell where an agent may rest as a Pebble: next to a wall (an orthogonal neighbour is
@@ -65,11 +66,11 @@ pub(super) fn relocalise(
 /// one-cell corridor it would block the team for good: it follows the wall, sensing as it
 /// goes, and looks for a way home again next step; for at most 4·(W + H) steps.
 pub(super) fn walk_lost(
-    config: Res<RunConfig>,
+    params: Res<StrategyParams>,
     field: Res<Field>,
     mut agents: Query<(&Pose, &Window, &mut AgentState, &mut Intent, &mut Teslisma)>,
 ) {
-    if !config.params.return_home {
+    if !params.return_home {
         return;
     }
     let (w, h) = (field.map().width(), field.map().height());

@@ -7,13 +7,14 @@
 
 use bevy::prelude::*;
 
+use crate::strategy::StrategyParams;
+
 use super::filler::{FillerState, Phase};
 use super::wall::{Hand, WallFollower};
 use super::{Role, Teslisma};
 use crate::agent::{Agent, AgentState, Battery, Pose, StepsTaken, Window};
 use crate::field::Pos;
 use crate::memory::{Memories, MemoryGrid, MemorySlot};
-use crate::sim::RunConfig;
 
 fn in_range(a: Pos, b: Pos, range: u32) -> bool {
     (a - b).abs().max_element() <= range as i32
@@ -22,8 +23,8 @@ fn in_range(a: Pos, b: Pos, range: u32) -> bool {
 /// Every pair of agents in the field within range merges grids, both ways (each takes what
 /// the other knew before this exchange). A Filler that has filled its frame automatically
 /// sends nothing: its filled-in rubble is a guess that would read as sensed.
-pub(super) fn merge(config: Res<RunConfig>, mut memories: ResMut<Memories>, agents: Query<(&Pose, &MemorySlot, &AgentState, &Teslisma)>) {
-    let range = config.params.teslisma.rf_range;
+pub(super) fn merge(params: Res<StrategyParams>, mut memories: ResMut<Memories>, agents: Query<(&Pose, &MemorySlot, &AgentState, &Teslisma)>) {
+    let range = params.teslisma.rf_range;
     if range == 0 {
         return;
     }
@@ -61,11 +62,11 @@ struct Candidate {
 /// other, leave their frames as a chain of two.
 #[allow(clippy::type_complexity)]
 pub(super) fn negotiate(
-    config: Res<RunConfig>,
+    params: Res<StrategyParams>,
     mut memories: ResMut<Memories>,
     mut agents: Query<(&Agent, &Pose, &Window, &AgentState, &MemorySlot, &StepsTaken, Option<&Battery>, &mut Teslisma)>,
 ) {
-    let range = config.params.teslisma.rf_range;
+    let range = params.teslisma.rf_range;
     if range == 0 {
         return;
     }
