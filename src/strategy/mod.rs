@@ -121,14 +121,15 @@ fn equip(
 
 /// What an agent does when its strategy has nothing left to do: walk home if it has a memory
 /// to find the way with (and the run asks for it), else stop where it is.
-pub(crate) fn done(state: &mut AgentState, params: &StrategyParams, has_memory: bool) {
+pub fn done(state: &mut AgentState, params: &StrategyParams, has_memory: bool) {
     *state = if has_memory && params.return_home { AgentState::Returning } else { AgentState::Finished };
 }
 
-/// What every memory-based strategy reads and writes of each of its agents.
+/// What every memory-based strategy reads and writes of each of its agents (a strategy from
+/// outside the crate queries it too).
 #[derive(QueryData)]
 #[query_data(mutable)]
-pub(crate) struct Explorer {
+pub struct Explorer {
     pub agent: &'static Agent,
     pub pose: &'static Pose,
     pub believed: &'static BelievedPose,
