@@ -29,7 +29,6 @@ pub(crate) fn claim_cells(mut field: ResMut<Field>, agents: Query<(&Agent, &Inte
 /// A winner whose cell is still held by a teammate moves once that teammate has left it this
 /// step: a TeSLiSMA chain moves in lockstep, each member into the cell of the one ahead
 /// (§6.2.1). Teammates aiming at each other's cells wait.
-#[allow(clippy::type_complexity)]
 pub(crate) fn move_agents(
     mut field: ResMut<Field>,
     mut agents: Query<(

@@ -39,7 +39,6 @@ impl PathSearch {
     /// `passable` (the goal cell itself need only be a goal), moving by `moves` with corners
     /// checked against known-free memory. Of several goals at the same distance, `prefer`
     /// wins if it is one, else one at random (§5.2: "one will be selected randomly").
-    #[allow(clippy::too_many_arguments)] // the search's whole definition; no struct reads better
     pub fn nearest(
         &mut self,
         memory: &MemoryGrid,

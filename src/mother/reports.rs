@@ -97,7 +97,6 @@ fn clear(
     global.reset(field.map().width(), field.map().height(), dispatching.merge_confidence);
 }
 
-#[allow(clippy::too_many_arguments)] // the mother's whole look at her team and map
 fn receive(
     dispatching: Res<Dispatching>,
     field: Res<Field>,

@@ -254,6 +254,8 @@ fn thin(mask: &Mask) -> Mask {
                     let b = v.iter().filter(|&&x| x).count();
                     let a = (0..8).filter(|&k| !v[k] && v[(k + 1) % 8]).count();
                     let [p2, _, p4, _, p6, _, p8, _] = v;
+                    // Zhang–Suen's two sub-iterations as the paper writes them.
+                    #[allow(clippy::nonminimal_bool)]
                     let side = if pass == 0 { !(p2 && p4 && p6) && !(p4 && p6 && p8) } else { !(p2 && p4 && p8) && !(p2 && p6 && p8) };
                     (2..=6).contains(&b) && a == 1 && side
                 })

@@ -83,7 +83,6 @@ pub fn distances(field: &Field, targets: u64, moves: Moves) -> Vec<u32> {
     distance
 }
 
-#[allow(clippy::type_complexity)]
 fn decide(
     params: Res<StrategyParams>,
     field: Res<Field>,

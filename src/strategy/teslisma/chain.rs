@@ -93,7 +93,7 @@ impl Chains {
     }
 
     /// Places from the Tail (0 = the Tail).
-    fn from_tail(&self, id: u16) -> usize {
+    fn rank_from_tail(&self, id: u16) -> usize {
         self.len[id as usize] - 1 - self.rank[id as usize]
     }
 }
@@ -192,7 +192,6 @@ enum Act {
     Fill,
 }
 
-#[allow(clippy::type_complexity)]
 pub(super) fn act(
     params: Res<StrategyParams>,
     team: Res<Team>,
@@ -546,7 +545,7 @@ fn member(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
     let ahead = ahead.expect("matched above");
     t.last_seen = Some(ahead.pose);
     t.role = if behind.is_some() { Role::Follower } else { Role::Tail };
-    let from_tail = ctx.chains.from_tail(me.id);
+    let from_tail = ctx.chains.rank_from_tail(me.id);
     if from_tail == 0 && ctx.drops_pebble_now(me.id) {
         t.role = Role::Pebble;
         t.ahead = None;

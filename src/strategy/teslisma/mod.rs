@@ -255,6 +255,7 @@ impl TeslismaParams {
         if !(self.merge_confidence > 0.5 && self.merge_confidence < 1.0) {
             return Err(Error::input(format!("params: teslisma merge_confidence {} must be in (0.5, 1)", self.merge_confidence)));
         }
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN fails too
         if !(self.k > 0.0) {
             return Err(Error::input("params: teslisma k must be positive"));
         }

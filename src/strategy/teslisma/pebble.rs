@@ -33,7 +33,6 @@ pub fn can_rest(window: &Window) -> bool {
 
 /// The kidnapped agent: re-localised by a Pebble or teammate in sight, else it follows the
 /// wall (Pebbles count as wall, so it walks up to them) with EDAEA paused.
-#[allow(clippy::type_complexity)]
 pub(super) fn relocalise(
     log: Res<KidnapLog>,
     mut agents: Query<(&Agent, &Pose, &mut BelievedPose, &Window, &AgentState, &mut Intent, &mut Teslisma, &mut Edaea)>,

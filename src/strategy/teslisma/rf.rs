@@ -60,7 +60,6 @@ struct Candidate {
 /// §6.3.1's negotiation among Fillers within range of each other: of every three, in id
 /// order, the one with the least battery goes on filling; the other two, if they see each
 /// other, leave their frames as a chain of two.
-#[allow(clippy::type_complexity)]
 pub(super) fn negotiate(
     params: Res<StrategyParams>,
     mut memories: ResMut<Memories>,
