@@ -8,7 +8,7 @@ use usar::field::{CellKind, Field, GeneratorParams, Pos, generate};
 use usar::mother::{GlobalMap, Topology};
 use usar::schedule::StopReason;
 use usar::strategy::Algorithm;
-use usar::strategy::teslisma::Teslisma;
+use usar::strategy::teslisma::{Docking, Teslisma};
 use usar::{RunConfig, Sim, StopRule};
 
 #[test]
@@ -24,9 +24,9 @@ fn a_team_of_ten_covers_every_field_comes_home_and_the_mothers_map_is_true_where
         assert_eq!(out.stop_reason, Some(StopReason::TeamDone), "field {seed}: the team finishes");
         assert_eq!(out.coverage, 1.0, "field {seed}");
         let world = sim.world_mut();
-        let mut agents = world.query::<(&Agent, &AgentState, &Teslisma)>();
-        for (a, state, t) in agents.iter(world) {
-            assert!(*state == AgentState::Docked && t.reported, "field {seed}: agent {} {state:?}", a.id);
+        let mut agents = world.query::<(&Agent, &AgentState, &Docking)>();
+        for (a, state, docking) in agents.iter(world) {
+            assert!(*state == AgentState::Docked && docking.reported, "field {seed}: agent {} {state:?}", a.id);
         }
         let corrections: u32 = world.query::<&usar::strategy::edaea::Edaea>().iter(world).map(|e| e.corrections).sum();
         let (global, index) = (world.resource::<GlobalMap>(), world.resource::<Field>());

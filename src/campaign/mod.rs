@@ -217,7 +217,7 @@ impl Campaign {
                         let seed = self.run_seed(key);
                         let ran = catch_unwind(AssertUnwindSafe(|| {
                             #[cfg(test)]
-                            if tests::FAIL_AT.lock().unwrap().contains(&key) {
+                            if tests::FAIL_AT.lock().unwrap().iter().any(|(name, k)| *name == scenario.name && *k == key) {
                                 panic!("injected failure");
                             }
                             let sim = match sim.as_mut() {
@@ -295,8 +295,8 @@ mod tests {
 
     use super::*;
 
-    /// Runs the campaign tests make panic on purpose.
-    pub(super) static FAIL_AT: Mutex<Vec<RunKey>> = Mutex::new(Vec::new());
+    /// Runs the campaign tests make panic on purpose, by scenario name (tests run at once).
+    pub(super) static FAIL_AT: Mutex<Vec<(String, RunKey)>> = Mutex::new(Vec::new());
 
     #[test]
     fn a_run_that_panics_is_recorded_with_its_seed_and_the_campaign_goes_on() {
@@ -304,7 +304,7 @@ mod tests {
                     runs: 4, teams: [Team(algorithm: Ant, agents: 2)], stop: FirstVictim, max_steps: 10000)";
         let campaign = Campaign::prepare(ScenarioFile::parse(text.as_bytes(), std::path::Path::new("panics.ron")).unwrap()).unwrap();
         let bad = RunKey { field: 1, goal: 0, run: 1, team: 0 };
-        FAIL_AT.lock().unwrap().push(bad);
+        FAIL_AT.lock().unwrap().push(("panics".into(), bad));
         let done = HashSet::new();
         let plan = RunPlan { shard: Shard::WHOLE, done: &done, journal: None };
         let results = campaign.run(2, &Progress::new(8, true), &plan).unwrap();

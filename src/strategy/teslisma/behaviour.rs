@@ -5,7 +5,7 @@ use std::sync::Arc;
 use bevy::prelude::*;
 
 use super::filler::Phase;
-use super::{Role, Teslisma, TeslismaParams};
+use super::{Docking, FillerState, Role, Teslisma, TeslismaParams};
 use crate::agent::{Agent, AgentState, Led, Pose};
 use crate::field::{Field, Pos, files};
 use crate::mother::GlobalMap;
@@ -20,11 +20,15 @@ fn sim(rows: &[&str], team: Vec<Algorithm>, tune: impl FnOnce(&mut TeslismaParam
     Sim::new(Arc::new(files::from_rows(rows).unwrap()), config, 7).unwrap()
 }
 
-/// Every TeSLiSMA agent: id, pose, state and its Teslisma, by id.
-fn team(sim: &mut Sim) -> Vec<(u16, Pos, AgentState, Teslisma)> {
+/// A TeSLiSMA agent as a test sees it: id, pose, state, its chain state, Filler task and
+/// hand-over to the mother.
+type Seen = (u16, Pos, AgentState, Teslisma, FillerState, Docking);
+
+/// Every TeSLiSMA agent, by id.
+fn team(sim: &mut Sim) -> Vec<Seen> {
     let world = sim.world_mut();
-    let mut q = world.query::<(&Agent, &Pose, &AgentState, &Teslisma)>();
-    let mut all: Vec<_> = q.iter(world).map(|(a, p, s, t)| (a.id, p.0, *s, t.clone())).collect();
+    let mut q = world.query::<(&Agent, &Pose, &AgentState, &Teslisma, &FillerState, &Docking)>();
+    let mut all: Vec<_> = q.iter(world).map(|(a, p, s, t, f, d)| (a.id, p.0, *s, t.clone(), *f, *d)).collect();
     all.sort_by_key(|a| a.0);
     all
 }
@@ -43,7 +47,7 @@ fn teleport(sim: &mut Sim, id: u16, to: Pos) {
 }
 
 /// A chain: one front, every other member right behind the one it follows.
-fn is_chain(members: &[&(u16, Pos, AgentState, Teslisma)]) -> bool {
+fn is_chain(members: &[&Seen]) -> bool {
     let heads = members.iter().filter(|m| m.3.role == Role::Head).count();
     heads == 1
         && members.iter().filter(|m| m.3.role != Role::Head).all(|m| {
@@ -57,8 +61,8 @@ fn assert_done(sim: &mut Sim) {
     let outcome = sim.run();
     assert_eq!(outcome.stop_reason, Some(crate::schedule::StopReason::TeamDone), "no deadlock: the team finishes");
     assert_eq!(outcome.coverage, 1.0);
-    for (id, _, state, t) in team(sim) {
-        assert!(state == AgentState::Docked && t.reported, "agent {id} is {state:?}, reported {}", t.reported);
+    for (id, _, state, _, _, docking) in team(sim) {
+        assert!(state == AgentState::Docked && docking.reported, "agent {id} is {state:?}, reported {}", docking.reported);
     }
     assert_eq!(sim.world().resource::<GlobalMap>().visited_but_not_free(), 0);
 }
@@ -177,15 +181,15 @@ fn a_filler_boxed_in_by_rubble_grows_its_frame() {
     let mut grew = 0;
     while sim.stopped().is_none() {
         sim.step();
-        let t = &team(&mut sim)[0].3;
-        if t.filler.phase != Phase::None {
-            grew = grew.max(t.filler.growths);
+        let filler = team(&mut sim)[0].4;
+        if filler.phase != Phase::None {
+            grew = grew.max(filler.growths);
         }
     }
     assert!(grew >= 1, "the frame grew");
-    let t = &team(&mut sim)[0].3;
-    assert_eq!(t.filler.phase, Phase::Done);
-    assert!(t.filler.filled.0 > 0, "the rubble it cannot see into is filled as occupied");
+    let filler = team(&mut sim)[0].4;
+    assert_eq!(filler.phase, Phase::Done);
+    assert!(filler.filled.0 > 0, "the rubble it cannot see into is filled as occupied");
     assert_eq!(sim.outcome().coverage, 1.0);
 }
 
@@ -212,7 +216,7 @@ fn the_chain_leaves_pebbles_by_the_wall_that_stay_put_and_come_home_last() {
         let mut seen: Vec<(u16, Pos)> = Vec::new();
         while sim.stopped().is_none() {
             sim.step();
-            for (id, pose, state, t) in team(&mut sim) {
+            for (id, pose, state, t, ..) in team(&mut sim) {
                 if t.role != Role::Pebble || state != AgentState::Active {
                     continue;
                 }
@@ -253,7 +257,7 @@ fn a_kidnapped_filler_stops_mapping_follows_the_wall_and_relocalises_at_a_pebble
             }
             let alone = all.iter().find(|m| {
                 m.3.role == Role::Filler
-                    && m.3.filler.phase == Phase::Filling
+                    && m.4.phase == Phase::Filling
                     && m.2 == AgentState::Active
                     && sim.world().get::<Window>(entity(&sim, m.0)).unwrap().0.iter().all(|c| c.agent_id().is_none())
             });

@@ -11,7 +11,7 @@ use bevy::prelude::*;
 
 use crate::strategy::StrategyParams;
 
-use super::{Role, Teslisma, TeslismaParams};
+use super::{Role, Route, Teslisma, TeslismaParams};
 use crate::field::Pos;
 use crate::agent::AgentState;
 use crate::memory::frame::grown;
@@ -34,7 +34,7 @@ pub enum Phase {
 }
 
 /// A Filler's task.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Component, Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct FillerState {
     pub phase: Phase,
     /// The merging point: where it left the chain or reached its target (§6.2.3).
@@ -53,11 +53,11 @@ pub fn local_frame(at: Pos, params: &TeslismaParams, width: u32, height: u32) ->
 }
 
 /// The agent leaves the chain (or arrives where it was sent) and starts filling its frame.
-pub(super) fn start(t: &mut Teslisma, memory: &mut MemoryGrid, at: Pos, params: &TeslismaParams) {
+pub(super) fn start(t: &mut Teslisma, filler: &mut FillerState, memory: &mut MemoryGrid, at: Pos, params: &TeslismaParams) {
     t.role = Role::Filler;
     t.ahead = None;
     let frame = local_frame(at, params, memory.width(), memory.height());
-    t.filler = FillerState { phase: Phase::Filling, merging_point: Some(at), frame: Some(frame), ..default() };
+    *filler = FillerState { phase: Phase::Filling, merging_point: Some(at), frame: Some(frame), ..default() };
     memory.set_frame(Some(frame));
 }
 
@@ -65,26 +65,26 @@ pub(super) fn act(
     params: Res<StrategyParams>,
     mut memories: ResMut<Memories>,
     mut search: Local<PathSearch>,
-    mut agents: Query<(Explorer, &mut Teslisma, &mut Edaea)>,
+    mut agents: Query<(Explorer, &mut Teslisma, &mut FillerState, &mut Route, &mut Edaea)>,
 ) {
     let params = &*params;
     let tp = &params.teslisma;
-    for (mut a, mut t, mut e) in &mut agents {
-        let filling = t.role == Role::Filler && t.filler.phase == Phase::Filling && a.is_active();
+    for (mut a, mut t, mut filler, mut doors, mut e) in &mut agents {
+        let filling = t.role == Role::Filler && filler.phase == Phase::Filling && a.is_active();
         e.paused = !filling;
         if t.role != Role::Filler || !a.is_active() {
             continue;
         }
         let memory = &mut memories.0[a.slot.0];
         let here = a.believed.0;
-        match t.filler.phase {
+        match filler.phase {
             Phase::Travelling(target) => {
                 a.intent.0 = None;
                 // Door by door along the mother's route, then to the target.
-                while t.route.last().is_some_and(|&door| (door - here).abs().max_element() <= 1) {
-                    t.route.pop();
+                while doors.0.last().is_some_and(|&door| (door - here).abs().max_element() <= 1) {
+                    doors.0.pop();
                 }
-                let goal = t.route.last().copied().unwrap_or(target);
+                let goal = doors.0.last().copied().unwrap_or(target);
                 let route = (here != goal)
                     .then(|| search.nearest(memory, here, params.moves(), |p| memory.is_free(p), |p| p == goal, None, &mut a.rng.rng))
                     .flatten();
@@ -96,8 +96,8 @@ pub(super) fn act(
                             t.waited += 1;
                             if t.waited > 2 * params.patience {
                                 t.waited = 0;
-                                t.filler.phase = Phase::Done;
-                                t.route.clear();
+                                filler.phase = Phase::Done;
+                                doors.0.clear();
                                 *a.state = AgentState::Returning;
                             }
                         } else {
@@ -106,11 +106,11 @@ pub(super) fn act(
                     }
                     // A door its memory has no way to: on to the next.
                     _ if goal != target => {
-                        t.route.pop();
+                        doors.0.pop();
                     }
                     // There, or next to it (it senses the target from here), or no way on.
                     _ => {
-                        start(&mut t, memory, here, tp);
+                        start(&mut t, &mut filler, memory, here, tp);
                         e.paused = false;
                     }
                 }
@@ -123,10 +123,10 @@ pub(super) fn act(
 /// After EDAEA has decided: a Filler it found done (its frame holds nothing more it can
 /// reach) must have explored over half of the frame, else the frame grows and it goes on;
 /// then enclosed cells are filled automatically and it walks home.
-pub(super) fn finish(params: Res<StrategyParams>, mut memories: ResMut<Memories>, mut agents: Query<(&MemorySlot, &mut AgentState, &mut Teslisma)>) {
+pub(super) fn finish(params: Res<StrategyParams>, mut memories: ResMut<Memories>, mut agents: Query<(&MemorySlot, &mut AgentState, &Teslisma, &mut FillerState)>) {
     let tp = &params.teslisma;
-    for (slot, mut state, mut t) in &mut agents {
-        if t.role != Role::Filler || t.filler.phase != Phase::Filling || !matches!(*state, AgentState::Returning | AgentState::Finished) {
+    for (slot, mut state, t, mut filler) in &mut agents {
+        if t.role != Role::Filler || filler.phase != Phase::Filling || !matches!(*state, AgentState::Returning | AgentState::Finished) {
             continue;
         }
         let memory = &mut memories.0[slot.0];
@@ -134,14 +134,14 @@ pub(super) fn finish(params: Res<StrategyParams>, mut memories: ResMut<Memories>
         if explored_share(memory) <= tp.explored_share && memory.frame() != memory.whole() {
             let frame = grown(memory.frame(), tp.frame_growth, w, h);
             memory.set_frame(Some(frame));
-            t.filler.frame = Some(frame);
-            t.filler.growths += 1;
+            filler.frame = Some(frame);
+            filler.growths += 1;
             *state = AgentState::Active;
             continue;
         }
-        t.filler.filled = memory.fill_enclosed(tp.virtual_wall as f32);
+        filler.filled = memory.fill_enclosed(tp.virtual_wall as f32);
         memory.set_frame(None);
-        t.filler.phase = Phase::Done;
+        filler.phase = Phase::Done;
         *state = if params.return_home { AgentState::Returning } else { AgentState::Finished };
     }
 }

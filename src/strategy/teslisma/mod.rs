@@ -26,6 +26,7 @@ mod behaviour;
 use bevy::prelude::*;
 use serde::{Deserialize, Serialize};
 
+pub use filler::FillerState;
 pub use wall::{Hand, WallFollower};
 
 use super::{Decider, edaea};
@@ -47,7 +48,15 @@ pub(super) fn plugin(app: &mut App) {
 /// A boarded TeSLiSMA agent: its state, EDAEA for when it fills, and what it shows the
 /// mother; it knows when it has been kidnapped (§6.3.2).
 pub(super) fn equip(agent: &mut EntityCommands) {
-    agent.insert((Teslisma::default(), edaea::Edaea::paused(), KnowsWhenLost, Reporter::default()));
+    agent.insert((
+        Teslisma::default(),
+        FillerState::default(),
+        Route::default(),
+        Docking::default(),
+        edaea::Edaea::paused(),
+        KnowsWhenLost,
+        Reporter::default(),
+    ));
 }
 
 /// A team member's state (Table 6.1, Alg 10).
@@ -95,7 +104,9 @@ impl Role {
     }
 }
 
-/// A TeSLiSMA agent.
+/// A TeSLiSMA agent's place in the team: its role and what it keeps as a chain member or
+/// Head. Its task as a Filler is a [`FillerState`], the route the mother gave it a [`Route`],
+/// its hand-over to her a [`Docking`]: components of their own.
 #[derive(Component, Debug, Clone, Default, PartialEq)]
 pub struct Teslisma {
     pub role: Role,
@@ -124,14 +135,6 @@ pub struct Teslisma {
     /// Cut off from a broken chain with fewer than 3 agents (Alg 16): its followers become
     /// Fillers too.
     pub split_off: bool,
-    pub filler: filler::FillerState,
-    /// Sent in again: the doors of the mother's topological route still to pass, the next
-    /// last (§6.2.5).
-    pub route: Vec<Pos>,
-    /// Its memory is to be merged by the mother now (a Head that closed its loop at her).
-    pub deliver: bool,
-    /// Its memory has been merged since it last explored.
-    pub reported: bool,
     /// Steps it has walked the wall finding no way home (see `pebble::walk_lost`).
     pub lost_steps: u32,
     /// Times it left its frame in a Link chain (§6.3.1).
@@ -142,6 +145,20 @@ pub struct Teslisma {
     pub lap: Option<(Pos, usize, u32, u32)>,
     /// Head: chains it has turned around since its chain last released.
     pub reversals: u32,
+}
+
+/// Sent in again: the doors of the mother's topological route still to pass, the next last
+/// (§6.2.5).
+#[derive(Component, Debug, Clone, Default, PartialEq, Eq)]
+pub struct Route(pub Vec<Pos>);
+
+/// A TeSLiSMA agent's hand-over to the mother (§6.2.4).
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Docking {
+    /// Its memory is to be merged by the mother now (a Head that closed its loop at her).
+    pub deliver: bool,
+    /// Its memory has been merged since it last explored.
+    pub reported: bool,
 }
 
 /// How Fillers are spread inside the field (§6.2.4).

@@ -6,7 +6,7 @@
 use bevy::prelude::*;
 
 use super::filler::{FillerState, Phase};
-use super::{Role, Teslisma};
+use super::{Docking, Role, Route, Teslisma};
 use crate::agent::AgentState;
 use crate::mother::{Delivery, Orders, Reporter};
 use crate::strategy::edaea::Edaea;
@@ -14,31 +14,34 @@ use crate::strategy::edaea::Edaea;
 /// Before the mother looks ([`crate::schedule::DispatchSet::Deliver`]).
 pub(super) fn deliver(
     mut deliveries: MessageWriter<Delivery>,
-    mut agents: Query<(Entity, &AgentState, &mut Teslisma, &mut Reporter)>,
+    mut agents: Query<(Entity, &AgentState, &Teslisma, &FillerState, &mut Docking, &mut Reporter)>,
 ) {
-    for (entity, state, mut t, mut reporter) in &mut agents {
-        let docked = *state == AgentState::Docked && !t.reported;
-        if docked || t.deliver {
-            deliveries.write(Delivery { agent: entity, frame: t.filler.frame });
-            t.reported |= docked;
-            t.deliver = false;
+    for (entity, state, t, filler, mut docking, mut reporter) in &mut agents {
+        let docked = *state == AgentState::Docked && !docking.reported;
+        if docked || docking.deliver {
+            deliveries.write(Delivery { agent: entity, frame: filler.frame });
+            docking.reported |= docked;
+            docking.deliver = false;
         }
-        let working = t.role == Role::Filler && matches!(t.filler.phase, Phase::Filling | Phase::Travelling(_));
+        let working = t.role == Role::Filler && matches!(filler.phase, Phase::Filling | Phase::Travelling(_));
         reporter.set_if_neq(Reporter {
-            awaiting_orders: t.reported && t.filler.phase == Phase::Done,
-            claim: t.filler.frame.filter(|_| working),
+            awaiting_orders: docking.reported && filler.phase == Phase::Done,
+            claim: filler.frame.filter(|_| working),
         });
     }
 }
 
 /// Sent in again: the doors to pass (the next last), a frame to fill at the target, and
 /// EDAEA paused until it gets there.
-pub(super) fn obey(mut orders: MessageReader<Orders>, mut agents: Query<(&mut Teslisma, &mut Edaea)>) {
+pub(super) fn obey(
+    mut orders: MessageReader<Orders>,
+    mut agents: Query<(&mut FillerState, &mut Route, &mut Docking, &mut Edaea)>,
+) {
     for order in orders.read() {
-        let Ok((mut t, mut e)) = agents.get_mut(order.agent) else { continue };
-        t.filler = FillerState { phase: Phase::Travelling(order.target), frame: Some(order.frame), ..default() };
-        t.reported = false;
-        t.route = order.route.iter().rev().copied().collect();
+        let Ok((mut filler, mut route, mut docking, mut e)) = agents.get_mut(order.agent) else { continue };
+        *filler = FillerState { phase: Phase::Travelling(order.target), frame: Some(order.frame), ..default() };
+        docking.reported = false;
+        route.0 = order.route.iter().rev().copied().collect();
         *e = Edaea::paused();
     }
 }

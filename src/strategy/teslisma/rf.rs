@@ -23,13 +23,13 @@ fn in_range(a: Pos, b: Pos, range: u32) -> bool {
 /// Every pair of agents in the field within range merges grids, both ways (each takes what
 /// the other knew before this exchange). A Filler that has filled its frame automatically
 /// sends nothing: its filled-in rubble is a guess that would read as sensed.
-pub(super) fn merge(params: Res<StrategyParams>, mut memories: ResMut<Memories>, agents: Query<(&Pose, &MemorySlot, &AgentState, &Teslisma)>) {
+pub(super) fn merge(params: Res<StrategyParams>, mut memories: ResMut<Memories>, agents: Query<(&Pose, &MemorySlot, &AgentState, &FillerState)>) {
     let range = params.teslisma.rf_range;
     if range == 0 {
         return;
     }
     let mut here: Vec<(Pos, usize, bool)> =
-        agents.iter().filter(|a| a.2.is_in_field()).map(|(p, s, _, t)| (p.0, s.0, t.filler.phase != Phase::Done)).collect();
+        agents.iter().filter(|a| a.2.is_in_field()).map(|(p, s, _, f)| (p.0, s.0, f.phase != Phase::Done)).collect();
     here.sort_by_key(|a| a.1);
     for i in 0..here.len() {
         for j in i + 1..here.len() {
@@ -63,7 +63,7 @@ struct Candidate {
 pub(super) fn negotiate(
     params: Res<StrategyParams>,
     mut memories: ResMut<Memories>,
-    mut agents: Query<(&Agent, &Pose, &Window, &AgentState, &MemorySlot, &StepsTaken, Option<&Battery>, &mut Teslisma)>,
+    mut agents: Query<(&Agent, &Pose, &Window, &AgentState, &MemorySlot, &StepsTaken, Option<&Battery>, &mut Teslisma, &mut FillerState)>,
 ) {
     let range = params.teslisma.rf_range;
     if range == 0 {
@@ -71,8 +71,8 @@ pub(super) fn negotiate(
     }
     let mut fillers: Vec<Candidate> = agents
         .iter()
-        .filter(|(.., state, _, _, _, t)| **state == AgentState::Active && t.role == Role::Filler && t.filler.phase == Phase::Filling)
-        .map(|(a, pose, _, _, _, steps, battery, _)| Candidate {
+        .filter(|(.., state, _, _, _, t, f)| **state == AgentState::Active && t.role == Role::Filler && f.phase == Phase::Filling)
+        .map(|(a, pose, _, _, _, steps, battery, _, _)| Candidate {
             id: a.id,
             pose: pose.0,
             battery: battery.map_or(-(steps.0 as i64), |b| b.0 as i64 - steps.0 as i64),
@@ -102,12 +102,12 @@ pub(super) fn negotiate(
         linked.push((head.id, tail.id));
     }
     for (head, tail) in linked {
-        for (agent, pose, window, _, slot, _, _, mut t) in &mut agents {
+        for (agent, pose, window, _, slot, _, _, mut t, mut filler) in &mut agents {
             if agent.id != head && agent.id != tail {
                 continue;
             }
             memories.0[slot.0].set_frame(None);
-            t.filler = FillerState::default();
+            *filler = FillerState::default();
             t.links += 1;
             t.since_release = 0;
             if agent.id == head {

@@ -22,8 +22,7 @@ pub(super) fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
         && t.previous.is_some()
         && step == WallFollower::start(me.window, t.wall.hand).next(me.window, |_| false).0
     {
-        t.deliver = true;
-        return Act::Fill;
+        return Act::DeliverAndFill;
     }
     // Back in a state of its walk (cell and heading) it was in before: wall following is
     // deterministic, so the wall it follows is a closed loop (an island of rubble, or the

@@ -32,7 +32,7 @@ use crate::strategy::{StrategyParams, Team};
 
 use super::{filler, pebble};
 use super::wall::Hand;
-use super::{Role, Spreading, Teslisma, TeslismaParams};
+use super::{Docking, FillerState, Role, Spreading, Teslisma, TeslismaParams};
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Intent, Moves, Pose, Window, terrain_free};
 use crate::field::{Field, NEIGHBOURS_8, Pos, Seen};
 use crate::memory::{Memories, MemorySlot};
@@ -198,6 +198,9 @@ enum Act {
     MoveTo(Pos),
     /// It leaves the chain as a Filler at its cell.
     Fill,
+    /// A Head back at the mother with its loop closed: she merges its memory (§6.2.1), and
+    /// it fills.
+    DeliverAndFill,
 }
 
 pub(super) fn act(
@@ -216,10 +219,12 @@ pub(super) fn act(
         &MemorySlot,
         &mut Intent,
         &mut Teslisma,
+        &mut FillerState,
+        &mut Docking,
     )>,
 ) {
     let mut snap: Vec<Option<Member>> = Vec::new();
-    for (agent, pose, _, window, state, _, _, _, t) in &agents {
+    for (agent, pose, _, window, state, _, _, _, t, _, _) in &agents {
         if *state != AgentState::Active {
             continue;
         }
@@ -258,7 +263,7 @@ pub(super) fn act(
         pebbles_left: params.pebble_count(tna).saturating_sub(pebbles),
         exploring: snap.iter().flatten().any(|m| m.role != Role::Pebble) || mothers.iter().any(|m| !m.all_released()),
     };
-    for (agent, pose, believed, window, mut state, arrived, slot, mut intent, mut t) in &mut agents {
+    for (agent, pose, believed, window, mut state, arrived, slot, mut intent, mut t, mut filler, mut docking) in &mut agents {
         if *state != AgentState::Active || t.role == Role::Filler {
             continue;
         }
@@ -301,7 +306,11 @@ pub(super) fn act(
         match act {
             Act::Wait => {}
             Act::MoveTo(p) => intent.0 = Some(p),
-            Act::Fill => filler::start(t, &mut memories.0[slot.0], believed.0, params),
+            Act::Fill => filler::start(t, &mut filler, &mut memories.0[slot.0], believed.0, params),
+            Act::DeliverAndFill => {
+                docking.deliver = true;
+                filler::start(t, &mut filler, &mut memories.0[slot.0], believed.0, params);
+            }
         }
     }
 }
