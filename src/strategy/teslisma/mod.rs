@@ -50,6 +50,7 @@ pub(super) fn plugin(app: &mut App) {
 pub(super) fn equip(agent: &mut EntityCommands) {
     agent.insert((
         Teslisma::default(),
+        Lead::default(),
         FillerState::default(),
         Route::default(),
         Docking::default(),
@@ -105,7 +106,7 @@ impl Role {
 }
 
 /// A TeSLiSMA agent's place in the team: its role and what it keeps as a chain member or
-/// Head. Its task as a Filler is a [`FillerState`], the route the mother gave it a [`Route`],
+/// Head. What it keeps as a Head is a [`Lead`], its task as a Filler a [`FillerState`], the route the mother gave it a [`Route`],
 /// its hand-over to her a [`Docking`]: components of their own.
 #[derive(Component, Debug, Clone, Default, PartialEq)]
 pub struct Teslisma {
@@ -126,12 +127,6 @@ pub struct Teslisma {
     /// A reversing member's former follower, who will be ahead of it once the chain has
     /// turned (Fig 6.9).
     pub reverse_to: Option<u16>,
-    /// Head: steps since its chain last released (Technique 1 and 3), and where it was when
-    /// it last released (Technique 2).
-    pub since_release: u32,
-    pub release_point: Pos,
-    /// Head: steps since its chain last left a Pebble (eq 6.7).
-    pub since_pebble: u32,
     /// Cut off from a broken chain with fewer than 3 agents (Alg 16): its followers become
     /// Fillers too.
     pub split_off: bool,
@@ -139,11 +134,24 @@ pub struct Teslisma {
     pub lost_steps: u32,
     /// Times it left its frame in a Link chain (§6.3.1).
     pub links: u32,
-    /// Head: a cell and heading of its walk (re-anchored after 1, 2, 4, 8 … steps led, as
-    /// in Brent's cycle detection), the steps it has led, and the step count at the anchor —
-    /// back in the anchored state it is walking a closed loop.
+}
+
+/// What a Head keeps of its chain's walk (Alg 11): when and where the chain last released
+/// (Technique 1–3, §6.2.4) and left a Pebble (eq 6.7), the loop it may be walking, and the
+/// turns it has made.
+#[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Lead {
+    /// Steps since its chain last released (Technique 1 and 3), and where it was when it last
+    /// released (Technique 2).
+    pub since_release: u32,
+    pub release_point: Pos,
+    /// Steps since its chain last left a Pebble (eq 6.7).
+    pub since_pebble: u32,
+    /// A cell and heading of its walk (re-anchored after 1, 2, 4, 8 … steps led, as in Brent's
+    /// cycle detection), the steps it has led, and the step count at the anchor — back in the
+    /// anchored state it is walking a closed loop.
     pub lap: Option<(Pos, usize, u32, u32)>,
-    /// Head: chains it has turned around since its chain last released.
+    /// Chains it has turned around since its chain last released.
     pub reversals: u32,
 }
 

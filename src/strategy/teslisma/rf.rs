@@ -11,7 +11,7 @@ use crate::strategy::StrategyParams;
 
 use super::filler::{FillerState, Phase};
 use super::wall::{Hand, WallFollower};
-use super::{Role, Teslisma};
+use super::{Lead, Role, Teslisma};
 use crate::agent::{Agent, AgentState, Battery, Pose, StepsTaken, Window};
 use crate::field::Pos;
 use crate::memory::{Memories, MemoryGrid, MemorySlot};
@@ -63,7 +63,7 @@ struct Candidate {
 pub(super) fn negotiate(
     params: Res<StrategyParams>,
     mut memories: ResMut<Memories>,
-    mut agents: Query<(&Agent, &Pose, &Window, &AgentState, &MemorySlot, &StepsTaken, Option<&Battery>, &mut Teslisma, &mut FillerState)>,
+    mut agents: Query<(&Agent, &Pose, &Window, &AgentState, &MemorySlot, &StepsTaken, Option<&Battery>, &mut Teslisma, &mut Lead, &mut FillerState)>,
 ) {
     let range = params.teslisma.rf_range;
     if range == 0 {
@@ -71,8 +71,8 @@ pub(super) fn negotiate(
     }
     let mut fillers: Vec<Candidate> = agents
         .iter()
-        .filter(|(.., state, _, _, _, t, f)| **state == AgentState::Active && t.role == Role::Filler && f.phase == Phase::Filling)
-        .map(|(a, pose, _, _, _, steps, battery, _, _)| Candidate {
+        .filter(|(.., state, _, _, _, t, _, f)| **state == AgentState::Active && t.role == Role::Filler && f.phase == Phase::Filling)
+        .map(|(a, pose, _, _, _, steps, battery, ..)| Candidate {
             id: a.id,
             pose: pose.0,
             battery: battery.map_or(-(steps.0 as i64), |b| b.0 as i64 - steps.0 as i64),
@@ -102,20 +102,20 @@ pub(super) fn negotiate(
         linked.push((head.id, tail.id));
     }
     for (head, tail) in linked {
-        for (agent, pose, window, _, slot, _, _, mut t, mut filler) in &mut agents {
+        for (agent, pose, window, _, slot, _, _, mut t, mut lead, mut filler) in &mut agents {
             if agent.id != head && agent.id != tail {
                 continue;
             }
             memories.0[slot.0].set_frame(None);
             *filler = FillerState::default();
             t.links += 1;
-            t.since_release = 0;
+            lead.since_release = 0;
             if agent.id == head {
                 t.role = Role::Head;
                 t.ahead = None;
                 t.wall = WallFollower::start(window, Hand::Left);
                 t.previous = None;
-                t.release_point = pose.0;
+                lead.release_point = pose.0;
             } else {
                 t.role = Role::Tail;
                 t.ahead = Some(head);

@@ -1,13 +1,13 @@
 //! Alg 11 and 17: the Head follows the wall, releases Fillers, turns its chain, hands over.
 
 use super::super::Role;
-use super::super::Teslisma;
+use super::super::{Lead, Teslisma};
 use super::super::wall::{WallFollower, WallStep};
 use super::{Act, Context, MAX_REVERSALS, Me, chebyshev};
 use crate::field::NEIGHBOURS_8;
 
 /// Alg 11: the Head follows the wall while the one behind it is in sight.
-pub(super) fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
+pub(super) fn head(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) -> Act {
     if me.sees_victim() {
         return Act::Fill;
     }
@@ -30,14 +30,14 @@ pub(super) fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
     // the next member leads on. The state is re-anchored after 1, 2, 4 … steps led (Brent),
     // which finds any loop the walk enters, not only one through where it began.
     let here = (me.pose, t.wall.heading);
-    match &mut t.lap {
+    match &mut lead.lap {
         Some((p, h, led, at)) if (*p, *h) == here && *led > *at => {
-            t.lap = None;
+            lead.lap = None;
             return Act::Fill;
         }
         Some((p, h, led, at)) if *led > *at && led.is_power_of_two() => (*p, *h, *at) = (here.0, here.1, *led),
         Some(_) => {}
-        None => t.lap = Some((here.0, here.1, 0, 0)),
+        None => lead.lap = Some((here.0, here.1, 0, 0)),
     }
     // The chain is turning, or one of its members is reconnecting (it tells the chain,
     // Alg 16): wait.
@@ -59,20 +59,20 @@ pub(super) fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
     }
     let len = ctx.chains.len[me.id as usize];
     if ctx.releases_now(me.id) || ctx.splits_now(me.id) {
-        t.reversals = 0;
+        lead.reversals = 0;
     }
     if ctx.releases_now(me.id) {
-        t.since_release = 0;
+        lead.since_release = 0;
     } else {
-        t.since_release += 1;
+        lead.since_release += 1;
     }
     if ctx.splits_now(me.id) {
-        t.release_point = me.pose;
+        lead.release_point = me.pose;
     }
     if ctx.drops_pebble_now(me.id) {
-        t.since_pebble = 0;
+        lead.since_pebble = 0;
     } else {
-        t.since_pebble += 1;
+        lead.since_pebble += 1;
     }
     match step {
         WallStep::Enclosed => Act::Fill,
@@ -84,11 +84,11 @@ pub(super) fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
                     // unless it has turned it twice since the chain last released: the
                     // chain is caught in a space it fills (a ring as long as itself), and
                     // the Head fills there instead.
-                    if t.reversals >= MAX_REVERSALS {
-                        t.reversals = 0;
+                    if lead.reversals >= MAX_REVERSALS {
+                        lead.reversals = 0;
                         return Act::Fill;
                     }
-                    t.reversals += 1;
+                    lead.reversals += 1;
                     t.role = Role::Reversing;
                     t.reverse_to = behind;
                     Act::Wait
@@ -105,7 +105,7 @@ pub(super) fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
                     }
                 }
                 None => {
-                    if let Some(lap) = &mut t.lap {
+                    if let Some(lap) = &mut lead.lap {
                         lap.2 += 1;
                     }
                     Act::MoveTo(target)
@@ -116,10 +116,10 @@ pub(super) fn head(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
 }
 
 /// A member becomes the Head (the Head ahead of it left, turned Idle, or the chain turned).
-pub(super) fn take_over(t: &mut Teslisma, me: &Me, ctx: &Context, avoid: Option<u16>) -> Act {
+pub(super) fn take_over(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context, avoid: Option<u16>) -> Act {
     t.role = Role::Head;
     t.ahead = None;
     t.avoid = avoid;
     t.waited = 0;
-    head(t, me, ctx)
+    head(t, lead, me, ctx)
 }

@@ -1,13 +1,13 @@
 //! Alg 14–16 and Fig 6.9: a member out of sight of the one ahead, a chain turning round, an
 //! Idle Head joining again.
 
-use super::super::{Role, Teslisma};
+use super::super::{Lead, Role, Teslisma};
 use super::head::take_over;
 use super::member::chain_end;
 use super::{Act, Context, Me, RECONNECT_STEPS};
 
 /// Alg 15–16: out of sight of the one ahead (or a Head with nobody behind).
-pub(super) fn lost(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
+pub(super) fn lost(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) -> Act {
     let behind = ctx.chains.behind[me.id as usize];
     let Some(a) = t.ahead else {
         // Alg 15 after its step back: someone behind again leads on, else fill.
@@ -33,14 +33,14 @@ pub(super) fn lost(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
         t.split_off = true;
         return Act::Fill;
     }
-    take_over(t, me, ctx, None)
+    take_over(t, lead, me, ctx, None)
 }
 
 /// Fig 6.9: the turn passes down the chain to the Tail, which leads out as the new Head;
 /// once it does, every reversing member follows its former follower (all in the same step,
 /// so the turned chain sets off together).
-pub(super) fn reversing(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
-    let Some(b) = t.reverse_to else { return take_over(t, me, ctx, None) };
+pub(super) fn reversing(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) -> Act {
+    let Some(b) = t.reverse_to else { return take_over(t, lead, me, ctx, None) };
     let mut at = b;
     for _ in 0..ctx.snap.len() {
         match ctx.member(at) {
@@ -63,7 +63,7 @@ pub(super) fn reversing(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
     // The rest of the chain is gone: lead out itself.
     t.reverse_to = None;
     t.wall = t.wall.reversed();
-    take_over(t, me, ctx, None)
+    take_over(t, lead, me, ctx, None)
 }
 
 /// Alg 14: the Idle Head joins the end of a chain in sight; with nobody in sight, or after

@@ -2,7 +2,7 @@
 //! ahead.
 
 use super::super::wall::{Hand, WallFollower};
-use super::super::{Role, Spreading, Teslisma};
+use super::super::{Lead, Role, Spreading, Teslisma};
 use super::head::{head, take_over};
 use super::{Act, Context, Me};
 use crate::field::NEIGHBOURS_8;
@@ -18,7 +18,7 @@ pub(super) fn chain_end(me: &Me, ctx: &Context) -> Option<u16> {
 }
 
 /// Alg 10 for a newly released agent: the Tail of the chain in sight, or a new Head.
-pub(super) fn join(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
+pub(super) fn join(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) -> Act {
     if let Some(end) = chain_end(me, ctx) {
         t.ahead = Some(end);
         t.role = Role::Tail;
@@ -29,22 +29,22 @@ pub(super) fn join(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
     t.ahead = None;
     t.wall = WallFollower::start(me.window, Hand::Left);
     t.previous = None;
-    t.release_point = me.pose;
-    t.since_release = 0;
-    head(t, me, ctx)
+    lead.release_point = me.pose;
+    lead.since_release = 0;
+    head(t, lead, me, ctx)
 }
 
 /// Alg 12–13: Followers and the Tail move into the cell of the one ahead.
-pub(super) fn member(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
+pub(super) fn member(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) -> Act {
     let behind = ctx.chains.behind[me.id as usize];
     let Some(a) = t.ahead else {
         t.role = Role::Head;
-        return head(t, me, ctx);
+        return head(t, lead, me, ctx);
     };
     let ahead = ctx.member(a);
     match ahead {
         // Alg 12 line 5–6: the one ahead is an Idle Head; take over and avoid it.
-        Some(m) if m.role == Role::Idle && me.sees(a) => return take_over(t, me, ctx, Some(a)),
+        Some(m) if m.role == Role::Idle && me.sees(a) => return take_over(t, lead, me, ctx, Some(a)),
         Some(m) if m.role == Role::Reversing && me.sees(a) => {
             if behind.is_none() {
                 // The Tail leads the turned chain out (Fig 6.9), facing away from it (its
@@ -53,7 +53,7 @@ pub(super) fn member(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
                     Some(k) => t.wall.heading = k / 2,
                     None => t.wall = t.wall.reversed(),
                 }
-                return take_over(t, me, ctx, None);
+                return take_over(t, lead, me, ctx, None);
             }
             t.role = Role::Reversing;
             t.reverse_to = behind;
@@ -66,9 +66,9 @@ pub(super) fn member(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
                 t.split_off = true;
                 return Act::Fill;
             }
-            return take_over(t, me, ctx, None);
+            return take_over(t, lead, me, ctx, None);
         }
-        None => return take_over(t, me, ctx, None),
+        None => return take_over(t, lead, me, ctx, None),
         Some(_) => {}
     }
     // Another agent follows the same one: join again wherever there is room.
@@ -108,8 +108,8 @@ pub(super) fn member(t: &mut Teslisma, me: &Me, ctx: &Context) -> Act {
             Hand::Right => Hand::Left,
         };
         t.wall = WallFollower { hand, ..t.wall };
-        t.release_point = me.pose;
-        t.since_release = 0;
+        lead.release_point = me.pose;
+        lead.since_release = 0;
         t.ahead = None;
         t.role = Role::Head;
         return Act::Wait;

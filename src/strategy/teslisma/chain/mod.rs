@@ -32,7 +32,7 @@ use crate::strategy::{StrategyParams, Team};
 
 use super::{filler, pebble};
 use super::wall::Hand;
-use super::{Docking, FillerState, Role, Spreading, Teslisma, TeslismaParams};
+use super::{Docking, FillerState, Lead, Role, Spreading, Teslisma, TeslismaParams};
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Intent, Moves, Pose, Window, terrain_free};
 use crate::field::{Field, NEIGHBOURS_8, Pos, Seen};
 use crate::memory::{Memories, MemorySlot};
@@ -219,12 +219,13 @@ pub(super) fn act(
         &MemorySlot,
         &mut Intent,
         &mut Teslisma,
+        &mut Lead,
         &mut FillerState,
         &mut Docking,
     )>,
 ) {
     let mut snap: Vec<Option<Member>> = Vec::new();
-    for (agent, pose, _, window, state, _, _, _, t, _, _) in &agents {
+    for (agent, pose, _, window, state, _, _, _, t, lead, _, _) in &agents {
         if *state != AgentState::Active {
             continue;
         }
@@ -236,12 +237,12 @@ pub(super) fn act(
             pose: pose.0,
             role: t.role,
             ahead: t.ahead,
-            since_release: t.since_release,
-            release_point: t.release_point,
+            since_release: lead.since_release,
+            release_point: lead.release_point,
             split_off: t.split_off,
             hand: t.wall.hand,
             reverse_to: t.reverse_to,
-            since_pebble: t.since_pebble,
+            since_pebble: lead.since_pebble,
             can_rest: pebble::can_rest(window),
         });
     }
@@ -263,7 +264,7 @@ pub(super) fn act(
         pebbles_left: params.pebble_count(tna).saturating_sub(pebbles),
         exploring: snap.iter().flatten().any(|m| m.role != Role::Pebble) || mothers.iter().any(|m| !m.all_released()),
     };
-    for (agent, pose, believed, window, mut state, arrived, slot, mut intent, mut t, mut filler, mut docking) in &mut agents {
+    for (agent, pose, believed, window, mut state, arrived, slot, mut intent, mut t, mut lead, mut filler, mut docking) in &mut agents {
         if *state != AgentState::Active || t.role == Role::Filler {
             continue;
         }
@@ -276,7 +277,7 @@ pub(super) fn act(
             continue;
         }
         intent.0 = None;
-        let t = &mut *t;
+        let (t, lead) = (&mut *t, &mut *lead);
         if arrived.0
             && let Some(last) = t.last_pose.filter(|&l| l != pose.0)
         {
@@ -291,15 +292,15 @@ pub(super) fn act(
         }
         t.last_pose = Some(pose.0);
         if t.role != Role::Head {
-            t.lap = None;
+            lead.lap = None;
         }
         let me = Me { id: agent.id, pose: pose.0, window };
         let act = match t.role {
-            Role::Joining => join(t, &me, &ctx),
-            Role::Head => head(t, &me, &ctx),
-            Role::Follower | Role::Tail => member(t, &me, &ctx),
-            Role::Lost => lost(t, &me, &ctx),
-            Role::Reversing => reversing(t, &me, &ctx),
+            Role::Joining => join(t, lead, &me, &ctx),
+            Role::Head => head(t, lead, &me, &ctx),
+            Role::Follower | Role::Tail => member(t, lead, &me, &ctx),
+            Role::Lost => lost(t, lead, &me, &ctx),
+            Role::Reversing => reversing(t, lead, &me, &ctx),
             Role::Idle => idle(t, &me, &ctx),
             Role::Filler | Role::Pebble => Act::Wait,
         };
