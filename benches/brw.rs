@@ -66,9 +66,8 @@ impl RawWalk {
     fn new(field: &FieldMap, n: usize) -> Self {
         let (w, h) = (field.width() as i32, field.height() as i32);
         let free: Vec<bool> = field.kinds().iter().map(|&k| k == CellKind::Free).collect();
-        let victim_near: Vec<bool> = (0..free.len())
-            .map(|i| NEIGHBOURS_8.iter().any(|&d| field.kind(field.pos(i) + d) == Some(CellKind::Victim)))
-            .collect();
+        let victim_near: Vec<bool> =
+            (0..free.len()).map(|i| NEIGHBOURS_8.iter().any(|&d| field.kind(field.pos(i) + d) == Some(CellKind::Victim))).collect();
         let mut occupied = vec![false; free.len()];
         // Spread the agents over the first free cells, as after their release.
         let agents = (0..free.len())

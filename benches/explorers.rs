@@ -43,4 +43,3 @@ fn explorers(c: &mut Criterion) {
 
 criterion_group!(benches, explorers);
 criterion_main!(benches);
-

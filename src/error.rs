@@ -81,9 +81,7 @@ pub fn read_input(path: &std::path::Path) -> Result<Vec<u8>> {
 /// Writes `bytes` to `path` through a sibling temporary file and a rename, so a reader never
 /// sees a half-written file and a failed write leaves any earlier file untouched.
 pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> Result<()> {
-    let file_name = path
-        .file_name()
-        .ok_or_else(|| Error::input(format!("{}: not a file path", path.display())))?;
+    let file_name = path.file_name().ok_or_else(|| Error::input(format!("{}: not a file path", path.display())))?;
     let tmp = path.with_file_name(format!(".{}.tmp-{}", file_name.to_string_lossy(), std::process::id()));
     let fail = |e: std::io::Error| Error::internal(format!("{}: cannot write: {e}", path.display()));
     std::fs::write(&tmp, bytes).map_err(fail)?;

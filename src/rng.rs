@@ -19,8 +19,7 @@ fn mix(mut z: u64) -> u64 {
 /// The seed of a child stream, from its parent seed and a path of indices
 /// (e.g. `[FIELD, field_index]`). Stable across versions of usar's dependencies.
 pub fn derive_seed(parent: u64, path: &[u64]) -> u64 {
-    path.iter()
-        .fold(mix(parent ^ 0x5553_4152), |acc, &i| mix(acc.wrapping_add(0x9e37_79b9_7f4a_7c15) ^ mix(i)))
+    path.iter().fold(mix(parent ^ 0x5553_4152), |acc, &i| mix(acc.wrapping_add(0x9e37_79b9_7f4a_7c15) ^ mix(i)))
 }
 
 /// A generator seeded from a derived seed.

@@ -87,10 +87,7 @@ impl RunConfig {
         }
         let reachable = field.reachable_cells();
         if self.team.len() > reachable {
-            return Err(Error::input(format!(
-                "{} agents but only {reachable} free cells reachable from the entrance",
-                self.team.len()
-            )));
+            return Err(Error::input(format!("{} agents but only {reachable} free cells reachable from the entrance", self.team.len())));
         }
         if field.victims().len() > crate::field::MAX_VICTIMS_PER_FIELD {
             return Err(Error::input(format!(

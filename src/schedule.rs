@@ -3,8 +3,8 @@
 //! is configured here, in one place, and no system orders itself by another module's
 //! function.
 
-use bevy::prelude::*;
 use bevy::ecs::schedule::ScheduleLabel;
+use bevy::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// One time step of the simulation (36 s of robot time, §3.1.3).

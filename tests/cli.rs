@@ -95,8 +95,19 @@ fn generate_fd_and_sim_work_through_every_field_format() {
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
         let sim: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         for key in [
-            "field", "algorithm", "agents", "seed", "steps", "stop_reason", "first_discovery_step",
-            "victim_discovery_steps", "coverage", "coverage_steps", "agent_steps", "p_ea", "q_ee",
+            "field",
+            "algorithm",
+            "agents",
+            "seed",
+            "steps",
+            "stop_reason",
+            "first_discovery_step",
+            "victim_discovery_steps",
+            "coverage",
+            "coverage_steps",
+            "agent_steps",
+            "p_ea",
+            "q_ee",
         ] {
             assert!(sim.get(key).is_some(), "sim --json has {key}");
         }
@@ -118,7 +129,18 @@ fn fdp_band_fields_land_inside_the_band() {
     let dir = tmp("band");
     for seed in 0..6 {
         let p = dir.join(format!("f{seed}.ron"));
-        let out = usar(&["generate", "--size", "33x33", "--seed", &seed.to_string(), "--fdp-band", "2.45..2.75", "--out", p.to_str().unwrap(), "--json"]);
+        let out = usar(&[
+            "generate",
+            "--size",
+            "33x33",
+            "--seed",
+            &seed.to_string(),
+            "--fdp-band",
+            "2.45..2.75",
+            "--out",
+            p.to_str().unwrap(),
+            "--json",
+        ]);
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
         let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         let fdp = v["fdp"].as_f64().unwrap();
@@ -161,7 +183,12 @@ fn impossible_fields_and_teams_are_bad_input() {
     let tiny = write(&dir.join("tiny.map"), "type octile\nheight 2\nwidth 3\nmap\n...\n@@@\n");
     let t = tiny.to_str().unwrap();
     assert_bad_input(&usar(&["sim", "--field", t, "--agents", "4"]), "only 3 free cells");
-    let scenario = write(&dir.join("s.ron"), &SMALL.replace("Generate(size: (20, 20), count: 3, victims: 1, generators: 2)", "File(\"tiny.map\")").replace("agents: 3", "agents: 9"));
+    let scenario = write(
+        &dir.join("s.ron"),
+        &SMALL
+            .replace("Generate(size: (20, 20), count: 3, victims: 1, generators: 2)", "File(\"tiny.map\")")
+            .replace("agents: 3", "agents: 9"),
+    );
     let out_dir = dir.join("out");
     assert_bad_input(&usar(&["run", scenario.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]), "only 3 free cells");
     assert!(!out_dir.exists());
@@ -233,7 +260,8 @@ fn sim_runs_every_strategy_with_each_error_model() {
 #[test]
 fn import_and_export_convert_maps_and_refuse_bad_input() {
     let dir = tmp("maps");
-    let map = write(&dir.join("room.map"), "type octile\nheight 6\nwidth 8\nmap\n@@@@@@@@\n@......@\n@..@@..@\n@..@@..@\n@......@\n@@@@@@@@\n");
+    let map =
+        write(&dir.join("room.map"), "type octile\nheight 6\nwidth 8\nmap\n@@@@@@@@\n@......@\n@..@@..@\n@..@@..@\n@......@\n@@@@@@@@\n");
     let field = dir.join("room.ron");
     let out = usar(&["import", map.to_str().unwrap(), "--out", field.to_str().unwrap(), "--victim", "3,2"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));

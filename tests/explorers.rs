@@ -30,9 +30,7 @@ fn states(sim: &mut Sim) -> Vec<AgentState> {
 /// 8-neighbour moves that cut no corner: computed here from the map alone.
 fn bfs_to_victim_view(map: &FieldMap) -> Option<u32> {
     let free = |p: IVec2| map.kind(p) == Some(CellKind::Free);
-    let sees_victim = |p: IVec2| {
-        map.victims().iter().flat_map(|&v| victim_cells(v)).any(|c| NEIGHBOURS_8.iter().any(|&d| p + d == c))
-    };
+    let sees_victim = |p: IVec2| map.victims().iter().flat_map(|&v| victim_cells(v)).any(|c| NEIGHBOURS_8.iter().any(|&d| p + d == c));
     let mut dist = vec![u32::MAX; map.cell_count()];
     let mut queue = VecDeque::from([map.entrance()]);
     dist[map.index(map.entrance()).unwrap()] = 0;
@@ -213,11 +211,8 @@ fn hybrid_brick_and_mortar_without_error_is_brick_and_mortar() {
 
 fn pose_errors(sim: &mut Sim) -> Vec<i32> {
     let w = sim.world_mut();
-    let mut v: Vec<(u16, i32)> = w
-        .query::<(&Agent, &Pose, &BelievedPose)>()
-        .iter(w)
-        .map(|(a, p, b)| (a.id, (p.0 - b.0).abs().max_element()))
-        .collect();
+    let mut v: Vec<(u16, i32)> =
+        w.query::<(&Agent, &Pose, &BelievedPose)>().iter(w).map(|(a, p, b)| (a.id, (p.0 - b.0).abs().max_element())).collect();
     v.sort_unstable();
     v.into_iter().map(|e| e.1).collect()
 }

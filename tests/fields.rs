@@ -6,8 +6,7 @@ use bevy::math::IVec2;
 use proptest::prelude::*;
 use usar::field::files::{self, FieldFormat};
 use usar::field::{
-    CellKind, Complexity, FieldMap, GeneratorParams, GeneratorStop, NEIGHBOURS_4, NEIGHBOURS_8, generate,
-    max_victims, victim_cells,
+    CellKind, Complexity, FieldMap, GeneratorParams, GeneratorStop, NEIGHBOURS_4, NEIGHBOURS_8, generate, max_victims, victim_cells,
 };
 
 /// Free cells reached from (0,0) by 4-neighbour steps, by our own BFS.

@@ -7,9 +7,7 @@ use std::process::Command;
 
 /// Pixels of `img` within `x0..x1` equal to `rgb` (within a small tolerance).
 fn count(img: &image::RgbImage, x0: u32, x1: u32, rgb: [u8; 3]) -> usize {
-    img.enumerate_pixels()
-        .filter(|(x, _, p)| *x >= x0 && *x < x1 && p.0.iter().zip(rgb).all(|(&a, b)| a.abs_diff(b) <= 6))
-        .count()
+    img.enumerate_pixels().filter(|(x, _, p)| *x >= x0 && *x < x1 && p.0.iter().zip(rgb).all(|(&a, b)| a.abs_diff(b) <= 6)).count()
 }
 
 #[test]

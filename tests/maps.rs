@@ -37,7 +37,8 @@ fn movingai_maps() -> PathBuf {
 fn bfs_count(map_text: &str, from: IVec2) -> usize {
     let rows: Vec<&[u8]> = map_text.lines().skip(4).filter(|l| !l.is_empty()).map(str::as_bytes).collect();
     let (h, w) = (rows.len() as i32, rows[0].len() as i32);
-    let free = |p: IVec2| p.x >= 0 && p.y >= 0 && p.x < w && p.y < h && matches!(rows[(h - 1 - p.y) as usize][p.x as usize], b'.' | b'G' | b'S');
+    let free =
+        |p: IVec2| p.x >= 0 && p.y >= 0 && p.x < w && p.y < h && matches!(rows[(h - 1 - p.y) as usize][p.x as usize], b'.' | b'G' | b'S');
     let mut seen = vec![false; (w * h) as usize];
     let mut queue = VecDeque::from([from]);
     seen[(from.y * w + from.x) as usize] = true;
@@ -99,7 +100,11 @@ fn map_server_maps_read_by_its_rules() {
     let dir = tmp("ros");
     // North row first: 254 free, 0 occupied, 205 unknown (an obstacle to usar).
     write_pgm(&dir.join("m.pgm"), &[&[254, 254, 205], &[254, 0, 254]]);
-    std::fs::write(dir.join("m.yaml"), "image: m.pgm\nresolution: 0.1\norigin: [-1.0, -2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n").unwrap();
+    std::fs::write(
+        dir.join("m.yaml"),
+        "image: m.pgm\nresolution: 0.1\norigin: [-1.0, -2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+    )
+    .unwrap();
     let f = files::load(&dir.join("m.yaml")).unwrap();
     let free: Vec<bool> = f.kinds().iter().map(|&k| k == CellKind::Free).collect();
     assert_eq!(free, vec![true, false, true, true, true, false], "south row first");

@@ -54,7 +54,8 @@ pub fn estimate_params(campaign: &Campaign, results: &Results, fixed_n: Option<u
             let p_bar_n = fixed_n.unwrap_or(n);
             let mut revisits: Vec<u32> = runs.iter().map(|r| r.outcome.max_visits.saturating_sub(1)).collect();
             revisits.sort_unstable();
-            let quantile = |q: f64| revisits.get(((revisits.len() as f64 * q) as usize).min(revisits.len().saturating_sub(1))).copied().unwrap_or(0);
+            let quantile =
+                |q: f64| revisits.get(((revisits.len() as f64 * q) as usize).min(revisits.len().saturating_sub(1))).copied().unwrap_or(0);
             let run_revisits = [quantile(0.5), quantile(0.9), revisits.last().copied().unwrap_or(0)];
             // Cells visited 2 ..= n + 1 times: revisited between 1 and n times.
             let shares: Vec<f64> = runs
@@ -95,7 +96,9 @@ pub fn benchmark_fit(campaign: &Campaign, results: &Results, team: Option<&str>,
     use crate::metrics::benchmark;
     let teams = &campaign.file.scenario.teams;
     let t = match team {
-        Some(name) => teams.iter().position(|t| t.label() == name).ok_or_else(|| Error::input(format!("no team '{name}' in the campaign")))?,
+        Some(name) => {
+            teams.iter().position(|t| t.label() == name).ok_or_else(|| Error::input(format!("no team '{name}' in the campaign")))?
+        }
         None => teams
             .iter()
             .position(|t| t.algorithm == crate::strategy::Algorithm::Brw)
@@ -103,8 +106,12 @@ pub fn benchmark_fit(campaign: &Campaign, results: &Results, team: Option<&str>,
     };
     let (mut xs, mut ys) = (Vec::new(), Vec::new());
     for f in &campaign.fields {
-        let found: Vec<f64> =
-            results.runs.iter().filter(|r| r.key.team == t && r.key.field == f.index).filter_map(|r| r.outcome.first_discovery_step.map(|s| s as f64)).collect();
+        let found: Vec<f64> = results
+            .runs
+            .iter()
+            .filter(|r| r.key.team == t && r.key.field == f.index)
+            .filter_map(|r| r.outcome.first_discovery_step.map(|s| s as f64))
+            .collect();
         if !found.is_empty() {
             xs.push(1.0 / benchmark::psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp_2d));
             ys.push(found.iter().sum::<f64>() / found.len() as f64);
@@ -113,4 +120,3 @@ pub fn benchmark_fit(campaign: &Campaign, results: &Results, team: Option<&str>,
     let fitted = benchmark::fit(&xs, &ys, lambda).ok_or_else(|| Error::input("fewer than 2 fields with a discovery: nothing to fit"))?;
     Ok(BenchmarkFit { team: teams[t].label(), lambda, fitted, dissertation: benchmark::score(benchmark::DISSERTATION_W, &xs, &ys) })
 }
-

@@ -67,7 +67,9 @@ impl Journal {
             )));
         }
         let mut file = OpenOptions::new().write(true).open(&path).map_err(|e| Error::internal(format!("{}: {e}", path.display())))?;
-        file.set_len(complete).and_then(|_| file.seek(SeekFrom::End(0))).map_err(|e| Error::internal(format!("{}: {e}", path.display())))?;
+        file.set_len(complete)
+            .and_then(|_| file.seek(SeekFrom::End(0)))
+            .map_err(|e| Error::internal(format!("{}: {e}", path.display())))?;
         Ok((Self { file: Mutex::new(file) }, entries))
     }
 

@@ -25,8 +25,8 @@ use crate::error::{Error, Result};
 use crate::field::{Complexity, FieldMap, generate, relocate_victims};
 use crate::metrics::RunOutcome;
 use crate::rng::{derive_seed, stream};
-use crate::scenario::{FieldSource, ScenarioFile};
 use crate::run::Sim;
+use crate::scenario::{FieldSource, ScenarioFile};
 
 /// A field of the campaign with where it came from and its complexity.
 #[derive(Debug, Clone)]
@@ -225,7 +225,8 @@ impl Campaign {
                                     sim.reset(seed);
                                     sim
                                 }
-                                None => sim.insert(Sim::new(map.clone(), config.clone(), seed).expect("configurations are validated in prepare")),
+                                None => sim
+                                    .insert(Sim::new(map.clone(), config.clone(), seed).expect("configurations are validated in prepare")),
                             };
                             sim.run()
                         }));

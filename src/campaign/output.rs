@@ -87,12 +87,46 @@ impl Campaign {
     fn runs_csv(&self, results: &Results) -> Result<Vec<u8>> {
         let s = &self.file.scenario;
         let header = [
-            "scenario", "field", "goal", "run", "team", "team_name", "algorithm", "agents", "seed", "steps",
-            "stop_reason", "first_discovery_step", "victim_discovery_steps", "covered_cells", "reachable_cells",
-            "coverage", "coverage_50", "coverage_60", "coverage_90", "coverage_95", "coverage_100", "agent_steps",
-            "p_ea", "q_ee", "hours", "area_m2", "q_ee_m2_per_hour", "r_sc_m2_per_hour", "pmf", "reward",
-            "reward_per_step", "effectiveness", "pose_error", "max_visits", "frontier_episodes", "frontier_reached",
-            "mother_map_right", "mother_map_known", "kidnap_step", "kidnap_recovery_steps",
+            "scenario",
+            "field",
+            "goal",
+            "run",
+            "team",
+            "team_name",
+            "algorithm",
+            "agents",
+            "seed",
+            "steps",
+            "stop_reason",
+            "first_discovery_step",
+            "victim_discovery_steps",
+            "covered_cells",
+            "reachable_cells",
+            "coverage",
+            "coverage_50",
+            "coverage_60",
+            "coverage_90",
+            "coverage_95",
+            "coverage_100",
+            "agent_steps",
+            "p_ea",
+            "q_ee",
+            "hours",
+            "area_m2",
+            "q_ee_m2_per_hour",
+            "r_sc_m2_per_hour",
+            "pmf",
+            "reward",
+            "reward_per_step",
+            "effectiveness",
+            "pose_error",
+            "max_visits",
+            "frontier_episodes",
+            "frontier_reached",
+            "mother_map_right",
+            "mother_map_known",
+            "kidnap_step",
+            "kidnap_recovery_steps",
         ];
         let rows = results.runs.iter().map(|r| {
             let team = &s.teams[r.key.team];
@@ -144,8 +178,18 @@ impl Campaign {
 
     fn fields_csv(&self) -> Result<Vec<u8>> {
         let header = [
-            "field", "source", "width", "height", "free_cells", "reachable_cells", "victims", "fdp", "fdo", "fdp_2d",
-            "fdo_2d", "attempts",
+            "field",
+            "source",
+            "width",
+            "height",
+            "free_cells",
+            "reachable_cells",
+            "victims",
+            "fdp",
+            "fdo",
+            "fdp_2d",
+            "fdo_2d",
+            "attempts",
         ];
         let rows = self.fields.iter().map(|f| {
             let c = f.complexity;
@@ -169,17 +213,11 @@ impl Campaign {
 
     /// Runs of one team, optionally on one field.
     fn group<'a>(&self, results: &'a Results, team: usize, field: Option<usize>) -> Vec<&'a RunOutcome> {
-        results
-            .runs
-            .iter()
-            .filter(|r| r.key.team == team && field.is_none_or(|f| r.key.field == f))
-            .map(|r| &r.outcome)
-            .collect()
+        results.runs.iter().filter(|r| r.key.team == team && field.is_none_or(|f| r.key.field == f)).map(|r| &r.outcome).collect()
     }
 
     fn summary_csv(&self, results: &Results) -> Result<Vec<u8>> {
-        let header =
-            ["field", "team", "team_name", "metric", "runs", "n", "mean", "std", "ci95_low", "ci95_high"];
+        let header = ["field", "team", "team_name", "metric", "runs", "n", "mean", "std", "ci95_low", "ci95_high"];
         let mut rows = Vec::new();
         for (t, team) in self.file.scenario.teams.iter().enumerate() {
             let scopes = std::iter::once(None).chain((0..self.fields.len()).map(Some));
@@ -403,7 +441,11 @@ impl Campaign {
         if !results.failed.is_empty() {
             let _ = writeln!(out, "{} runs failed (a panic); their keys and seeds are in manifest.json:", results.failed.len());
             for f in results.failed.iter().take(5) {
-                let _ = writeln!(out, "  field {} goal {} run {} team {}, seed {}: {}", f.key.field, f.key.goal, f.key.run, f.key.team, f.seed, f.message);
+                let _ = writeln!(
+                    out,
+                    "  field {} goal {} run {} team {}, seed {}: {}",
+                    f.key.field, f.key.goal, f.key.run, f.key.team, f.seed, f.message
+                );
             }
         }
         let _ = writeln!(
@@ -418,8 +460,7 @@ impl Campaign {
                 Summary::of(&g.iter().filter_map(|o| metric(o)).collect::<Vec<_>>())
             };
             let found = g.iter().filter(|o| o.first_discovery_step.is_some()).count();
-            let disc = stat("first_discovery_step")
-                .map_or("-".into(), |d| format!("{:.1} ({:.1}) [{found}/{}]", d.mean, d.std, g.len()));
+            let disc = stat("first_discovery_step").map_or("-".into(), |d| format!("{:.1} ({:.1}) [{found}/{}]", d.mean, d.std, g.len()));
             let mean = |name: &str| stat(name).map_or(f64::NAN, |d| d.mean);
             let _ = writeln!(
                 out,
@@ -497,8 +538,7 @@ pub struct Correlation {
 /// Writes every output file of a campaign into `dir` (created if needed).
 pub fn write_results(campaign: &Campaign, results: &Results, dir: &Path, shards: &[Shard]) -> Result<()> {
     let fields_dir = dir.join("fields");
-    std::fs::create_dir_all(&fields_dir)
-        .map_err(|e| Error::internal(format!("{}: cannot create: {e}", fields_dir.display())))?;
+    std::fs::create_dir_all(&fields_dir).map_err(|e| Error::internal(format!("{}: cannot create: {e}", fields_dir.display())))?;
     for f in &campaign.fields {
         files::save(&f.map, &fields_dir.join(format!("field_{:04}.ron", f.index)))?;
     }

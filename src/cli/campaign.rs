@@ -265,7 +265,10 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
         started.elapsed().as_secs_f64()
     );
     if !claims.is_empty() {
-        let _ = writeln!(index, "## Beside the dissertation\n\n| scene | claim | dissertation | usar | difference |\n| --- | --- | --- | --- | --- |\n{claims}");
+        let _ = writeln!(
+            index,
+            "## Beside the dissertation\n\n| scene | claim | dissertation | usar | difference |\n| --- | --- | --- | --- | --- |\n{claims}"
+        );
     }
     write_atomically(&args.out.join("timings.csv"), timings.as_bytes())?;
     write_atomically(&args.out.join("report.md"), index.as_bytes())?;

@@ -119,7 +119,11 @@ fn describe(field: &FieldMap) -> String {
 }
 
 fn parse_ints<const N: usize>(s: &str) -> std::result::Result<[i64; N], String> {
-    let parts: Vec<i64> = s.split(',').map(|v| v.trim().parse::<i64>()).collect::<std::result::Result<_, _>>().map_err(|_| format!("'{s}' is not {N} whole numbers separated by commas"))?;
+    let parts: Vec<i64> = s
+        .split(',')
+        .map(|v| v.trim().parse::<i64>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|_| format!("'{s}' is not {N} whole numbers separated by commas"))?;
     let n = parts.len();
     let array: [i64; N] = parts.try_into().map_err(|_| format!("'{s}': {n} numbers, {N} expected"))?;
     if array.iter().any(|&v| v < 0) {

@@ -82,10 +82,7 @@ fn bounding_box(image: &[bool], width: usize, height: usize) -> Option<(usize, u
 
 /// 1, √2, 2, 2√2, 4, … rounded to whole cells, up to `largest`.
 fn size_series(largest: usize) -> Vec<usize> {
-    let mut sizes: Vec<usize> = (0..)
-        .map(|k| (2f64.powf(k as f64 / 2.0)).round() as usize)
-        .take_while(|&s| s <= largest)
-        .collect();
+    let mut sizes: Vec<usize> = (0..).map(|k| (2f64.powf(k as f64 / 2.0)).round() as usize).take_while(|&s| s <= largest).collect();
     sizes.dedup();
     sizes
 }

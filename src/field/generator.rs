@@ -46,10 +46,7 @@ impl GeneratorParams {
             return Err(Error::input(format!("field size {}x{}: both sides must be at least 1", self.width, self.height)));
         }
         if self.width < 4 || self.height < 4 {
-            return Err(Error::input(format!(
-                "field size {}x{}: a 2x2 victim needs a field of at least 4x4",
-                self.width, self.height
-            )));
+            return Err(Error::input(format!("field size {}x{}: a 2x2 victim needs a field of at least 4x4", self.width, self.height)));
         }
         let max = max_victims(self.width, self.height);
         if self.victims == 0 || self.victims > max {
@@ -121,16 +118,12 @@ fn generate_once(params: &GeneratorParams, seed: u64) -> Result<FieldMap> {
 /// one victim when a field is stored as an image).
 fn place_victims(field: &mut FieldMap, count: u32, rng: &mut SimRng) -> Result<()> {
     let (w, h) = (field.width() as i32, field.height() as i32);
-    let candidates: Vec<Pos> =
-        (0..h - 1).flat_map(|y| (0..w - 1).map(move |x| IVec2::new(x, y))).filter(|p| p.x.max(p.y) > 2).collect();
+    let candidates: Vec<Pos> = (0..h - 1).flat_map(|y| (0..w - 1).map(move |x| IVec2::new(x, y))).filter(|p| p.x.max(p.y) > 2).collect();
     let mut placed: Vec<Pos> = Vec::new();
     for _ in 0..count {
-        let free: Vec<Pos> =
-            candidates.iter().copied().filter(|c| placed.iter().all(|p| (*c - *p).abs().max_element() > 2)).collect();
+        let free: Vec<Pos> = candidates.iter().copied().filter(|c| placed.iter().all(|p| (*c - *p).abs().max_element() > 2)).collect();
         if free.is_empty() {
-            return Err(Error::input(format!(
-                "{count} separate 2x2 victims do not fit in a {w}x{h} field away from the entrance"
-            )));
+            return Err(Error::input(format!("{count} separate 2x2 victims do not fit in a {w}x{h} field away from the entrance")));
         }
         placed.push(free[rng.random_range(0..free.len() as u32) as usize]);
     }
@@ -169,9 +162,8 @@ pub fn place_on_rubble(field: &mut FieldMap, count: usize, seed: u64) -> Result<
     let reachable_count = reachable.iter().filter(|&&r| r).count();
     let rubble = |p: Pos| field.kind(p) == Some(CellKind::Obstacle);
     let floor = |p: Pos| field.index(p).is_some_and(|i| reachable[i]) && p != field.entrance();
-    let touched = |sw: Pos| {
-        victim_cells(sw).iter().any(|&c| NEIGHBOURS_8.iter().any(|&d| field.index(c + d).is_some_and(|i| reachable[i])))
-    };
+    let touched =
+        |sw: Pos| victim_cells(sw).iter().any(|&c| NEIGHBOURS_8.iter().any(|&d| field.index(c + d).is_some_and(|i| reachable[i])));
     let (w, h) = (field.width() as i32, field.height() as i32);
     let blocks = || (0..h - 1).flat_map(|y| (0..w - 1).map(move |x| IVec2::new(x, y))).filter(|p| p.x.max(p.y) > 2);
     let mut candidates: Vec<Pos> = blocks().filter(|&p| victim_cells(p).iter().all(|&c| rubble(c)) && touched(p)).collect();

@@ -109,10 +109,7 @@ impl FieldMap {
             }
         }
         if self.kind(self.entrance) != Some(CellKind::Free) {
-            return Err(Error::input(format!(
-                "entrance ({}, {}) is not a free cell inside the field",
-                self.entrance.x, self.entrance.y
-            )));
+            return Err(Error::input(format!("entrance ({}, {}) is not a free cell inside the field", self.entrance.x, self.entrance.y)));
         }
         Ok(())
     }

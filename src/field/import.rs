@@ -118,10 +118,7 @@ impl Raster {
 
     fn crop(self, (x0, y0, w, h): (u32, u32, u32, u32)) -> Result<Self> {
         if w == 0 || h == 0 || x0.checked_add(w).is_none_or(|e| e > self.width) || y0.checked_add(h).is_none_or(|e| e > self.height) {
-            return Err(Error::input(format!(
-                "crop ({x0}, {y0}, {w}, {h}) does not fit in the {}x{} map",
-                self.width, self.height
-            )));
+            return Err(Error::input(format!("crop ({x0}, {y0}, {w}, {h}) does not fit in the {}x{} map", self.width, self.height)));
         }
         let kinds = (y0..y0 + h).flat_map(|y| (x0..x0 + w).map(move |x| (x, y))).map(|(x, y)| self.kind(x, y)).collect();
         let entrance = self.entrance.map(|e| e - IVec2::new(x0 as i32, y0 as i32));

@@ -265,14 +265,9 @@ impl Field {
 
 /// Spawns the cell and victim entities of `map` and the [`Field`] index over them.
 pub fn spawn_field(world: &mut World, map: Arc<FieldMap>) {
-    let cells: Vec<Entity> =
-        world.spawn_batch((0..map.cell_count()).map(|i| Cell { pos: map.pos(i), kind: map.kinds()[i] })).collect();
-    let victims: Vec<Entity> = map
-        .victims()
-        .iter()
-        .enumerate()
-        .map(|(index, &pos)| world.spawn((Victim { index, pos }, Discovered::default())).id())
-        .collect();
+    let cells: Vec<Entity> = world.spawn_batch((0..map.cell_count()).map(|i| Cell { pos: map.pos(i), kind: map.kinds()[i] })).collect();
+    let victims: Vec<Entity> =
+        map.victims().iter().enumerate().map(|(index, &pos)| world.spawn((Victim { index, pos }, Discovered::default())).id()).collect();
     let stride = map.width() as usize + 2;
     let padded = stride * (map.height() as usize + 2);
     let slot = |p: Pos| (p.y as usize + 1) * stride + p.x as usize + 1;

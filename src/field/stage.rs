@@ -76,11 +76,7 @@ floorplan
     );
     for (k, &v) in field.victims().iter().enumerate() {
         let (x, y) = centre(v);
-        world.push_str(&format!(
-            "victim( name \"victim{k}\" pose [{:.2} {:.2} 0 0] )\n",
-            x + CELL_SIZE_M / 2.0,
-            y + CELL_SIZE_M / 2.0
-        ));
+        world.push_str(&format!("victim( name \"victim{k}\" pose [{:.2} {:.2} 0 0] )\n", x + CELL_SIZE_M / 2.0, y + CELL_SIZE_M / 2.0));
     }
     let (ex, ey) = centre(field.entrance());
     for i in 0..agents {

@@ -120,8 +120,7 @@ fn cell_colours(live: &mut Live) -> Vec<u8> {
     let map = live.map.clone();
     let (w, h) = (map.width() as i32, map.height() as i32);
     let world = live.sim.world_mut();
-    let found: Vec<(Pos, bool)> =
-        world.query::<(&Victim, &Discovered)>().iter(world).map(|(v, d)| (v.pos, d.0.is_some())).collect();
+    let found: Vec<(Pos, bool)> = world.query::<(&Victim, &Discovered)>().iter(world).map(|(v, d)| (v.pos, d.0.is_some())).collect();
     let leds: Vec<(u16, Led, Entity)> = world.query::<(Entity, &Agent, &Led)>().iter(world).map(|(e, a, l)| (a.id, *l, e)).collect();
     let field = world.resource::<Field>();
     let max_visits = (0..map.cell_count()).map(|i| field.visits(map.pos(i))).max().unwrap_or(1).max(1);

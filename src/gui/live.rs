@@ -11,11 +11,11 @@ use crate::error::Result;
 use crate::field::{FieldMap, GeneratorParams, files, generate};
 use crate::memory::{ErrorModels, MemoryMode, Odometry};
 use crate::metrics::RunMetrics;
-use crate::rng::{derive_seed, stream};
-use crate::scenario::{FieldSource, Scenario, ScenarioFile, Team};
 use crate::metrics::StopRule;
-use crate::run::{RunConfig, Sim};
 use crate::performance::Performance;
+use crate::rng::{derive_seed, stream};
+use crate::run::{RunConfig, Sim};
+use crate::scenario::{FieldSource, Scenario, ScenarioFile, Team};
 use crate::strategy::Algorithm;
 
 /// Everything the side panel can set: one field, one team, the error models, the rules.

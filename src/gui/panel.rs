@@ -4,18 +4,18 @@
 use std::path::PathBuf;
 
 use bevy::prelude::*;
-use bevy_egui::egui::{self, LayerId, Ui, UiBuilder};
 use bevy_egui::EguiContexts;
+use bevy_egui::egui::{self, LayerId, Ui, UiBuilder};
 use egui_plot::{Line, Plot, PlotPoints};
 
 use super::live::Live;
 use crate::agent::{AgentState, BelievedPose, Led, Pose, StepsTaken};
 use crate::field::Field;
 use crate::memory::MemoryMode;
-use crate::metrics::{RunMetrics, STEP_SECONDS};
-use crate::scenario::ScenarioFile;
 use crate::metrics::StopRule;
+use crate::metrics::{RunMetrics, STEP_SECONDS};
 use crate::performance::Performance;
+use crate::scenario::ScenarioFile;
 use crate::strategy::Algorithm;
 use crate::strategy::daea::Daea;
 use crate::strategy::edaea::Edaea;
@@ -99,12 +99,15 @@ fn scenario_section(ui: &mut Ui, live: &mut Live) {
             }
             if ui.button("Save settings as RON").clicked() {
                 let text = ron::ser::to_string_pretty(&live.settings.to_scenario(), ron::ser::PrettyConfig::new().struct_names(true));
-                live.message = Some(match text.map_err(|e| e.to_string()).and_then(|t| {
-                    crate::error::write_atomically(std::path::Path::new(&path), t.as_bytes()).map_err(|e| e.to_string())
-                }) {
-                    Ok(()) => format!("saved {path}"),
-                    Err(e) => e,
-                });
+                live.message = Some(
+                    match text
+                        .map_err(|e| e.to_string())
+                        .and_then(|t| crate::error::write_atomically(std::path::Path::new(&path), t.as_bytes()).map_err(|e| e.to_string()))
+                    {
+                        Ok(()) => format!("saved {path}"),
+                        Err(e) => e,
+                    },
+                );
             }
         });
         ui.data_mut(|d| d.insert_temp(id, path));
@@ -336,13 +339,9 @@ fn charts(ui: &mut Ui, live: &Live) {
         let u: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.effectiveness]).collect();
         let r: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.reward_per_step]).collect();
         ui.label("team mean U (eq 4.9) and reward per step (eq 5.1)");
-        Plot::new("effectiveness")
-            .height(90.0)
-            .include_y(0.0)
-            .include_y(1.0)
-            .show(ui, |p| {
-                p.line(Line::new("U", u));
-                p.line(Line::new("reward/step", r));
-            });
+        Plot::new("effectiveness").height(90.0).include_y(0.0).include_y(1.0).show(ui, |p| {
+            p.line(Line::new("U", u));
+            p.line(Line::new("reward/step", r));
+        });
     });
 }

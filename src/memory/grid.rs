@@ -298,8 +298,7 @@ impl MemoryGrid {
     /// Known free and never visited or next to an unknown cell: still to be stood on or
     /// looked past before the memory is complete.
     pub fn is_unresolved(&self, p: Pos) -> bool {
-        self.index(p)
-            .is_some_and(|i| self.occupancy[i] == FREE && (self.visits[i] == 0 || self.unknown_around[i] > 0))
+        self.index(p).is_some_and(|i| self.occupancy[i] == FREE && (self.visits[i] == 0 || self.unknown_around[i] > 0))
     }
 
     /// The unresolved status of cell `i` (see [`Self::is_unresolved`]).
@@ -367,9 +366,7 @@ impl MemoryGrid {
             let base = at.y as isize * self.width as isize + at.x as isize;
             let w = self.width as isize;
             let same = self.occupancy[base as usize] == FREE
-                && NEIGHBOURS_8.iter().zip(&sensed).all(|(d, &v)| {
-                    self.occupancy[(base + d.y as isize * w + d.x as isize) as usize] == v
-                });
+                && NEIGHBOURS_8.iter().zip(&sensed).all(|(d, &v)| self.occupancy[(base + d.y as isize * w + d.x as isize) as usize] == v);
             if same {
                 return;
             }

@@ -11,10 +11,10 @@ use bevy::prelude::*;
 pub use outcome::{COVERAGE_MILESTONES, RunOutcome};
 
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Pose, StepsTaken};
-use crate::performance::Performance;
 use crate::field::{Discovered, Discovery, Field};
 use crate::mother::Mother;
 use crate::performance::Effectiveness;
+use crate::performance::Performance;
 use crate::schedule::{ClearSet, RecordSet, RunClock, SimReset, SimStep, StepSet, StopReason};
 
 pub use rules::{RunRules, StopRule};
@@ -152,8 +152,7 @@ fn check_stop(
     let reason = match rules.stop {
         StopRule::FirstVictim => (metrics.discovered >= 1).then_some(StopReason::FirstVictim),
         StopRule::AllVictims => (victims > 0 && metrics.discovered == victims).then_some(StopReason::AllVictims),
-        StopRule::Coverage(f) => (metrics.covered as f64 >= (f * field.reachable_count() as f64).ceil())
-            .then_some(StopReason::Coverage),
+        StopRule::Coverage(f) => (metrics.covered as f64 >= (f * field.reachable_count() as f64).ceil()).then_some(StopReason::Coverage),
         StopRule::TeamDone | StopRule::MaxSteps => None,
     };
     let reason = reason.or_else(|| team_done().then_some(StopReason::TeamDone));

@@ -5,12 +5,12 @@ use serde::{Deserialize, Serialize};
 
 use super::{CELL_AREA_M2, RunMetrics, STEP_SECONDS};
 use crate::agent::{Agent, BelievedPose, Pose, StepsTaken};
-use crate::performance::Performance;
-use crate::strategy::edaea::Edaea;
 use crate::field::{Discovered, Field, Victim};
 use crate::memory::{ErrorModels, KidnapLog};
 use crate::mother::{GlobalMap, Mother, team_reports};
+use crate::performance::Performance;
 use crate::schedule::{RunClock, StopReason};
+use crate::strategy::edaea::Edaea;
 
 /// Coverage fractions whose first step is reported (SPEC §8).
 pub const COVERAGE_MILESTONES: [f64; 5] = [0.5, 0.6, 0.9, 0.95, 1.0];
@@ -81,11 +81,8 @@ impl RunOutcome {
         let tna: usize = world.query::<&Mother>().iter(world).map(|m| m.team.len()).sum();
         let field = world.resource::<Field>();
         let reachable_cells = field.reachable_count();
-        let mut victims: Vec<(usize, Option<u64>)> = world
-            .query::<(&Victim, &Discovered)>()
-            .iter(world)
-            .map(|(v, d)| (v.index, d.0.map(|d| d.step)))
-            .collect();
+        let mut victims: Vec<(usize, Option<u64>)> =
+            world.query::<(&Victim, &Discovered)>().iter(world).map(|(v, d)| (v.index, d.0.map(|d| d.step))).collect();
         victims.sort_unstable_by_key(|v| v.0);
         let mut agents: Vec<AgentEnd> = world
             .query::<(&Agent, &StepsTaken, &Performance, &Pose, &BelievedPose, Option<&Edaea>)>()
@@ -110,10 +107,7 @@ impl RunOutcome {
             visit_histogram.resize(visit_histogram.len().max(h.len()), 0);
             visit_histogram.iter_mut().zip(&h).for_each(|(t, x)| *t += x);
         }
-        let frontier_reach = agents
-            .iter()
-            .filter_map(|a| a.reach)
-            .reduce(|x, y| (x.0 + y.0, x.1 + y.1));
+        let frontier_reach = agents.iter().filter_map(|a| a.reach).reduce(|x, y| (x.0 + y.0, x.1 + y.1));
         let performance_trace = {
             let mut t: Vec<_> = agents.iter().flat_map(|a| a.performance.trace.iter().map(|&(s, u, r)| (s, a.id, u, r))).collect();
             t.sort_unstable_by_key(|x| (x.0, x.1));

@@ -42,9 +42,7 @@ impl StopRule {
 
     pub fn validate(&self) -> Result<()> {
         match *self {
-            Self::Coverage(f) if !(f > 0.0 && f <= 1.0) => {
-                Err(Error::input(format!("coverage stop fraction {f} must be in (0, 1]")))
-            }
+            Self::Coverage(f) if !(f > 0.0 && f <= 1.0) => Err(Error::input(format!("coverage stop fraction {f} must be in (0, 1]"))),
             _ => Ok(()),
         }
     }

@@ -115,7 +115,7 @@ impl GlobalMap {
 
     /// Writes what the map decides (free, rubble, unknown) as a ROS map_server map (what a
     /// rescue team would load).
-    pub fn write_ros(&self, path: &std::path::Path) -> crate::Result<()> {
+    pub fn write_ros(&self, path: &std::path::Path) -> crate::error::Result<()> {
         crate::field::ros::write_grid(self.width as u32, self.height as u32, |p| self.belief(p), path, "")
     }
 

@@ -125,8 +125,7 @@ fn receive(
     if !dispatching.redispatch || !look || !agents.iter().any(|(_, _, s, _, r)| waiting(*s, r)) {
         return;
     }
-    let mut claimed: Vec<Frame> =
-        agents.iter().filter(|(_, _, s, _, _)| s.is_in_field()).filter_map(|(.., r)| r.claim).collect();
+    let mut claimed: Vec<Frame> = agents.iter().filter(|(_, _, s, _, _)| s.is_in_field()).filter_map(|(.., r)| r.claim).collect();
     let (w, h) = (field.map().width(), field.map().height());
     if delivered || topology.graph.node_count() == 0 {
         *topology = Topology::extract(w, h, |p| global.belief(p) == Some(true));

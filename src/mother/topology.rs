@@ -86,13 +86,23 @@ impl Topology {
         let skeleton = thin(&mask);
         let doors: Vec<Door> = critical_points(&mask, &skeleton, &clearance)
             .into_iter()
-            .map(|c| Door { at: c, clearance: clearance[mask.index(c).unwrap()], line: critical_line(&mask, c, basis[mask.index(c).unwrap()]) })
+            .map(|c| Door {
+                at: c,
+                clearance: clearance[mask.index(c).unwrap()],
+                line: critical_line(&mask, c, basis[mask.index(c).unwrap()]),
+            })
             .collect();
         let mut cut = Mask { width: mask.width, height: mask.height, cells: vec![false; mask.cells.len()] };
         for p in doors.iter().flat_map(|door| &door.line) {
             cut.cells[mask.index(*p).unwrap()] = true;
         }
-        let mut topology = Self { width: mask.width, height: mask.height, region: vec![None; mask.cells.len()], skeleton: Vec::new(), graph: UnGraph::default() };
+        let mut topology = Self {
+            width: mask.width,
+            height: mask.height,
+            region: vec![None; mask.cells.len()],
+            skeleton: Vec::new(),
+            graph: UnGraph::default(),
+        };
         topology.label(&mask, &cut);
         for door in doors {
             let mut beside: Vec<NodeIndex> = door
@@ -241,8 +251,16 @@ fn clearance(mask: &Mask) -> (Vec<f32>, Vec<Pos>) {
 fn thin(mask: &Mask) -> Mask {
     let mut skeleton = Mask { width: mask.width, height: mask.height, cells: mask.cells.clone() };
     // P2 … P9 clockwise from north (y grows upward; the order only has to go round).
-    const RING: [Pos; 8] =
-        [Pos::new(0, 1), Pos::new(1, 1), Pos::new(1, 0), Pos::new(1, -1), Pos::new(0, -1), Pos::new(-1, -1), Pos::new(-1, 0), Pos::new(-1, 1)];
+    const RING: [Pos; 8] = [
+        Pos::new(0, 1),
+        Pos::new(1, 1),
+        Pos::new(1, 0),
+        Pos::new(1, -1),
+        Pos::new(0, -1),
+        Pos::new(-1, -1),
+        Pos::new(-1, 0),
+        Pos::new(-1, 1),
+    ];
     loop {
         let mut changed = false;
         for pass in 0..2 {

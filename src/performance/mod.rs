@@ -90,7 +90,16 @@ impl Performance {
     /// After the moves (the metrics' Record system calls this for every agent): an arrival
     /// counts as a visit of the believed cell `here`, and a step spent in the field is scored
     /// by eq 4.9 and rewarded by eq 5.1; at a `trace` step the account is sampled at `now`.
-    pub(crate) fn track(&mut self, e: &Effectiveness, frame: (u32, u32), here: Pos, arrived: bool, taken: u32, done: bool, trace: Option<u64>) {
+    pub(crate) fn track(
+        &mut self,
+        e: &Effectiveness,
+        frame: (u32, u32),
+        here: Pos,
+        arrived: bool,
+        taken: u32,
+        done: bool,
+        trace: Option<u64>,
+    ) {
         self.counts.fit(frame.0, frame.1);
         if arrived && let Some(c) = self.counts.get_mut(here) {
             *c = c.saturating_add(1);

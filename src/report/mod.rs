@@ -54,7 +54,8 @@ fn coverage_over_time(campaign: &Campaign, results: &Results) -> Vec<Series> {
         .enumerate()
         .filter_map(|(t, team)| {
             let runs: Vec<_> = team_runs(results, t).filter(|r| !r.outcome.coverage_trace.is_empty()).collect();
-            let steps: Vec<u64> = runs.iter().max_by_key(|r| r.outcome.coverage_trace.len())?.outcome.coverage_trace.iter().map(|s| s.0).collect();
+            let steps: Vec<u64> =
+                runs.iter().max_by_key(|r| r.outcome.coverage_trace.len())?.outcome.coverage_trace.iter().map(|s| s.0).collect();
             let points = steps
                 .iter()
                 .enumerate()
@@ -124,7 +125,10 @@ pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Resul
         }
         md.push('\n');
     }
-    let _ = writeln!(md, "## Teams\n\n| team | runs | found | first discovery mean (sd) | 95 % CI | steps | coverage | reward/step |\n| --- | --- | --- | --- | --- | --- | --- | --- |");
+    let _ = writeln!(
+        md,
+        "## Teams\n\n| team | runs | found | first discovery mean (sd) | 95 % CI | steps | coverage | reward/step |\n| --- | --- | --- | --- | --- | --- | --- | --- |"
+    );
     for (t, team) in s.teams.iter().enumerate() {
         let runs: Vec<_> = team_runs(results, t).collect();
         let disc: Vec<f64> = runs.iter().filter_map(|r| r.outcome.first_discovery_step.map(|x| x as f64)).collect();
@@ -152,44 +156,99 @@ pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Resul
             let points = campaign
                 .fields
                 .iter()
-                .map(|f| (f.complexity.fdp, predicted(DISSERTATION_W, psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp_2d)), 0.0))
+                .map(|f| {
+                    (f.complexity.fdp, predicted(DISSERTATION_W, psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp_2d)), 0.0)
+                })
                 .collect();
             series.push(Series { name: "BRW benchmark, W = (64, 42)".into(), points });
         }
-        draw(&Figure { title: &format!("{}: first discovery against FDP", s.name), x_label: "FDP (box-counting fractal dimension of the pathways)", y_label: "time steps to the first victim (mean ± sd, log)", style: Style::ErrorBars, series: &series }, &plots.join("discovery_vs_fdp"))?;
-        let _ = writeln!(md, "## First discovery against FDP\n\nEach point is one field's mean over its runs, with ±1 standard deviation.\n\n![first discovery against FDP](plots/discovery_vs_fdp.png)\n");
+        draw(
+            &Figure {
+                title: &format!("{}: first discovery against FDP", s.name),
+                x_label: "FDP (box-counting fractal dimension of the pathways)",
+                y_label: "time steps to the first victim (mean ± sd, log)",
+                style: Style::ErrorBars,
+                series: &series,
+            },
+            &plots.join("discovery_vs_fdp"),
+        )?;
+        let _ = writeln!(
+            md,
+            "## First discovery against FDP\n\nEach point is one field's mean over its runs, with ±1 standard deviation.\n\n![first discovery against FDP](plots/discovery_vs_fdp.png)\n"
+        );
     }
     let coverage = coverage_over_time(campaign, results);
     if !coverage.is_empty() {
-        draw(&Figure { title: &format!("{}: coverage over time", s.name), x_label: "time step", y_label: "reachable cells stood on (%)", style: Style::Lines, series: &coverage }, &plots.join("coverage"))?;
-        let _ = writeln!(md, "## Coverage over time\n\nMean over the runs; a run that has ended counts with its final coverage.\n\n![coverage over time](plots/coverage.png)\n");
+        draw(
+            &Figure {
+                title: &format!("{}: coverage over time", s.name),
+                x_label: "time step",
+                y_label: "reachable cells stood on (%)",
+                style: Style::Lines,
+                series: &coverage,
+            },
+            &plots.join("coverage"),
+        )?;
+        let _ = writeln!(
+            md,
+            "## Coverage over time\n\nMean over the runs; a run that has ended counts with its final coverage.\n\n![coverage over time](plots/coverage.png)\n"
+        );
     }
     let pmf = pmf(campaign, results);
     if pmf.iter().any(|p| p.points.len() > 1) {
-        draw(&Figure { title: &format!("{}: probability of a new cell per slot (eq 3.5)", s.name), x_label: "time step (end of slot)", y_label: "new cells per agent-step", style: Style::Lines, series: &pmf }, &plots.join("pmf"))?;
+        draw(
+            &Figure {
+                title: &format!("{}: probability of a new cell per slot (eq 3.5)", s.name),
+                x_label: "time step (end of slot)",
+                y_label: "new cells per agent-step",
+                style: Style::Lines,
+                series: &pmf,
+            },
+            &plots.join("pmf"),
+        )?;
         let _ = writeln!(md, "## New-cell pmf (eq 3.5)\n\n![pmf](plots/pmf.png)\n");
     }
     let corr = campaign.correlations(results);
     if !corr.is_empty() {
-        let _ = writeln!(md, "## Mean first discovery per field against complexity\n\n| team | index | Pearson r | p | fields |\n| --- | --- | --- | --- | --- |");
+        let _ = writeln!(
+            md,
+            "## Mean first discovery per field against complexity\n\n| team | index | Pearson r | p | fields |\n| --- | --- | --- | --- | --- |"
+        );
         for c in corr {
-            let _ = writeln!(md, "| {} | {} | {:+.3} | {:.2e} | {} |", s.teams[c.team].label(), c.against.to_uppercase(), c.r, c.p, c.fields);
+            let _ =
+                writeln!(md, "| {} | {} | {:+.3} | {:.2e} | {} |", s.teams[c.team].label(), c.against.to_uppercase(), c.r, c.p, c.fields);
         }
         md.push('\n');
     }
     let (all, within): (Vec<_>, Vec<_>) = campaign.comparisons(results).into_iter().partition(|c| c.group.is_none());
     let row = |c: &crate::campaign::Comparison| {
-        format!("| {} | {} | {:.1} | {:.1} | {:.3} | {:+.2} | {:.0} | {:.2e} |", s.teams[c.a].label(), s.teams[c.b].label(), c.mean_a, c.mean_b, c.mean_a / c.mean_b, c.t, c.df, c.p)
+        format!(
+            "| {} | {} | {:.1} | {:.1} | {:.3} | {:+.2} | {:.0} | {:.2e} |",
+            s.teams[c.a].label(),
+            s.teams[c.b].label(),
+            c.mean_a,
+            c.mean_b,
+            c.mean_a / c.mean_b,
+            c.t,
+            c.df,
+            c.p
+        )
     };
     if !all.is_empty() {
-        let _ = writeln!(md, "## Teams compared (Welch's t-test on the first-discovery step)\n\n| team A | team B | mean A | mean B | A / B | t | df | p |\n| --- | --- | --- | --- | --- | --- | --- | --- |");
+        let _ = writeln!(
+            md,
+            "## Teams compared (Welch's t-test on the first-discovery step)\n\n| team A | team B | mean A | mean B | A / B | t | df | p |\n| --- | --- | --- | --- | --- | --- | --- | --- |"
+        );
         for c in &all {
             let _ = writeln!(md, "{}", row(c));
         }
         md.push('\n');
     }
     if !within.is_empty() {
-        let _ = writeln!(md, "## Teams compared within each field group\n\n| fields | team A | team B | mean A | mean B | A / B | t | df | p |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+        let _ = writeln!(
+            md,
+            "## Teams compared within each field group\n\n| fields | team A | team B | mean A | mean B | A / B | t | df | p |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+        );
         for c in &within {
             let g = c.group.expect("within a group");
             let _ = writeln!(md, "| {} {}", describe_group(&s.fields[g], g), row(c));

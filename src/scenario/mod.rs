@@ -130,15 +130,9 @@ impl FieldSource {
 
     pub fn generator_params(&self) -> Option<GeneratorParams> {
         match *self {
-            Self::Generate { size, victims, generators, stop, fdp_band, max_attempts, .. } => Some(GeneratorParams {
-                width: size.0,
-                height: size.1,
-                victims,
-                generators,
-                stop,
-                fdp_band,
-                max_attempts,
-            }),
+            Self::Generate { size, victims, generators, stop, fdp_band, max_attempts, .. } => {
+                Some(GeneratorParams { width: size.0, height: size.1, victims, generators, stop, fdp_band, max_attempts })
+            }
             Self::File(_) | Self::Import { .. } => None,
         }
     }

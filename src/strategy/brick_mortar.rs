@@ -101,9 +101,8 @@ fn decide(
         let explored = |p: Pos| memory.is_accessible(p) && memory.visits(p) > 0;
         let unexplored = |p: Pos| memory.is_accessible(p) && memory.visits(p) == 0;
         let rng = &mut a.rng.rng;
-        let mut walk = |through: &dyn Fn(Pos) -> bool| {
-            search.nearest(memory, here, Moves::FOUR, through, unexplored, None, rng).map(|r| r.first)
-        };
+        let mut walk =
+            |through: &dyn Fn(Pos) -> bool| search.nearest(memory, here, Moves::FOUR, through, unexplored, None, rng).map(|r| r.first);
         // An agent that gave way onto one of its virtual walls may stand in a walled pocket:
         // it may then cross walls to get back to what is left. A trapped hybrid searches its
         // memory again only every `RETRY` steps (the search would find nothing most steps

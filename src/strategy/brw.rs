@@ -3,10 +3,10 @@
 
 use bevy::prelude::*;
 
+use super::Decider;
 use crate::agent::{AgentRng, AgentState, Intent, Pose, Window};
 use crate::brownian::Segment;
 use crate::field::{Field, NEIGHBOURS_4};
-use super::Decider;
 use crate::schedule::SimStep;
 
 pub(super) fn plugin(app: &mut App) {

@@ -23,9 +23,9 @@ use super::{Decider, Explorer};
 use crate::agent::terrain_free;
 use crate::field::{NEIGHBOURS_8, Pos};
 use crate::memory::{Memories, MemoryGrid, PathSearch};
-use crate::strategy::frontier::Frontier;
 use crate::performance::Performance;
 use crate::schedule::SimStep;
+use crate::strategy::frontier::Frontier;
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, decide.in_set(Decider::Daea));

@@ -45,13 +45,7 @@ pub struct Eant {
 
 impl Eant {
     pub fn new(id: u16) -> Self {
-        Self {
-            default_angle: DEFAULT_ANGLES[id as usize % 3],
-            np: 0,
-            chosen: [0; 8],
-            weights: [0.0; 8],
-            walk: Segment::default(),
-        }
+        Self { default_angle: DEFAULT_ANGLES[id as usize % 3], np: 0, chosen: [0; 8], weights: [0.0; 8], walk: Segment::default() }
     }
 
     /// eq 7.4: the EWMA of each free segment's share of the steps; the segment opposite the
@@ -81,12 +75,7 @@ impl Eant {
     }
 }
 
-fn decide(
-    params: Res<StrategyParams>,
-    field: Res<Field>,
-    memories: Res<Memories>,
-    mut agents: Query<(Explorer, &mut Eant)>,
-) {
+fn decide(params: Res<StrategyParams>, field: Res<Field>, memories: Res<Memories>, mut agents: Query<(Explorer, &mut Eant)>) {
     let params = &*params;
     let eight = Moves { eight: true, corner_cutting: params.corner_cutting };
     let cap = field.map().width().max(field.map().height());

@@ -28,8 +28,8 @@ use bevy::ecs::query::QueryData;
 use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Moves, Pose, Slip, StepsTaken, Waiting, Window};
 use crate::field::NEIGHBOURS_8;
 use crate::memory::{ErrorModels, Memories, MemoryGrid, MemoryMode, MemorySlot};
-use crate::rng::SimRng;
 use crate::memory::{Marks, Recall, slot_for};
+use crate::rng::SimRng;
 use crate::schedule::{BoardSet, SimReset, SimStep, StepSet};
 
 /// The strategies of a run's team (or every registered one, for the app), equipping the

@@ -86,7 +86,13 @@ impl Strategy for Builtin {
     }
 }
 
-const fn builtin(name: &'static str, cli_name: &'static str, memory: bool, build: fn(&mut App), equip: fn(u16, &mut EntityCommands)) -> Builtin {
+const fn builtin(
+    name: &'static str,
+    cli_name: &'static str,
+    memory: bool,
+    build: fn(&mut App),
+    equip: fn(u16, &mut EntityCommands),
+) -> Builtin {
     Builtin { name, cli_name, memory, own_memory: false, reports: false, build, equip }
 }
 
@@ -104,21 +110,39 @@ static BUILTINS: [Builtin; 11] = [
     builtin("Oracle", "oracle", false, oracle::plugin, |_, a| {
         a.insert(oracle::Oracle);
     }),
-    builtin("BrickMortar", "brick-mortar", true, |app| add_once(app, brick_mortar::plugin), |_, a| {
-        a.insert(brick_mortar::BrickMortar::default());
-    }),
-    builtin("HybridBrickMortar", "hybrid-brick-mortar", true, |app| add_once(app, brick_mortar::plugin), |_, a| {
-        a.insert(brick_mortar::BrickMortar { hybrid: true, ..default() });
-    }),
+    builtin(
+        "BrickMortar",
+        "brick-mortar",
+        true,
+        |app| add_once(app, brick_mortar::plugin),
+        |_, a| {
+            a.insert(brick_mortar::BrickMortar::default());
+        },
+    ),
+    builtin(
+        "HybridBrickMortar",
+        "hybrid-brick-mortar",
+        true,
+        |app| add_once(app, brick_mortar::plugin),
+        |_, a| {
+            a.insert(brick_mortar::BrickMortar { hybrid: true, ..default() });
+        },
+    ),
     builtin("Frontier", "frontier", true, frontier::plugin, |_, a| {
         a.insert(frontier::Frontier::default());
     }),
     builtin("Daea", "daea", true, daea::plugin, |_, a| {
         a.insert(daea::Daea::default());
     }),
-    builtin("Edaea", "edaea", true, |app| add_once(app, edaea::plugin), |_, a| {
-        a.insert(edaea::Edaea::default());
-    }),
+    builtin(
+        "Edaea",
+        "edaea",
+        true,
+        |app| add_once(app, edaea::plugin),
+        |_, a| {
+            a.insert(edaea::Edaea::default());
+        },
+    ),
     builtin("Eant", "eant", true, eant::plugin, |id, a| {
         a.insert(eant::Eant::new(id));
     }),
@@ -262,9 +286,8 @@ impl<'de> Deserialize<'de> for Algorithm {
 
         impl Named {
             fn lookup<E: de::Error>(name: &str) -> std::result::Result<Algorithm, E> {
-                Algorithm::find(|a| a.name() == name).ok_or_else(|| {
-                    E::custom(format!("unknown algorithm `{name}` (available: {})", Algorithm::names(|a| a.name())))
-                })
+                Algorithm::find(|a| a.name() == name)
+                    .ok_or_else(|| E::custom(format!("unknown algorithm `{name}` (available: {})", Algorithm::names(|a| a.name()))))
             }
         }
 

@@ -45,8 +45,7 @@ impl Belief {
     #[inline]
     fn slot(&self, p: Pos) -> Option<usize> {
         let d = p - self.centre;
-        (d.x.abs() <= self.radius && d.y.abs() <= self.radius)
-            .then(|| ((d.y + self.radius) * self.side() + d.x + self.radius) as usize)
+        (d.x.abs() <= self.radius && d.y.abs() <= self.radius).then(|| ((d.y + self.radius) * self.side() + d.x + self.radius) as usize)
     }
 
     #[inline]
@@ -82,11 +81,8 @@ impl Belief {
             }
             let s = self.cell(i);
             let open = open_at(s);
-            let landings: [(Pos, f64); 3] = if open(k) {
-                t.outcomes(k, open).map(|(j, q)| (s + NEIGHBOURS_8[j], q))
-            } else {
-                [(s, 1.0), (s, 0.0), (s, 0.0)]
-            };
+            let landings: [(Pos, f64); 3] =
+                if open(k) { t.outcomes(k, open).map(|(j, q)| (s + NEIGHBOURS_8[j], q)) } else { [(s, 1.0), (s, 0.0), (s, 0.0)] };
             for (to, q) in landings {
                 let d = to - moved.centre;
                 if q > 0.0 && d.x.abs() <= radius && d.y.abs() <= radius {

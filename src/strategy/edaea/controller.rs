@@ -66,7 +66,10 @@ pub struct Situation<'a> {
 pub enum Choice {
     Reward(usize),
     /// The first action of the chosen sequence, and whether its cell is a revisit.
-    Information { first: usize, revisit: bool },
+    Information {
+        first: usize,
+        revisit: bool,
+    },
     Frontier,
 }
 
@@ -154,9 +157,7 @@ impl Situation<'_> {
             return Choice::Reward(k);
         }
         match self.least_entropy(rng) {
-            Some((first, _)) => {
-                Choice::Information { first, revisit: !self.is_new(self.here + NEIGHBOURS_8[first]) }
-            }
+            Some((first, _)) => Choice::Information { first, revisit: !self.is_new(self.here + NEIGHBOURS_8[first]) },
             None => Choice::Frontier,
         }
     }

@@ -32,18 +32,12 @@ use super::{Decider, Explorer};
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Window, direction_of};
 use crate::field::{CellCode, Field, NEIGHBOURS_8, Pos};
 use crate::memory::{Memories, MemorySlot, OCCUPIED, PathSearch};
-use crate::strategy::frontier::Frontier;
 use crate::performance::FrameValues;
 use crate::schedule::{SenseSet, SimStep};
+use crate::strategy::frontier::Frontier;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(
-        SimStep,
-        (
-            localise.in_set(SenseSet::Localise),
-            decide.in_set(Decider::Edaea),
-        ),
-    );
+    app.add_systems(SimStep, (localise.in_set(SenseSet::Localise), decide.in_set(Decider::Edaea)));
 }
 
 /// EDAEA's mode of the latest decision.
@@ -94,16 +88,12 @@ impl Edaea {
 }
 
 /// What the filter reads and writes of an EDAEA agent.
-type Localising = (&'static MemorySlot, &'static Window, &'static AgentState, &'static Arrived, &'static mut BelievedPose, &'static mut Edaea);
+type Localising =
+    (&'static MemorySlot, &'static Window, &'static AgentState, &'static Arrived, &'static mut BelievedPose, &'static mut Edaea);
 
 /// Before the step's sensing is memorised: the Bayes filter follows the move dead reckoning
 /// recorded, corrects it by the window, and the agent books the arrival fractionally.
-fn localise(
-    field: Res<Field>,
-    params: Res<StrategyParams>,
-    mut memories: ResMut<Memories>,
-    mut agents: Query<Localising, With<Agent>>,
-) {
+fn localise(field: Res<Field>, params: Res<StrategyParams>, mut memories: ResMut<Memories>, mut agents: Query<Localising, With<Agent>>) {
     let params = &*params;
     let t = Transition { side: params.transition_side };
     let (w, h) = (field.map().width(), field.map().height());
@@ -161,12 +151,7 @@ fn localise(
     }
 }
 
-fn decide(
-    params: Res<StrategyParams>,
-    memories: Res<Memories>,
-    mut search: Local<PathSearch>,
-    mut agents: Query<(Explorer, &mut Edaea)>,
-) {
+fn decide(params: Res<StrategyParams>, memories: Res<Memories>, mut search: Local<PathSearch>, mut agents: Query<(Explorer, &mut Edaea)>) {
     let params = &*params;
     let moves = params.moves();
     for (mut a, mut e) in &mut agents {

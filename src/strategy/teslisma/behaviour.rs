@@ -50,9 +50,10 @@ fn teleport(sim: &mut Sim, id: u16, to: Pos) {
 fn is_chain(members: &[&Seen]) -> bool {
     let heads = members.iter().filter(|m| m.3.role == Role::Head).count();
     heads == 1
-        && members.iter().filter(|m| m.3.role != Role::Head).all(|m| {
-            m.3.ahead.and_then(|a| members.iter().find(|o| o.0 == a)).is_some_and(|o| (o.1 - m.1).abs().max_element() == 1)
-        })
+        && members
+            .iter()
+            .filter(|m| m.3.role != Role::Head)
+            .all(|m| m.3.ahead.and_then(|a| members.iter().find(|o| o.0 == a)).is_some_and(|o| (o.1 - m.1).abs().max_element() == 1))
 }
 
 /// The run ends with every cell covered, every agent back and its grid merged, and the
@@ -66,8 +67,6 @@ fn assert_done(sim: &mut Sim) {
     }
     assert_eq!(sim.world().resource::<GlobalMap>().visited_but_not_free(), 0);
 }
-
-
 
 /// An entrance room, and east of it a one-cell corridor to a dead end (north row first).
 const CORRIDOR: [&str; 4] = ["@@@@@@@@@@@@@@", "...@@@@@@@@@@@", "..............", "...@@@@@@@@@@@"];
@@ -278,7 +277,8 @@ fn a_kidnapped_filler_stops_mapping_follows_the_wall_and_relocalises_at_a_pebble
         let before = cells(&sim);
         while sim.world().resource::<KidnapLog>().lost(victim) && sim.steps() < now + 2000 {
             let now_cells = cells(&sim);
-            let diff: Vec<_> = (0..2500).filter(|&i| now_cells[i] != before[i]).map(|i| (i % 50, i / 50, before[i], now_cells[i])).take(5).collect();
+            let diff: Vec<_> =
+                (0..2500).filter(|&i| now_cells[i] != before[i]).map(|i| (i % 50, i / 50, before[i], now_cells[i])).take(5).collect();
             // (EDAEA's belief matching may still move a recorded visit, §5.7.)
             assert!(diff.is_empty(), "field {seed}: a lost agent senses nothing: {diff:?} at step {} of {now}", sim.steps());
             sim.step();

@@ -12,8 +12,8 @@ use bevy::prelude::*;
 use crate::strategy::StrategyParams;
 
 use super::{Role, Route, Teslisma, TeslismaParams};
-use crate::field::Pos;
 use crate::agent::AgentState;
+use crate::field::Pos;
 use crate::memory::frame::grown;
 use crate::memory::{Memories, MemoryGrid, MemorySlot, PathSearch};
 use crate::strategy::Explorer;
@@ -123,7 +123,11 @@ pub(super) fn act(
 /// After EDAEA has decided: a Filler it found done (its frame holds nothing more it can
 /// reach) must have explored over half of the frame, else the frame grows and it goes on;
 /// then enclosed cells are filled automatically and it walks home.
-pub(super) fn finish(params: Res<StrategyParams>, mut memories: ResMut<Memories>, mut agents: Query<(&MemorySlot, &mut AgentState, &Teslisma, &mut FillerState)>) {
+pub(super) fn finish(
+    params: Res<StrategyParams>,
+    mut memories: ResMut<Memories>,
+    mut agents: Query<(&MemorySlot, &mut AgentState, &Teslisma, &mut FillerState)>,
+) {
     let tp = &params.teslisma;
     for (slot, mut state, t, mut filler) in &mut agents {
         if t.role != Role::Filler || filler.phase != Phase::Filling || !matches!(*state, AgentState::Returning | AgentState::Finished) {
@@ -152,7 +156,6 @@ fn explored_share(memory: &MemoryGrid) -> f64 {
     let cells = ((end - lo).x * (end - lo).y) as f64;
     memory.frame_cells().filter(|&p| !memory.is_unknown(p)).count() as f64 / cells
 }
-
 
 #[cfg(test)]
 mod tests {

@@ -14,14 +14,14 @@
 //!   one or at a teammate ([`pebble`], §6.3.2); agents in radio range merge grids and
 //!   meeting Fillers negotiate Links ([`rf`], §6.3.1).
 
+#[cfg(test)]
+mod behaviour;
 pub mod chain;
 pub mod filler;
 pub mod pebble;
 mod reports;
 pub mod rf;
 pub mod wall;
-#[cfg(test)]
-mod behaviour;
 
 use bevy::prelude::*;
 use serde::{Deserialize, Serialize};

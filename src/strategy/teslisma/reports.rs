@@ -33,10 +33,7 @@ pub(super) fn deliver(
 
 /// Sent in again: the doors to pass (the next last), a frame to fill at the target, and
 /// EDAEA paused until it gets there.
-pub(super) fn obey(
-    mut orders: MessageReader<Orders>,
-    mut agents: Query<(&mut FillerState, &mut Route, &mut Docking, &mut Edaea)>,
-) {
+pub(super) fn obey(mut orders: MessageReader<Orders>, mut agents: Query<(&mut FillerState, &mut Route, &mut Docking, &mut Edaea)>) {
     for order in orders.read() {
         let Ok((mut filler, mut route, mut docking, mut e)) = agents.get_mut(order.agent) else { continue };
         *filler = FillerState { phase: Phase::Travelling(order.target), frame: Some(order.frame), ..default() };

@@ -23,7 +23,11 @@ fn in_range(a: Pos, b: Pos, range: u32) -> bool {
 /// Every pair of agents in the field within range merges grids, both ways (each takes what
 /// the other knew before this exchange). A Filler that has filled its frame automatically
 /// sends nothing: its filled-in rubble is a guess that would read as sensed.
-pub(super) fn merge(params: Res<StrategyParams>, mut memories: ResMut<Memories>, agents: Query<(&Pose, &MemorySlot, &AgentState, &FillerState)>) {
+pub(super) fn merge(
+    params: Res<StrategyParams>,
+    mut memories: ResMut<Memories>,
+    agents: Query<(&Pose, &MemorySlot, &AgentState, &FillerState)>,
+) {
     let range = params.teslisma.rf_range;
     if range == 0 {
         return;
@@ -63,7 +67,18 @@ struct Candidate {
 pub(super) fn negotiate(
     params: Res<StrategyParams>,
     mut memories: ResMut<Memories>,
-    mut agents: Query<(&Agent, &Pose, &Window, &AgentState, &MemorySlot, &StepsTaken, Option<&Battery>, &mut Teslisma, &mut Lead, &mut FillerState)>,
+    mut agents: Query<(
+        &Agent,
+        &Pose,
+        &Window,
+        &AgentState,
+        &MemorySlot,
+        &StepsTaken,
+        Option<&Battery>,
+        &mut Teslisma,
+        &mut Lead,
+        &mut FillerState,
+    )>,
 ) {
     let range = params.teslisma.rf_range;
     if range == 0 {

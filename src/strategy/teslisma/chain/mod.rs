@@ -30,9 +30,9 @@ use bevy::prelude::*;
 
 use crate::strategy::{StrategyParams, Team};
 
-use super::{filler, pebble};
 use super::wall::Hand;
 use super::{Docking, FillerState, Lead, Role, Spreading, Teslisma, TeslismaParams};
+use super::{filler, pebble};
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Intent, Moves, Pose, Window, terrain_free};
 use crate::field::{Field, NEIGHBOURS_8, Pos, Seen};
 use crate::memory::{Memories, MemorySlot};
@@ -154,7 +154,9 @@ impl Context<'_> {
     fn drops_pebble_now(&self, id: u16) -> bool {
         let (front, len) = (self.chains.front[id as usize], self.chains.len[id as usize]);
         let tail = (0..self.snap.len())
-            .find(|&m| self.chains.front[m] == front && self.chains.rank[m] + 1 == len && self.member(m as u16).is_some_and(|s| s.role.in_chain()))
+            .find(|&m| {
+                self.chains.front[m] == front && self.chains.rank[m] + 1 == len && self.member(m as u16).is_some_and(|s| s.role.in_chain())
+            })
             .and_then(|m| self.member(m as u16));
         self.pebbles_left > 0
             && len >= 3
@@ -170,9 +172,10 @@ impl Context<'_> {
     /// A member of `id`'s chain is Lost, stepping to reconnect.
     fn reconnecting(&self, id: u16) -> bool {
         let front = self.chains.front[id as usize];
-        self.snap.iter().enumerate().any(|(m, s)| {
-            s.is_some_and(|s| s.role == Role::Lost && s.ahead.is_some()) && self.chains.front[m] == front && m != id as usize
-        })
+        self.snap
+            .iter()
+            .enumerate()
+            .any(|(m, s)| s.is_some_and(|s| s.role == Role::Lost && s.ahead.is_some()) && self.chains.front[m] == front && m != id as usize)
     }
 
     /// nnr (eq 6.5) for `id`'s chain, leaving the Head in it.
@@ -348,9 +351,7 @@ impl Me<'_> {
 
     /// One step toward `p` through an open cell of the window (Alg 16's reconnection).
     fn toward(&self, p: Pos) -> Act {
-        let best = (0..8)
-            .filter(|&k| CHAIN_MOVES.can_move(self.window, k))
-            .min_by_key(|&k| (chebyshev(self.pose + NEIGHBOURS_8[k], p), k));
+        let best = (0..8).filter(|&k| CHAIN_MOVES.can_move(self.window, k)).min_by_key(|&k| (chebyshev(self.pose + NEIGHBOURS_8[k], p), k));
         match best {
             Some(k) if chebyshev(self.pose + NEIGHBOURS_8[k], p) < chebyshev(self.pose, p) => Act::MoveTo(self.pose + NEIGHBOURS_8[k]),
             _ => Act::Wait,
