@@ -15,19 +15,25 @@ use crate::schedule::{BoardSet, RecordSet, RunClock, RunSeed, SimReset, SimStep,
 
 /// The systems of the error models `errors` names (every one for `None`): a run without
 /// errors steps none of them.
-pub(super) fn plugin(app: &mut App, errors: Option<&ErrorModels>) {
-    let has = |on: fn(&ErrorModels) -> bool| errors.is_none_or(on);
-    if has(|e| e.slip.is_some()) {
-        app.add_systems(SimStep, slip.in_set(StepSet::Slip));
-    }
-    // After the arrivals are scored at the poses they were recorded at, and written.
-    if has(|e| e.odometry.is_some()) {
-        app.add_systems(SimStep, odometry.in_set(RecordSet::Errors));
-    }
-    app.init_resource::<KidnapLog>();
-    if has(|e| e.kidnap.is_some()) {
-        app.add_systems(SimReset, plan_kidnap.in_set(BoardSet::Prepare));
-        app.add_systems(SimStep, (kidnap, recovered).chain().in_set(RecordSet::Errors).after(odometry));
+pub(super) struct ErrorModelsPlugin {
+    pub errors: Option<ErrorModels>,
+}
+
+impl Plugin for ErrorModelsPlugin {
+    fn build(&self, app: &mut App) {
+        let has = |on: fn(&ErrorModels) -> bool| self.errors.as_ref().is_none_or(on);
+        if has(|e| e.slip.is_some()) {
+            app.add_systems(SimStep, slip.in_set(StepSet::Slip));
+        }
+        // After the arrivals are scored at the poses they were recorded at, and written.
+        if has(|e| e.odometry.is_some()) {
+            app.add_systems(SimStep, odometry.in_set(RecordSet::Errors));
+        }
+        app.init_resource::<KidnapLog>();
+        if has(|e| e.kidnap.is_some()) {
+            app.add_systems(SimReset, plan_kidnap.in_set(BoardSet::Prepare));
+            app.add_systems(SimStep, (kidnap, recovered).chain().in_set(RecordSet::Errors).after(odometry));
+        }
     }
 }
 

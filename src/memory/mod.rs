@@ -36,7 +36,7 @@ impl Plugin for MemoryPlugin {
         app.init_resource::<Memories>();
         app.add_systems(SimReset, (prepare.in_set(BoardSet::Prepare), record.in_set(RecordSet::Memory)));
         app.add_systems(SimStep, (memorise.in_set(SenseSet::Memorise), record.in_set(RecordSet::Memory)));
-        errors::plugin(app, self.errors.as_ref());
+        app.add_plugins(errors::ErrorModelsPlugin { errors: self.errors });
     }
 }
 
