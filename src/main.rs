@@ -13,12 +13,12 @@ use serde_json::json;
 use usar::campaign::{Campaign, Progress, RunPlan, Shard};
 use usar::error::{Error, Result};
 use usar::field::{Complexity, FieldMap, GeneratorParams, GeneratorStop, files, generate};
-use usar::memory::{ErrorModels, Kidnap, MemoryMode, Odometry};
+use usar::memory::{Kidnap, MemoryMode, Odometry};
 use usar::metrics::RunOutcome;
 use usar::rng::{derive_seed, stream};
-use usar::scenario::ScenarioFile;
+use usar::scenario::{RunSpec, ScenarioFile, Team};
 use usar::strategy::Algorithm;
-use usar::{RunConfig, Sim, StopRule};
+use usar::{Sim, StopRule};
 
 /// The scenario `usar` runs with no arguments.
 const QUICKSTART: &str = include_str!("../scenes/quickstart.ron");
@@ -188,14 +188,12 @@ struct MemoryArgs {
 }
 
 impl MemoryArgs {
-    fn apply(&self, config: &mut RunConfig) {
-        config.errors = ErrorModels {
-            odometry: self.odometry.map(|every| Odometry::Periodic { every }),
-            slip: self.slip,
-            kidnap: self.kidnap.map(|step| Kidnap { step, agent: 0, records: 10, draw: None }),
-        };
-        config.memory = if self.shared_memory { MemoryMode::Shared } else { MemoryMode::Own };
-        config.params.neighbourhood = self.neighbourhood;
+    fn apply(&self, spec: &mut RunSpec) {
+        spec.odometry = self.odometry.map(|every| Odometry::Periodic { every });
+        spec.slip = self.slip;
+        spec.kidnap = self.kidnap.map(|step| Kidnap { step, agent: 0, records: 10, draw: None });
+        spec.memory = if self.shared_memory { MemoryMode::Shared } else { MemoryMode::Own };
+        spec.params.neighbourhood = self.neighbourhood;
     }
 }
 
@@ -292,8 +290,9 @@ fn dispatch(command: Option<Command>) -> Result<()> {
                 }
                 (None, None) => unreachable!("clap requires --field or --size"),
             };
-            let mut config = RunConfig { stop, max_steps, battery, trace_every, ..RunConfig::new(vec![algorithm; agents as usize]) };
-            memory.apply(&mut config);
+            let mut spec = RunSpec { stop, max_steps, battery, trace_every, ..RunSpec::default() };
+            memory.apply(&mut spec);
+            let config = spec.run_config(&Team { algorithm, agents, name: None });
             let complexity = Complexity::of(&map);
             let map = Arc::new(map);
             if let Some(path) = &memory_map

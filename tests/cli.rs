@@ -290,3 +290,29 @@ fn bench_times_runs_that_match_fresh_simulations() {
     assert!(budget.status.success() && text.contains("M agent-steps/s") && text.contains("set-up"), "{text}");
     assert_bad_input(&usar(&["bench", "--map", dir.join("missing.map").to_str().unwrap()]), "missing.map");
 }
+
+/// `usar sim` builds its run from a `RunSpec` as scenarios and the app do; the same flags give,
+/// byte for byte, what they gave when it built its own `RunConfig` (tests/golden/, written by
+/// the binary as it stood then).
+#[test]
+fn sim_flags_give_the_runs_they_gave_before_the_run_spec() {
+    let base = ["sim", "--size", "33x33", "--generators", "2", "--seed", "4", "--stop", "team-done"];
+    let errors = ["--odometry", "15", "--slip", "0.15", "--kidnap", "50", "--max-steps", "5000", "--json"];
+    let shared = ["--shared-memory", "--neighbourhood", "4", "--battery", "200", "--trace-every", "25", "--max-steps", "3000", "--json"];
+    let cases: [(&str, u32, &[&str], &str); 4] = [
+        ("brick-mortar", 3, &[], "sim_brick_mortar.txt"),
+        ("brick-mortar", 3, &["--json"], "sim_brick_mortar.json"),
+        ("edaea", 3, &errors, "sim_edaea_errors.json"),
+        ("ant", 4, &shared, "sim_ant_shared_battery.json"),
+    ];
+    for (algorithm, agents, extra, golden) in cases {
+        let agents = agents.to_string();
+        let mut args = base.to_vec();
+        args.extend_from_slice(&["--algorithm", algorithm, "--agents", &agents]);
+        args.extend_from_slice(extra);
+        let out = usar(&args);
+        assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+        let want = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(golden)).unwrap();
+        assert_eq!(String::from_utf8_lossy(&out.stdout), want, "usar {}", args.join(" "));
+    }
+}

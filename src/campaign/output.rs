@@ -250,7 +250,7 @@ impl Campaign {
     /// eq 3.5 per field and team: the mean over runs of each slot's new-cell probability,
     /// over the runs that lasted into that slot (later slots of shorter runs are empty).
     fn pmf_csv(&self, results: &Results) -> Result<Vec<u8>> {
-        let slot = self.file.scenario.pmf_slot as u64;
+        let slot = self.file.scenario.spec.pmf_slot as u64;
         let header = ["field", "team", "team_name", "slot", "first_step", "last_step", "runs", "mean_p"];
         let mut rows = Vec::new();
         for (t, team) in self.file.scenario.teams.iter().enumerate() {
@@ -507,7 +507,7 @@ pub fn write_results(campaign: &Campaign, results: &Results, dir: &Path, shards:
     write_atomically(&dir.join("correlations.csv"), &campaign.correlations_csv(results)?)?;
     write_atomically(&dir.join("pmf.csv"), &campaign.pmf_csv(results)?)?;
     write_atomically(&dir.join("comparisons.csv"), &campaign.comparisons_csv(results)?)?;
-    if campaign.file.scenario.trace_every.is_some() {
+    if campaign.file.scenario.spec.trace_every.is_some() {
         write_atomically(&dir.join("coverage.csv"), &campaign.coverage_csv(results)?)?;
         write_atomically(&dir.join("performance.csv"), &campaign.performance_csv(results)?)?;
     }

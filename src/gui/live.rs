@@ -9,16 +9,15 @@ use bevy::prelude::*;
 
 use crate::error::Result;
 use crate::field::{FieldMap, GeneratorParams, files, generate};
-use crate::memory::{ErrorModels, MemoryMode, Odometry};
 use crate::metrics::RunMetrics;
 use crate::rng::{derive_seed, stream};
-use crate::scenario::{FieldSource, Scenario, ScenarioFile, Team};
-use crate::metrics::StopRule;
+use crate::scenario::{FieldSource, RunSpec, Scenario, ScenarioFile, Team};
 use crate::run::{RunConfig, Sim};
 use crate::performance::Performance;
 use crate::strategy::Algorithm;
 
-/// Everything the side panel can set: one field, one team, the error models, the rules.
+/// Everything the side panel can set: one field, one team and the rules of the run (a
+/// scenario's [`RunSpec`], every key of it, whether the panel edits it or not).
 /// A seed gives the same run here as `usar sim` with the same options.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Settings {
@@ -29,13 +28,8 @@ pub struct Settings {
     /// A field file instead of a generated field.
     pub field_file: Option<PathBuf>,
     pub seed: u64,
-    pub algorithm: Algorithm,
-    pub agents: u32,
-    pub odometry: Option<u32>,
-    pub slip: Option<f64>,
-    pub memory: MemoryMode,
-    pub stop: StopRule,
-    pub max_steps: u64,
+    pub team: Team,
+    pub spec: RunSpec,
 }
 
 impl Default for Settings {
@@ -47,32 +41,19 @@ impl Default for Settings {
             fdp_band: None,
             field_file: None,
             seed: 0,
-            algorithm: Algorithm::Brw,
-            agents: 3,
-            odometry: None,
-            slip: None,
-            memory: MemoryMode::Own,
-            stop: StopRule::FirstVictim,
-            max_steps: 1_000_000,
+            team: Team { algorithm: Algorithm::Brw, agents: 3, name: None },
+            spec: RunSpec::default(),
         }
     }
 }
 
 impl Settings {
-    /// A scenario's first field source and first team, with its seed, rules and errors.
+    /// A scenario's first field source and first team, with its seed and its run keys.
     pub fn from_scenario(file: &ScenarioFile) -> Self {
         let s = &file.scenario;
-        let mut settings = Self {
-            seed: s.seed,
-            stop: s.stop,
-            max_steps: s.max_steps,
-            odometry: s.odometry.map(|Odometry::Periodic { every }| every),
-            slip: s.slip,
-            memory: s.memory,
-            ..Self::default()
-        };
+        let mut settings = Self { seed: s.seed, spec: s.spec, ..Self::default() };
         if let Some(team) = s.teams.first() {
-            (settings.algorithm, settings.agents) = (team.algorithm, team.agents);
+            settings.team = team.clone();
         }
         match s.fields.first() {
             Some(FieldSource::Generate { size, victims, generators, fdp_band, .. }) => {
@@ -88,57 +69,31 @@ impl Settings {
     pub fn to_scenario(&self) -> Scenario {
         let field = match &self.field_file {
             Some(path) => FieldSource::File(path.display().to_string()),
-            None => FieldSource::Generate {
-                size: self.size,
-                count: 1,
-                victims: self.victims,
-                generators: self.generators,
-                stop: Default::default(),
-                fdp_band: self.fdp_band,
-                max_attempts: 2000,
-            },
+            None => FieldSource::generate(&self.generator_params()),
         };
-        let defaults: Scenario = ron::from_str("Scenario(name: \"\", fields: [], teams: [])").expect("defaults parse");
         Scenario {
-            name: "from-the-app".into(),
             description: "Saved from the usar desktop app".into(),
             seed: self.seed,
-            fields: vec![field],
-            teams: vec![Team { algorithm: self.algorithm, agents: self.agents, name: None }],
-            stop: self.stop,
-            max_steps: self.max_steps,
-            odometry: self.odometry.map(|every| Odometry::Periodic { every }),
-            slip: self.slip,
-            memory: self.memory,
-            ..defaults
+            spec: self.spec,
+            ..Scenario::new("from-the-app", vec![field], vec![self.team.clone()])
         }
+    }
+
+    fn generator_params(&self) -> GeneratorParams {
+        let (victims, generators, fdp_band) = (self.victims, self.generators, self.fdp_band);
+        GeneratorParams { victims, generators, fdp_band, ..GeneratorParams::new(self.size.0, self.size.1) }
     }
 
     /// The field: the file, or generated from the seed as `usar sim --size` does.
     pub fn field(&self) -> Result<FieldMap> {
         match &self.field_file {
             Some(path) => files::load(path),
-            None => {
-                let params = GeneratorParams {
-                    victims: self.victims,
-                    generators: self.generators,
-                    fdp_band: self.fdp_band,
-                    ..GeneratorParams::new(self.size.0, self.size.1)
-                };
-                Ok(generate(&params, derive_seed(self.seed, &[stream::FIELD]))?.field)
-            }
+            None => Ok(generate(&self.generator_params(), derive_seed(self.seed, &[stream::FIELD]))?.field),
         }
     }
 
     pub fn config(&self) -> RunConfig {
-        let mut config = RunConfig {
-            stop: self.stop,
-            max_steps: self.max_steps,
-            memory: self.memory,
-            ..RunConfig::new(vec![self.algorithm; self.agents as usize])
-        };
-        config.errors = ErrorModels { odometry: self.odometry.map(|every| Odometry::Periodic { every }), slip: self.slip, kidnap: None };
-        config
+        self.spec.run_config(&self.team)
     }
 }
 
@@ -296,5 +251,79 @@ pub fn keyboard(keys: Res<ButtonInput<KeyCode>>, mut live: ResMut<Live>, mut egu
     }
     if keys.just_pressed(KeyCode::KeyR) {
         live.reset();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use super::*;
+    use crate::memory::{Kidnap, MemoryMode, Odometry};
+    use crate::metrics::StopRule;
+
+    const EVERY_RUN_KEY: &str = "Scenario(
+        name: \"app\",
+        seed: 7,
+        fields: [Generate(size: (40, 30), victims: 2, generators: 3, fdp_band: (2.4, 2.8))],
+        teams: [Team(algorithm: BrickMortar, agents: 4, name: \"bm\")],
+        stop: TeamDone,
+        max_steps: 9000,
+        battery: 300,
+        pmf_slot: 25,
+        trace_every: 20,
+        memory: Shared,
+        odometry: Periodic(every: 12),
+        slip: 0.05,
+        kidnap: (step: 40, agent: 2, records: 6),
+        params: (neighbourhood: 4, corner_cutting: true, return_home: false, teslisma: (rf_range: 2)),
+    )";
+
+    fn open(text: &str) -> ScenarioFile {
+        ScenarioFile::parse(text.as_bytes(), Path::new("scenes/app.ron")).expect("a valid scenario")
+    }
+
+    #[test]
+    fn a_scenario_opened_in_the_app_and_saved_keeps_every_run_key() {
+        let file = open(EVERY_RUN_KEY);
+        let settings = Settings::from_scenario(&file);
+        let spec = settings.spec;
+        assert_eq!(spec, file.scenario.spec);
+        assert_eq!((spec.stop, spec.max_steps, spec.memory), (StopRule::TeamDone, 9000, MemoryMode::Shared));
+        assert_eq!((spec.battery, spec.pmf_slot, spec.trace_every, spec.params.neighbourhood), (Some(300), 25, Some(20), 4));
+        assert_eq!((spec.odometry, spec.slip), (Some(Odometry::Periodic { every: 12 }), Some(0.05)));
+        assert_eq!(spec.kidnap, Some(Kidnap { step: 40, agent: 2, records: 6, draw: None }));
+        assert_eq!(settings.config(), file.scenario.run_config(&file.scenario.teams[0]), "the run a campaign's would be");
+
+        let saved = settings.to_scenario();
+        assert_eq!(saved.spec, file.scenario.spec);
+        assert_eq!((saved.seed, &saved.teams, &saved.fields), (7, &file.scenario.teams, &file.scenario.fields));
+        // As the panel writes it, and read back as a file.
+        let text = ron::ser::to_string_pretty(&saved, ron::ser::PrettyConfig::new().struct_names(true)).unwrap();
+        let reopened = Settings::from_scenario(&open(&text));
+        assert_eq!(reopened, settings);
+    }
+
+    #[test]
+    fn every_scene_keeps_its_run_keys_through_the_app() {
+        let scenes = std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes")).unwrap();
+        let mut opened = 0;
+        for path in scenes.map(|e| e.unwrap().path()) {
+            // thesis.ron is a list of scenes, not a scenario.
+            let Ok(file) = ScenarioFile::load(&path) else { continue };
+            let settings = Settings::from_scenario(&file);
+            assert_eq!(settings.to_scenario().spec, file.scenario.spec, "{}", path.display());
+            assert_eq!(settings.config(), file.scenario.run_config(&file.scenario.teams[0]), "{}", path.display());
+            opened += 1;
+        }
+        assert!(opened >= 20, "{opened} scenes");
+    }
+
+    #[test]
+    fn the_default_settings_save_a_scenario_with_the_default_rules() {
+        let saved = Settings::default().to_scenario();
+        assert_eq!(saved.spec, RunSpec::default());
+        assert_eq!((saved.goals, saved.runs, saved.teams.len(), saved.fields.len()), (1, 1, 1, 1));
+        assert!(saved.validate().is_ok());
     }
 }

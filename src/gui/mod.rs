@@ -90,7 +90,7 @@ fn screenshot(mut commands: Commands, mut after: ResMut<ScreenshotAfter>, mut cl
             clock.frames - 5,
             live.map.width(),
             live.map.height(),
-            live.settings.agents,
+            live.settings.team.agents,
             live.sim.steps()
         );
     }

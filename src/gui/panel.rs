@@ -11,7 +11,7 @@ use egui_plot::{Line, Plot, PlotPoints};
 use super::live::Live;
 use crate::agent::{AgentState, BelievedPose, Led, Pose, StepsTaken};
 use crate::field::Field;
-use crate::memory::MemoryMode;
+use crate::memory::{MemoryMode, Odometry};
 use crate::metrics::{RunMetrics, STEP_SECONDS};
 use crate::scenario::ScenarioFile;
 use crate::metrics::StopRule;
@@ -179,44 +179,44 @@ fn team_section(ui: &mut Ui, live: &mut Live) {
         let s = &mut live.settings;
         egui::Grid::new("team").num_columns(2).show(ui, |ui| {
             ui.label("strategy");
-            egui::ComboBox::from_id_salt("strategy").selected_text(s.algorithm.name()).show_ui(ui, |ui| {
+            egui::ComboBox::from_id_salt("strategy").selected_text(s.team.algorithm.name()).show_ui(ui, |ui| {
                 for a in Algorithm::all() {
-                    ui.selectable_value(&mut s.algorithm, a, a.name());
+                    ui.selectable_value(&mut s.team.algorithm, a, a.name());
                 }
             });
             ui.end_row();
             ui.label("agents");
-            ui.add(egui::DragValue::new(&mut s.agents).range(1..=100));
+            ui.add(egui::DragValue::new(&mut s.team.agents).range(1..=100));
             ui.end_row();
             ui.label("odometry error");
             ui.horizontal(|ui| {
-                let mut on = s.odometry.is_some();
+                let mut on = s.spec.odometry.is_some();
                 ui.checkbox(&mut on, "every");
-                let mut every = s.odometry.unwrap_or(15);
+                let mut every = s.spec.odometry.map_or(15, |Odometry::Periodic { every }| every);
                 ui.add_enabled(on, egui::DragValue::new(&mut every).range(1..=1000));
                 ui.label("steps");
-                s.odometry = on.then_some(every);
+                s.spec.odometry = on.then_some(Odometry::Periodic { every });
             });
             ui.end_row();
             ui.label("slip");
             ui.horizontal(|ui| {
-                let mut on = s.slip.is_some();
+                let mut on = s.spec.slip.is_some();
                 ui.checkbox(&mut on, "");
-                let mut p = s.slip.unwrap_or(0.15);
+                let mut p = s.spec.slip.unwrap_or(0.15);
                 ui.add_enabled(on, egui::Slider::new(&mut p, 0.0..=0.5));
-                s.slip = on.then_some(p);
+                s.spec.slip = on.then_some(p);
             });
             ui.end_row();
             ui.label("memory");
             ui.horizontal(|ui| {
-                ui.selectable_value(&mut s.memory, MemoryMode::Own, "own");
-                ui.selectable_value(&mut s.memory, MemoryMode::Shared, "shared");
+                ui.selectable_value(&mut s.spec.memory, MemoryMode::Own, "own");
+                ui.selectable_value(&mut s.spec.memory, MemoryMode::Shared, "shared");
             });
             ui.end_row();
             ui.label("stop");
-            egui::ComboBox::from_id_salt("stop").selected_text(stop_name(s.stop)).show_ui(ui, |ui| {
+            egui::ComboBox::from_id_salt("stop").selected_text(stop_name(s.spec.stop)).show_ui(ui, |ui| {
                 for rule in [StopRule::FirstVictim, StopRule::AllVictims, StopRule::Coverage(1.0), StopRule::TeamDone, StopRule::MaxSteps] {
-                    ui.selectable_value(&mut s.stop, rule, stop_name(rule));
+                    ui.selectable_value(&mut s.spec.stop, rule, stop_name(rule));
                 }
             });
             ui.end_row();
@@ -291,7 +291,7 @@ fn inspector(ui: &mut Ui, live: &mut Live) {
         ) else {
             return;
         };
-        let strategy = live.settings.algorithm;
+        let strategy = live.settings.team.algorithm;
         let mut rows = vec![
             ("agent", id.to_string()),
             ("strategy", strategy.name().to_string()),

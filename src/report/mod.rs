@@ -77,7 +77,7 @@ fn coverage_over_time(campaign: &Campaign, results: &Results) -> Vec<Series> {
 
 /// Per team, the mean new-cell probability per pmf slot over the runs that lasted into it (eq 3.5).
 fn pmf(campaign: &Campaign, results: &Results) -> Vec<Series> {
-    let slot = campaign.file.scenario.pmf_slot as f64;
+    let slot = campaign.file.scenario.spec.pmf_slot as f64;
     per_team(campaign, |(t, team)| {
         let mut sums: Vec<(f64, usize)> = Vec::new();
         for r in team_runs(results, t) {

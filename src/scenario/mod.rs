@@ -9,70 +9,154 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result, read_input};
 use crate::field::import::ImportOptions;
 use crate::field::{GeneratorParams, GeneratorStop};
-use crate::memory::{ErrorModels, Kidnap, MemoryMode, Odometry};
+use crate::memory::{Kidnap, MemoryMode, Odometry};
 use crate::metrics::StopRule;
 use crate::run::RunConfig;
 use crate::strategy::{Algorithm, StrategyParams};
 
+mod spec;
+pub use spec::RunSpec;
+
 /// One experiment: fields × runs × teams, with the rules every run follows.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(from = "ScenarioRon", into = "ScenarioRon")]
 pub struct Scenario {
     pub name: String,
-    #[serde(default)]
     pub description: String,
     /// The root of every random stream of the campaign.
-    #[serde(default)]
     pub seed: u64,
     /// Field groups, expanded in order into the campaign's numbered fields.
     pub fields: Vec<FieldSource>,
     /// Victim placements per field: the field's own and `goals - 1` relocations (§3.3).
-    #[serde(default = "defaults::runs")]
     pub goals: u32,
     /// Independent runs per field, placement and team.
-    #[serde(default = "defaults::runs")]
     pub runs: u32,
     /// The teams compared; every team runs on every field.
     pub teams: Vec<Team>,
+    /// The rules of every run: the file's per-run keys.
+    pub spec: RunSpec,
+}
+
+/// A scenario as its file writes it: the run keys at the top level beside the campaign's.
+/// (Not `#[serde(flatten)]`: it does not work with `deny_unknown_fields`, nor reliably in RON.)
+#[derive(Serialize, Deserialize)]
+#[serde(rename = "Scenario", deny_unknown_fields)]
+struct ScenarioRon {
+    name: String,
     #[serde(default)]
-    pub stop: StopRule,
-    #[serde(default = "defaults::max_steps")]
-    pub max_steps: u64,
-    /// Optional step budget per agent (ENERGY-LIM).
+    description: String,
     #[serde(default)]
-    pub battery: Option<u32>,
-    /// Slot width of the new-cell pmf (eq 3.5).
-    #[serde(default = "defaults::pmf_slot")]
-    pub pmf_slot: u32,
-    /// Write a coverage-over-time trace sampled every this many steps.
-    #[serde(default)]
-    pub trace_every: Option<u32>,
-    /// `Own` (default: each agent its own memory, as in Ch 5) or `Shared`.
-    #[serde(default)]
-    pub memory: MemoryMode,
-    /// Odometry error of the memory-based agents, e.g. `Periodic(every: 15)` (§5.4.4).
-    #[serde(default)]
-    pub odometry: Option<Odometry>,
-    /// Actuation slip probability per side, e.g. `0.15` (§5.4).
-    #[serde(default)]
-    pub slip: Option<f64>,
-    /// A kidnap, e.g. `(step: 500, agent: 0)` (§5.7).
-    #[serde(default)]
-    pub kidnap: Option<Kidnap>,
-    /// Strategy parameters; see `docs/scenarios.md`.
-    #[serde(default)]
-    pub params: StrategyParams,
+    seed: u64,
+    fields: Vec<FieldSource>,
+    #[serde(default = "defaults::runs")]
+    goals: u32,
+    #[serde(default = "defaults::runs")]
+    runs: u32,
+    teams: Vec<Team>,
+    #[serde(default = "spec_default::stop")]
+    stop: StopRule,
+    #[serde(default = "spec_default::max_steps")]
+    max_steps: u64,
+    #[serde(default = "spec_default::battery")]
+    battery: Option<u32>,
+    #[serde(default = "spec_default::pmf_slot")]
+    pmf_slot: u32,
+    #[serde(default = "spec_default::trace_every")]
+    trace_every: Option<u32>,
+    #[serde(default = "spec_default::memory")]
+    memory: MemoryMode,
+    #[serde(default = "spec_default::odometry")]
+    odometry: Option<Odometry>,
+    #[serde(default = "spec_default::slip")]
+    slip: Option<f64>,
+    #[serde(default = "spec_default::kidnap")]
+    kidnap: Option<Kidnap>,
+    #[serde(default = "spec_default::params")]
+    params: StrategyParams,
+}
+
+// Both ways name every key, so a key added to one side and not the other does not compile.
+impl From<ScenarioRon> for Scenario {
+    fn from(file: ScenarioRon) -> Self {
+        let ScenarioRon {
+            name,
+            description,
+            seed,
+            fields,
+            goals,
+            runs,
+            teams,
+            stop,
+            max_steps,
+            battery,
+            pmf_slot,
+            trace_every,
+            memory,
+            odometry,
+            slip,
+            kidnap,
+            params,
+        } = file;
+        let spec = RunSpec { stop, max_steps, battery, pmf_slot, trace_every, memory, odometry, slip, kidnap, params };
+        Self { name, description, seed, fields, goals, runs, teams, spec }
+    }
+}
+
+impl From<Scenario> for ScenarioRon {
+    fn from(scenario: Scenario) -> Self {
+        let Scenario { name, description, seed, fields, goals, runs, teams, spec } = scenario;
+        let RunSpec { stop, max_steps, battery, pmf_slot, trace_every, memory, odometry, slip, kidnap, params } = spec;
+        Self {
+            name,
+            description,
+            seed,
+            fields,
+            goals,
+            runs,
+            teams,
+            stop,
+            max_steps,
+            battery,
+            pmf_slot,
+            trace_every,
+            memory,
+            odometry,
+            slip,
+            kidnap,
+            params,
+        }
+    }
+}
+
+/// The run keys a file leaves out: [`RunSpec`]'s defaults.
+mod spec_default {
+    use super::*;
+
+    macro_rules! from_run_spec {
+        ($($key:ident: $type:ty),* $(,)?) => {
+            $(pub fn $key() -> $type {
+                RunSpec::default().$key
+            })*
+        };
+    }
+
+    from_run_spec!(
+        stop: StopRule,
+        max_steps: u64,
+        battery: Option<u32>,
+        pmf_slot: u32,
+        trace_every: Option<u32>,
+        memory: MemoryMode,
+        odometry: Option<Odometry>,
+        slip: Option<f64>,
+        kidnap: Option<Kidnap>,
+        params: StrategyParams,
+    );
 }
 
 mod defaults {
     pub fn runs() -> u32 {
         1
-    }
-    pub fn max_steps() -> u64 {
-        1_000_000
-    }
-    pub fn pmf_slot() -> u32 {
-        100
     }
     pub fn count() -> u32 {
         1
@@ -126,6 +210,12 @@ impl FieldSource {
             Self::Generate { count, .. } => *count,
             Self::File(_) | Self::Import { .. } => 1,
         }
+    }
+
+    /// One field made by the generator with `params` (the inverse of [`Self::generator_params`]).
+    pub fn generate(params: &GeneratorParams) -> Self {
+        let GeneratorParams { width, height, victims, generators, stop, fdp_band, max_attempts } = *params;
+        Self::Generate { size: (width, height), count: 1, victims, generators, stop, fdp_band, max_attempts }
     }
 
     pub fn generator_params(&self) -> Option<GeneratorParams> {
@@ -209,6 +299,20 @@ impl ScenarioFile {
 }
 
 impl Scenario {
+    /// A scenario of `fields` and `teams` with every other key at its default.
+    pub fn new(name: impl Into<String>, fields: Vec<FieldSource>, teams: Vec<Team>) -> Self {
+        Self {
+            name: name.into(),
+            description: String::new(),
+            seed: 0,
+            fields,
+            goals: defaults::runs(),
+            runs: defaults::runs(),
+            teams,
+            spec: RunSpec::default(),
+        }
+    }
+
     /// Checks everything that can be checked without generating a field.
     pub fn validate(&self) -> Result<()> {
         if self.fields.is_empty() {
@@ -236,22 +340,12 @@ impl Scenario {
                 return Err(Error::input(format!("teams[{i}]: agents must be at least 1")));
             }
         }
-        self.run_config(&self.teams[0]).validate_rules()
+        self.spec.validate()
     }
 
-    /// The rules of every run of `team`.
+    /// The configuration of every run of `team`.
     pub fn run_config(&self, team: &Team) -> RunConfig {
-        RunConfig {
-            team: vec![team.algorithm; team.agents as usize],
-            stop: self.stop,
-            max_steps: self.max_steps,
-            battery: self.battery,
-            pmf_slot: self.pmf_slot,
-            trace_every: self.trace_every,
-            memory: self.memory,
-            errors: ErrorModels { odometry: self.odometry, slip: self.slip, kidnap: self.kidnap },
-            params: self.params,
-        }
+        self.spec.run_config(team)
     }
 
     /// Fields in the campaign.
