@@ -105,8 +105,11 @@ impl Role {
     }
 }
 
-/// A TeSLiSMA agent's place in the team: its role and what it keeps as a chain member or
-/// Head. What it keeps as a Head is a [`Lead`], its task as a Filler a [`FillerState`], the route the mother gave it a [`Route`],
+/// A TeSLiSMA agent's place in the team: its role and what it keeps as a chain member. The
+/// role is a value, not a marker component: roles change inside the step, and inserting or
+/// removing components there would be structural changes that move agents between tables
+/// (the step schedule stays free of them, see `crate::mother`'s boarding). What it keeps as
+/// a Head is a [`Lead`], its task as a Filler a [`FillerState`], the route the mother gave it a [`Route`],
 /// its hand-over to her a [`Docking`]: components of their own.
 #[derive(Component, Debug, Clone, Default, PartialEq)]
 pub struct Teslisma {
