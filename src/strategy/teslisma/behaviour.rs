@@ -117,9 +117,12 @@ fn a_stuck_head_hands_over_and_follows_again_as_tail() {
 }
 
 /// Five agents walking east along the north wall of a two-row field.
-fn chain_of_five() -> Sim {
+fn chain_of_five(reconnect_steps: u32) -> Sim {
     let rows = ["..................................................", ".................................................."];
-    let mut sim = sim(&rows, vec![Algorithm::Teslisma; 5], |p| p.spreading = super::Spreading::Technique2);
+    let mut sim = sim(&rows, vec![Algorithm::Teslisma; 5], |p| {
+        p.spreading = super::Spreading::Technique2;
+        p.reconnect_steps = reconnect_steps;
+    });
     for _ in 0..16 {
         sim.step();
     }
@@ -129,14 +132,41 @@ fn chain_of_five() -> Sim {
 }
 
 #[test]
+fn a_broken_chain_decides_after_the_one_step_alg_16_allows() {
+    // Agent k is carried off the chain's path: 1 cell back its step toward the one ahead
+    // may bring it in sight again (unless the one behind takes the cell first); 12 cells
+    // back it cannot, and it then leads its part of the chain on (3 or more agents) or
+    // fills (fewer), Alg 16 line 4–9 — after one step, never more.
+    let mut reconnected = 0;
+    for k in 1..5u16 {
+        for back in [1, 12] {
+            let mut sim = chain_of_five(1);
+            let at = team(&mut sim)[k as usize].1;
+            teleport(&mut sim, k, Pos::new((at.x - back).max(1), 0));
+            sim.step();
+            assert_eq!(team(&mut sim)[k as usize].3.role, Role::Lost, "agent {k} sees it is cut off");
+            sim.step();
+            let me = &team(&mut sim)[k as usize].3;
+            let part = 5 - k as usize;
+            let decided = if part >= 3 { Role::Head } else { Role::Filler };
+            let back_in = matches!(me.role, Role::Follower | Role::Tail);
+            assert!(me.role == decided || (back == 1 && back_in), "agent {k} {back} back, {part} in its part: {:?}", me.role);
+            reconnected += back_in as u32;
+        }
+    }
+    assert!(reconnected >= 1, "a member one cell off reconnects in its one step: {reconnected} of 4");
+}
+
+#[test]
 fn a_broken_chain_reconnects_or_splits() {
     // Agent k is carried off the chain's path (a slip or kidnap it did not see), 1 cell or
     // 12 cells back. The chain must settle: nobody stays Lost, every member follows one in
     // sight, and behind the break fewer than 3 fill while 3 or more form a chain of their
-    // own (Alg 16).
+    // own (Alg 16). With the reading of four steps to reconnect, the member behind the
+    // break leads that chain.
     for k in 1..5u16 {
         for back in [1, 12] {
-            let mut sim = chain_of_five();
+            let mut sim = chain_of_five(4);
             let at = team(&mut sim)[k as usize].1;
             teleport(&mut sim, k, Pos::new((at.x - back).max(1), 0));
             sim.step();

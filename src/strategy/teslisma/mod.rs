@@ -27,7 +27,7 @@ use bevy::prelude::*;
 use serde::{Deserialize, Serialize};
 
 pub use filler::FillerState;
-pub use wall::{Hand, WallFollower};
+pub use wall::{Hand, WallFollower, WallMoves};
 
 use super::{Decider, edaea};
 use crate::agent::Led;
@@ -201,6 +201,29 @@ pub struct TeslismaParams {
     pub explored_share: f64,
     /// The least nns (§6.2.4: 20 steps).
     pub min_release_steps: u32,
+    /// The greatest nns (eq 6.4: 20 < nns < 33, i.e. nns < M′).
+    pub max_release_steps: u32,
+    /// Technique 1 "dispatches two agents after nns time steps. One of these is a Filler and
+    /// the other one the Head" (§6.2.4): the rear half of the chain (eq 6.5) leaves, its Tail
+    /// as a Filler and its front as the Head of a chain of its own. false: the Tail alone
+    /// leaves, as a Filler.
+    pub release_pair: bool,
+    /// Subspaces are distributed (Ch 6 introduction, "breaking the exploration area up into
+    /// subspaces and distribute these"): a Filler is not dropped where more than this share
+    /// of its frame lies in frames teammates have claimed; the chain carries it on. 1 drops
+    /// it anywhere.
+    pub claimed_share: f64,
+    /// Alg 18's moves: round a wall's end in one diagonal step, or in the 4-neighbourhood.
+    pub wall_moves: WallMoves,
+    /// Steps a member out of sight of the one ahead tries to reconnect before its part of the
+    /// chain goes on alone (Alg 16: "during that one step").
+    pub reconnect_steps: u32,
+    /// Before automatic filling, a Filler follows the wall of every area its memory has
+    /// closed, to make sure no entrance remains (§6.2.3, the paragraph on odometry errors).
+    pub confirm_sealed: bool,
+    /// A Filler's virtual walls yield to a teammate's right of way: one that blocks a
+    /// teammate steps aside even out of its frame, so no corridor stays blocked.
+    pub give_way: bool,
     /// k of eq 6.2 (12, which gives eq 6.3's 6 = 12/2).
     pub k: f64,
     /// Occupancy of cells behind a virtual wall after automatic filling (Fig 6.11: 0.75).
@@ -226,6 +249,13 @@ impl Default for TeslismaParams {
             frame_growth: 10,
             explored_share: 0.5,
             min_release_steps: 20,
+            max_release_steps: 33,
+            release_pair: true,
+            claimed_share: 0.5,
+            wall_moves: WallMoves::Eight,
+            reconnect_steps: 1,
+            confirm_sealed: true,
+            give_way: true,
             k: 12.0,
             virtual_wall: 0.75,
             merge_confidence: 0.95,
@@ -242,10 +272,18 @@ impl TeslismaParams {
         crate::memory::frame::FrameShape { side: self.local_frame, offset: self.frame_offset }
     }
 
-    /// nns of eq 6.2–6.3: 2·NF_max·M′ / (k·tna), at least `min_release_steps`.
+    /// nns of eq 6.2–6.3: 2·NF_max·M′ / (k·tna), kept in eq 6.4's bounds
+    /// [`min_release_steps`, `max_release_steps`].
     pub fn release_steps(&self, nf_max: u32, tna: usize) -> u32 {
         let nns = 2.0 * nf_max as f64 * self.local_frame as f64 / (self.k * tna.max(1) as f64);
-        (nns.floor() as u32).max(self.min_release_steps)
+        (nns.floor() as u32).min(self.max_release_steps).max(self.min_release_steps)
+    }
+
+    /// Technique 3's condition (§6.2.6): External area / (ana · M′² · 10⁻²) ≥ 1, the external
+    /// area in m² (a cell is 0.01 m², SPEC §2) — the field holds a frame for every agent
+    /// of the chain. Otherwise the chain spreads by Technique 1.
+    pub fn technique3_fits(&self, cells: u64, ana: usize) -> bool {
+        cells as f64 * 0.01 >= ana as f64 * (self.local_frame as f64).powi(2) * 1e-2
     }
 
     /// nnr of eq 6.5: half the agents available in the chain, at least one.
@@ -283,6 +321,15 @@ impl TeslismaParams {
         if !(self.merge_confidence > 0.5 && self.merge_confidence < 1.0) {
             return Err(Error::input(format!("params: teslisma merge_confidence {} must be in (0.5, 1)", self.merge_confidence)));
         }
+        if self.max_release_steps < self.min_release_steps {
+            return Err(Error::input("params: teslisma max_release_steps must be at least min_release_steps"));
+        }
+        if !(self.claimed_share > 0.0 && self.claimed_share <= 1.0) {
+            return Err(Error::input(format!("params: teslisma claimed_share {} must be in (0, 1]", self.claimed_share)));
+        }
+        if self.reconnect_steps == 0 {
+            return Err(Error::input("params: teslisma reconnect_steps must be at least 1"));
+        }
         #[allow(clippy::neg_cmp_op_on_partial_ord)] // a NaN fails too
         if !(self.k > 0.0) {
             return Err(Error::input("params: teslisma k must be positive"));
@@ -307,8 +354,9 @@ mod tests {
         let p = TeslismaParams::default();
         // 50×50, 10 agents: 50·33/60 = 27.5.
         assert_eq!(p.release_steps(50, 10), 27);
-        // 4 agents: 68.75; 30 agents: 9.2, raised to the least 20.
-        assert_eq!(p.release_steps(50, 4), 68);
+        // 4 agents: 68.75, lowered to eq 6.4's 33; 30 agents: 9.2, raised to the least 20.
+        assert_eq!(p.release_steps(50, 4), 33);
+        assert_eq!(TeslismaParams { max_release_steps: u32::MAX, ..p }.release_steps(50, 4), 68);
         assert_eq!(p.release_steps(50, 30), 20);
         assert_eq!(TeslismaParams::release_count(7), 3);
         assert_eq!(TeslismaParams::release_count(1), 1);

@@ -128,7 +128,7 @@ pub(super) fn negotiate(
             if agent.id == head {
                 t.role = Role::Head;
                 t.ahead = None;
-                t.wall = WallFollower::start(window, Hand::Left);
+                t.wall = WallFollower::start(window, Hand::Left, params.teslisma.wall_moves);
                 t.previous = None;
                 lead.release_point = pose.0;
             } else {

@@ -4,7 +4,7 @@
 use super::super::{Lead, Role, Teslisma};
 use super::head::take_over;
 use super::member::chain_end;
-use super::{Act, Context, Me, RECONNECT_STEPS};
+use super::{Act, Context, Me};
 
 /// Alg 15–16: out of sight of the one ahead (or a Head with nobody behind).
 pub(super) fn lost(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) -> Act {
@@ -21,9 +21,11 @@ pub(super) fn lost(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) ->
         t.role = if behind.is_some() { Role::Follower } else { Role::Tail };
         return Act::Wait;
     }
-    // The chain ahead stops once it sees the signal, a step after the break: a few steps
-    // to where the one ahead was seen last, and on the way the chain went.
-    if t.waited < RECONNECT_STEPS {
+    // The chain ahead stops once it sees the signal, a step after the break. Alg 16 moves
+    // back once (the step it took when it saw the break) and then decides; the reading
+    // `reconnect_steps` > 1 tries more steps, to where the one ahead was seen last and on
+    // the way the chain went.
+    if t.waited + 1 < ctx.params.reconnect_steps {
         t.waited += 1;
         return me.reconnect(t.last_seen, t.wall.heading);
     }

@@ -2,7 +2,7 @@
 //! ahead.
 
 use super::super::wall::{Hand, WallFollower};
-use super::super::{Lead, Role, Spreading, Teslisma};
+use super::super::{Lead, Role, Teslisma};
 use super::head::{head, take_over};
 use super::{Act, Context, Me};
 use crate::field::NEIGHBOURS_8;
@@ -23,11 +23,11 @@ pub(super) fn join(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) ->
         t.ahead = Some(end);
         t.role = Role::Tail;
         t.last_seen = ctx.member(end).map(|m| m.pose);
-        return me.follow(ctx.member(end).expect("in sight").pose);
+        return me.follow(ctx.member(end).expect("in sight").pose, ctx.params.wall_moves);
     }
     t.role = Role::Head;
     t.ahead = None;
-    t.wall = WallFollower::start(me.window, Hand::Left);
+    t.wall = WallFollower::start(me.window, Hand::Left, ctx.params.wall_moves);
     t.previous = None;
     lead.release_point = me.pose;
     lead.since_release = 0;
@@ -92,29 +92,34 @@ pub(super) fn member(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) 
         return Act::Wait;
     }
     if ctx.releases_now(me.id) {
-        let leaving = match ctx.params.spreading {
-            Spreading::Technique3 => ctx.nnr(me.id),
-            _ => 1,
-        };
-        if from_tail < leaving {
+        let (fillers, new_head) = ctx.release_plan(me.id);
+        if from_tail < fillers {
             return Act::Fill;
+        }
+        if new_head == Some(from_tail) {
+            return lead_rear(t, lead, me, ahead.hand);
         }
     }
     if ctx.splits_now(me.id) && from_tail + 1 == ctx.nnr(me.id) {
-        // Technique 2: the front of the rear nnr agents heads a new chain, along the other
-        // wall so that it takes the branches the first chain passes by.
-        let hand = match ahead.hand {
-            Hand::Left => Hand::Right,
-            Hand::Right => Hand::Left,
-        };
-        t.wall = WallFollower { hand, ..t.wall };
-        lead.release_point = me.pose;
-        lead.since_release = 0;
-        t.ahead = None;
-        t.role = Role::Head;
-        return Act::Wait;
+        return lead_rear(t, lead, me, ahead.hand);
     }
     // Alg 12's second teammate in sight: a member left behind turns Lost and says so, and
     // the Head then waits for it (see `head`).
-    me.follow(ahead.pose)
+    me.follow(ahead.pose, ctx.params.wall_moves)
+}
+
+/// Technique 2's split, and Technique 1's second agent (§6.2.4): the front of the rear part
+/// of the chain heads a chain of its own, along the other wall so that it takes the branches
+/// the first chain passes by.
+fn lead_rear(t: &mut Teslisma, lead: &mut Lead, me: &Me, ahead: Hand) -> Act {
+    let hand = match ahead {
+        Hand::Left => Hand::Right,
+        Hand::Right => Hand::Left,
+    };
+    t.wall = WallFollower { hand, ..t.wall };
+    lead.release_point = me.pose;
+    lead.since_release = 0;
+    t.ahead = None;
+    t.role = Role::Head;
+    Act::Wait
 }

@@ -30,7 +30,7 @@ use bevy::prelude::*;
 
 use crate::strategy::{StrategyParams, Team};
 
-use super::wall::Hand;
+use super::wall::{Hand, WallMoves};
 use super::{Docking, FillerState, Lead, Role, Spreading, Teslisma, TeslismaParams};
 use super::{filler, pebble};
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Intent, Moves, Pose, Window, terrain_free};
@@ -42,6 +42,8 @@ use crate::mother::Mother;
 #[derive(Debug, Clone, Copy)]
 struct Member {
     pose: Pos,
+    /// Where it believes it is: where its frame would lie if it filled here.
+    believed: Pos,
     role: Role,
     ahead: Option<u16>,
     since_release: u32,
@@ -122,6 +124,10 @@ struct Context<'a> {
     /// Somebody still explores: a teammate in the field that is no Pebble, or one the
     /// mother has yet to send in.
     exploring: bool,
+    /// The frames the team's Fillers have claimed, the field's size and cells.
+    claimed: Vec<(Pos, Pos)>,
+    size: (u32, u32),
+    cells: u64,
 }
 
 impl Context<'_> {
@@ -134,11 +140,51 @@ impl Context<'_> {
         self.member(self.chains.front[id as usize]).filter(|m| m.role == Role::Head)
     }
 
-    /// Technique 1 and 3 release now: the chain's Head has walked nns steps since its last.
+    /// Technique 1 and 3 release now: the chain's Head has walked nns steps since its last,
+    /// and its Tail stands where a frame is still to be claimed.
     fn releases_now(&self, id: u16) -> bool {
         self.chains.len[id as usize] >= 2
             && self.params.spreading != Spreading::Technique2
             && self.head_of(id).is_some_and(|h| h.since_release >= self.nns)
+            && self.tail_of(id).is_some_and(|t| self.unclaimed(t.believed))
+    }
+
+    /// Who leaves `id`'s chain when it releases (§6.2.4, §6.2.6): Technique 3 (where the
+    /// field holds a frame for every agent of the chain) nnr Fillers from its end; Technique
+    /// 1 its Tail as a Filler and, with `release_pair`, the front of the rear nnr as the Head
+    /// of a chain of its own. Places from the Tail: the Fillers, and the new Head's.
+    fn release_plan(&self, id: u16) -> (usize, Option<usize>) {
+        let (len, nnr) = (self.chains.len[id as usize], self.nnr(id));
+        match self.params.spreading {
+            Spreading::Technique3 if self.params.technique3_fits(self.cells, len) => (nnr, None),
+            _ if self.params.release_pair && nnr >= 2 => (1, Some(nnr - 1)),
+            _ => (1, None),
+        }
+    }
+
+    /// The Tail of `id`'s chain.
+    fn tail_of(&self, id: u16) -> Option<Member> {
+        let (front, len) = (self.chains.front[id as usize], self.chains.len[id as usize]);
+        (0..self.snap.len())
+            .find(|&m| {
+                self.chains.front[m] == front && self.chains.rank[m] + 1 == len && self.member(m as u16).is_some_and(|s| s.role.in_chain())
+            })
+            .and_then(|m| self.member(m as u16))
+    }
+
+    /// A Filler left at `at` would explore ground of its own: no more than `claimed_share` of
+    /// its frame lies in one a teammate has claimed (Ch 6 introduction: the subspaces are
+    /// distributed).
+    fn unclaimed(&self, at: Pos) -> bool {
+        if self.params.claimed_share >= 1.0 {
+            return true;
+        }
+        let (lo, end) = super::filler::local_frame(at, self.params, self.size.0, self.size.1);
+        let area = ((end - lo).x * (end - lo).y) as f64;
+        self.claimed.iter().all(|&(clo, cend)| {
+            let overlap = (end.min(cend) - lo.max(clo)).max(Pos::ZERO);
+            (overlap.x * overlap.y) as f64 <= self.params.claimed_share * area
+        })
     }
 
     /// Technique 2 splits now: the Head has passed M′ beyond its last release point.
@@ -152,12 +198,7 @@ impl Context<'_> {
     /// is still due, the chain keeps at least two, and its Tail is next to a wall where it
     /// blocks no way (and clear of the entrance).
     fn drops_pebble_now(&self, id: u16) -> bool {
-        let (front, len) = (self.chains.front[id as usize], self.chains.len[id as usize]);
-        let tail = (0..self.snap.len())
-            .find(|&m| {
-                self.chains.front[m] == front && self.chains.rank[m] + 1 == len && self.member(m as u16).is_some_and(|s| s.role.in_chain())
-            })
-            .and_then(|m| self.member(m as u16));
+        let (len, tail) = (self.chains.len[id as usize], self.tail_of(id));
         self.pebbles_left > 0
             && len >= 3
             && !self.releases_now(id)
@@ -184,9 +225,6 @@ impl Context<'_> {
         TeslismaParams::release_count(len).min(len - 1)
     }
 }
-
-/// Steps a Lost member tries to reconnect before its part of the chain goes on alone.
-const RECONNECT_STEPS: u32 = 3;
 
 /// Turns of its chain a Head makes between two releases before it fills instead.
 const MAX_REVERSALS: u32 = 2;
@@ -228,7 +266,9 @@ pub(super) fn act(
     )>,
 ) {
     let mut snap: Vec<Option<Member>> = Vec::new();
-    for (agent, pose, _, window, state, _, _, _, t, lead, _, _) in &agents {
+    let mut claimed = Vec::new();
+    for (agent, pose, believed, window, state, _, _, _, t, lead, filler, _) in &agents {
+        claimed.extend(filler.frame.filter(|_| filler.phase != filler::Phase::None));
         if *state != AgentState::Active {
             continue;
         }
@@ -238,6 +278,7 @@ pub(super) fn act(
         }
         snap[id] = Some(Member {
             pose: pose.0,
+            believed: believed.0,
             role: t.role,
             ahead: t.ahead,
             since_release: lead.since_release,
@@ -266,6 +307,9 @@ pub(super) fn act(
         pebble_steps: params.pebble_steps(nf_max, tna),
         pebbles_left: params.pebble_count(tna).saturating_sub(pebbles),
         exploring: snap.iter().flatten().any(|m| m.role != Role::Pebble) || mothers.iter().any(|m| !m.all_released()),
+        claimed,
+        size: (field.map().width(), field.map().height()),
+        cells: field.map().width() as u64 * field.map().height() as u64,
     };
     for (agent, pose, believed, window, mut state, arrived, slot, mut intent, mut t, mut lead, mut filler, mut docking) in &mut agents {
         if *state != AgentState::Active || t.role == Role::Filler {
@@ -281,12 +325,15 @@ pub(super) fn act(
         }
         intent.0 = None;
         let (t, lead) = (&mut *t, &mut *lead);
+        t.wall.moves = params.wall_moves;
         if arrived.0
             && let Some(last) = t.last_pose.filter(|&l| l != pose.0)
         {
             t.previous = Some(last);
-            if let Some(k) = NEIGHBOURS_8.iter().position(|&d| d == pose.0 - last).filter(|k| k % 2 == 0) {
-                t.wall.heading = k / 2;
+            // Round a wall's end diagonally (Alg 18), the heading turns to the side; with
+            // four moves a diagonal step (reconnecting) leaves it as it was.
+            if let Some(k) = NEIGHBOURS_8.iter().position(|&d| d == pose.0 - last).filter(|k| k % 2 == 0 || t.wall.moves == WallMoves::Eight) {
+                t.wall.commit(k);
             }
             // A Head that moved is no longer blocked (a Lost one keeps counting its tries).
             if t.role == Role::Head {
@@ -344,9 +391,13 @@ impl Me<'_> {
 
     /// The move into the cell of the adjacent teammate at `p`, which it leaves this step;
     /// a diagonal one only past free corners (SPEC §2).
-    fn follow(&self, p: Pos) -> Act {
+    /// With Alg 18's diagonal steps the chain follows its Head round the corner of a wall's
+    /// end (one orthogonal cell free), never between two closed cells.
+    fn follow(&self, p: Pos, moves: WallMoves) -> Act {
         let Some(k) = NEIGHBOURS_8.iter().position(|&d| d == p - self.pose) else { return Act::Wait };
-        if CHAIN_MOVES.corner_ok(k, |j| terrain_free(self.window.0[j])) { Act::MoveTo(p) } else { Act::Wait }
+        let free = |j: usize| terrain_free(self.window.0[j]);
+        let round_a_corner = moves == WallMoves::Eight && (free((k + 7) % 8) || free((k + 1) % 8));
+        if CHAIN_MOVES.corner_ok(k, free) || round_a_corner { Act::MoveTo(p) } else { Act::Wait }
     }
 
     /// One step toward `p` through an open cell of the window (Alg 16's reconnection).
