@@ -218,9 +218,6 @@ pub struct TeslismaParams {
     /// Steps a member out of sight of the one ahead tries to reconnect before its part of the
     /// chain goes on alone (Alg 16: "during that one step").
     pub reconnect_steps: u32,
-    /// Before automatic filling, a Filler follows the wall of every area its memory has
-    /// closed, to make sure no entrance remains (§6.2.3, the paragraph on odometry errors).
-    pub confirm_sealed: bool,
     /// A Filler's virtual walls yield to a teammate's right of way: one that blocks a
     /// teammate steps aside even out of its frame, so no corridor stays blocked.
     pub give_way: bool,
@@ -254,7 +251,6 @@ impl Default for TeslismaParams {
             claimed_share: 0.5,
             wall_moves: WallMoves::Eight,
             reconnect_steps: 1,
-            confirm_sealed: true,
             give_way: true,
             k: 12.0,
             virtual_wall: 0.75,

@@ -63,7 +63,10 @@ pub(super) fn relocalise(
 /// An agent that finds no way home in its memory — a kidnap's or an odometry error's
 /// phantom rubble across its path (§5.7) — does not stop where it stands, where in a
 /// one-cell corridor it would block the team for good: it follows the wall, sensing as it
-/// goes, and looks for a way home again next step; for at most 4·(W + H) steps.
+/// goes, and looks for a way home again next step; for at most 4·(W + H) steps. With
+/// `give_way`, a teammate in its window is one it may be blocking: it steps away from it
+/// (whatever its memory says of the cell, its window shows it open), and never gives up
+/// while one is in sight — so a lost agent never seals a corridor.
 pub(super) fn walk_lost(
     params: Res<StrategyParams>,
     field: Res<Field>,
@@ -73,14 +76,29 @@ pub(super) fn walk_lost(
         return;
     }
     let (w, h) = (field.map().width(), field.map().height());
+    let give_way = params.teslisma.give_way;
     for (pose, window, mut state, mut intent, mut t) in &mut agents {
-        if *state != AgentState::Finished || pose.0 == field.map().entrance() || t.lost_steps >= 4 * (w + h) {
+        let blocking = give_way && window.0.iter().any(|c| c.agent_id().is_some());
+        if *state != AgentState::Finished || pose.0 == field.map().entrance() || (t.lost_steps >= 4 * (w + h) && !blocking) {
             continue;
         }
-        t.lost_steps += 1;
+        t.lost_steps = t.lost_steps.saturating_add(1);
         *state = AgentState::Returning;
-        intent.0 = wall_step(&mut t.wall, pose.0, window, |_| false);
+        intent.0 = if blocking { step_aside(pose.0, window) } else { wall_step(&mut t.wall, pose.0, window, |_| false) };
     }
+}
+
+/// The open cell of the window farthest from the teammates in it (the first such, counter-
+/// clockwise from east), if it takes the agent farther from them than it is.
+fn step_aside(at: Pos, window: &Window) -> Option<Pos> {
+    let mates: Vec<Pos> = (0..8).filter(|&k| window.0[k].agent_id().is_some()).map(|k| at + NEIGHBOURS_8[k]).collect();
+    let distance = |p: Pos| mates.iter().map(|&m| (m - p).abs().max_element()).sum::<i32>();
+    let moves = crate::agent::Moves { eight: true, corner_cutting: false };
+    (0..8)
+        .filter(|&k| moves.can_move(window, k))
+        .map(|k| at + NEIGHBOURS_8[k])
+        .filter(|&p| distance(p) > distance(at))
+        .max_by_key(|&p| (distance(p), std::cmp::Reverse(NEIGHBOURS_8.iter().position(|&d| d == p - at))))
 }
 
 /// The next cell along the wall (Alg 18), the follower turned as it goes; none if enclosed.
