@@ -81,3 +81,45 @@ fn with_rf_teammates_merge_grids_fillers_negotiate_links_and_the_team_still_cove
     }
     assert!(links > 0, "Fillers that met formed Link chains (§6.3.1)");
 }
+
+/// Fig 7.1's field 4, run 45 (6.6 % odometry error): under the former rules two Fillers,
+/// lost by beliefs the error drifted, give up in a one-cell corridor and seal the way home
+/// of two teammates behind them — the run reached the 20 000-step cap (at 4000 steps one
+/// of them has given up for good). A lost agent that
+/// gives way to the teammates it sees clears the corridor.
+#[test]
+fn a_corridor_blocked_by_lost_fillers_clears_when_they_give_way() {
+    use usar::campaign::{Campaign, RunKey};
+    use usar::scenario::{FieldSource, ScenarioFile};
+    use usar::strategy::teslisma::{TeslismaParams, WallMoves};
+    let mut file = ScenarioFile::load(std::path::Path::new("scenes/fig7_1_multiagent.ron")).unwrap();
+    if let FieldSource::Generate { count, .. } = &mut file.scenario.fields[0] {
+        *count = 5;
+    }
+    let campaign = Campaign::prepare(file).unwrap();
+    let scenario = &campaign.file.scenario;
+    let key = RunKey { field: 4, goal: 0, run: 45, team: 4 };
+    let former = TeslismaParams {
+        max_release_steps: u32::MAX,
+        release_pair: false,
+        claimed_share: 1.0,
+        wall_moves: WallMoves::Four,
+        reconnect_steps: 4,
+        ..TeslismaParams::default()
+    };
+    let outcome = |give_way: bool| {
+        let mut config = scenario.run_config(&scenario.teams[4]);
+        config.params.teslisma = TeslismaParams { give_way, ..former };
+        config.max_steps = 4000;
+        let mut sim = Sim::new(campaign.fields[4].goals[0].clone(), config, campaign.run_seed(key)).unwrap();
+        let out = sim.run();
+        let world = sim.world_mut();
+        let lost = world.query::<&AgentState>().iter(world).filter(|s| **s == AgentState::Finished).count();
+        (out.stop_reason, out.steps, lost)
+    };
+    let (blocked, steps, lost) = outcome(false);
+    assert_eq!((blocked, steps), (Some(StopReason::MaxSteps), 4000), "{lost} lost");
+    assert!(lost >= 1, "a lost Filler stays in the corridor: {lost}");
+    let (cleared, steps, _) = outcome(true);
+    assert_eq!(cleared, Some(StopReason::FirstVictim), "the victim is found after {steps} steps");
+}

@@ -332,3 +332,54 @@ fn a_kidnapped_filler_stops_mapping_follows_the_wall_and_relocalises_at_a_pebble
     assert!(helped * 2 >= recovered, "{helped} of {recovered} re-localised by a Pebble or teammate in sight");
     assert!(home * 5 >= recovered * 4, "{home} of {recovered} teams came home");
 }
+
+/// The cells where Fillers left the chain, in the order they did, on a corridor two rows
+/// high along which a team of `agents` walks east.
+fn drops(agents: usize, length: usize, steps: usize, tune: impl FnOnce(&mut TeslismaParams)) -> (Vec<Pos>, Vec<usize>) {
+    let row = ".".repeat(length);
+    let mut sim = sim(&[row.as_str(), row.as_str()], vec![Algorithm::Teslisma; agents], tune);
+    let (mut at, mut heads) = (Vec::new(), Vec::new());
+    let mut filling = vec![false; agents];
+    for _ in 0..steps {
+        sim.step();
+        let all = team(&mut sim);
+        for m in &all {
+            if m.4.phase == Phase::Filling && !filling[m.0 as usize] {
+                filling[m.0 as usize] = true;
+                at.push(m.4.merging_point.unwrap());
+                heads.push(all.iter().filter(|o| o.3.role == Role::Head).count());
+            }
+        }
+    }
+    (at, heads)
+}
+
+#[test]
+fn technique_1_dispatches_a_filler_and_a_head_every_nns_steps() {
+    // Six agents: nns = 50·33/36 = 55, lowered to eq 6.4's 33. At the first release the Tail
+    // fills and the front of the rear three (eq 6.5) heads a chain of its own: two Heads.
+    let (at, heads) = drops(6, 60, 40, |p| p.spreading = super::Spreading::Technique1);
+    assert_eq!((at.len(), heads.first()), (1, Some(&2)), "one Filler and a second Head: {at:?} {heads:?}");
+    // With the reading of one agent per release only the Tail leaves.
+    let (at, heads) = drops(6, 60, 40, |p| p.release_pair = false);
+    assert_eq!((at.len(), heads.first()), (1, Some(&1)), "{at:?} {heads:?}");
+}
+
+#[test]
+fn a_filler_is_not_dropped_where_its_frame_is_claimed() {
+    // nns = 20 and 60-wide frames: the Tail leaves about 22 cells after the last drop, where
+    // its frame would share (60 − 22)/60 = 63 % with the last one; the chain carries it on
+    // until no more than half is claimed (30 cells on). Without the rule it drops there.
+    let tune = |claimed: f64| {
+        move |p: &mut TeslismaParams| {
+            (p.local_frame, p.min_release_steps, p.max_release_steps, p.release_pair, p.claimed_share) = (60, 20, 20, false, claimed);
+        }
+    };
+    let gaps = |at: &[Pos]| at.windows(2).map(|w| (w[1].x - w[0].x).abs()).collect::<Vec<_>>();
+    let (distributed, _) = drops(4, 150, 120, tune(0.5));
+    let (anywhere, _) = drops(4, 150, 120, tune(1.0));
+    // The first three are released Tails (the last Head, alone, fills where it stands).
+    assert!(distributed.len() >= 3 && anywhere.len() >= 3, "{distributed:?} {anywhere:?}");
+    assert!(gaps(&distributed[..3]).iter().all(|&g| g >= 30), "{distributed:?}");
+    assert!(gaps(&anywhere[..3]).iter().all(|&g| g < 25), "{anywhere:?}");
+}
