@@ -105,6 +105,7 @@ fn a_corridor_blocked_by_lost_fillers_clears_when_they_give_way() {
         claimed_share: 1.0,
         wall_moves: WallMoves::Four,
         reconnect_steps: 4,
+        confirm_sealed: false,
         ..TeslismaParams::default()
     };
     let outcome = |give_way: bool| {

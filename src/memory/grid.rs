@@ -261,8 +261,47 @@ impl MemoryGrid {
     /// within its frame: there it cannot tell rubble from pathways. Returns the cells
     /// filled each way (real, virtual).
     pub fn fill_enclosed(&mut self, virtual_wall: f32) -> (usize, usize) {
-        let mut seen = vec![false; self.occupancy.len()];
         let (mut real, mut virt) = (0, 0);
+        for (group, behind_virtual) in self.unknown_groups() {
+            let value = if behind_virtual { virtual_wall } else { OCCUPIED };
+            for p in &group {
+                self.set_occupancy(*p, value);
+            }
+            if behind_virtual { virt += group.len() } else { real += group.len() }
+        }
+        (real, virt)
+    }
+
+    /// The walk round the areas real walls seal (§6.2.3: before automatic filling "the agent
+    /// has closed an area inside its memory grid it should perform a wall following procedure
+    /// around it"): the known free cells of the frame next to (8-adjacent) a wall cell of a
+    /// sealed group — every cell from which that wall is followed. In a fixed order.
+    pub fn sealed_wall_walk(&self) -> Vec<Pos> {
+        let mut walk = Vec::new();
+        for (group, behind_virtual) in self.unknown_groups() {
+            if behind_virtual {
+                continue;
+            }
+            for p in group {
+                for d in NEIGHBOURS_8 {
+                    let wall = p + d;
+                    if self.index(wall).is_none_or(|j| self.occupancy[j] != OCCUPIED) {
+                        continue;
+                    }
+                    walk.extend(NEIGHBOURS_8.iter().map(|&e| wall + e).filter(|&q| self.is_free(q)));
+                }
+            }
+        }
+        walk.sort_unstable_by_key(|p| (p.y, p.x));
+        walk.dedup();
+        walk
+    }
+
+    /// Every group (8-connected) of unknown cells of the frame, and whether it touches the
+    /// frame's border inside the field or a known free cell (else real walls seal it).
+    fn unknown_groups(&self) -> Vec<(Vec<Pos>, bool)> {
+        let mut seen = vec![false; self.occupancy.len()];
+        let mut groups = Vec::new();
         let grid = self.whole();
         for start in self.frame_cells() {
             let i = self.index(start).expect("in the frame");
@@ -286,13 +325,9 @@ impl MemoryGrid {
                     }
                 }
             }
-            let value = if behind_virtual { virtual_wall } else { OCCUPIED };
-            for p in &group {
-                self.set_occupancy(*p, value);
-            }
-            if behind_virtual { virt += group.len() } else { real += group.len() }
+            groups.push((group, behind_virtual));
         }
-        (real, virt)
+        groups
     }
 
     /// Known free and never visited or next to an unknown cell: still to be stood on or

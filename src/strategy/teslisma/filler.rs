@@ -13,7 +13,7 @@ use crate::strategy::StrategyParams;
 
 use super::{Role, Route, Teslisma, TeslismaParams};
 use crate::agent::AgentState;
-use crate::field::Pos;
+use crate::field::{NEIGHBOURS_8, Pos};
 use crate::memory::frame::grown;
 use crate::memory::{Memories, MemoryGrid, MemorySlot, PathSearch};
 use crate::strategy::Explorer;
@@ -29,6 +29,8 @@ pub enum Phase {
     Travelling(Pos),
     /// Exploring its local frame with EDAEA.
     Filling,
+    /// Following the walls of the areas its memory has sealed before it fills them (§6.2.3).
+    Confirming,
     /// Its frame is done: back to the mother.
     Done,
 }
@@ -45,7 +47,14 @@ pub struct FillerState {
     pub growths: u32,
     /// Cells filled automatically: sealed by real walls, and behind a virtual wall.
     pub filled: (usize, usize),
+    /// It has followed the walls of its frame's sealed areas (§6.2.3).
+    pub confirmed: bool,
 }
+
+/// The cells a Filler still has to stand on to follow the walls of the areas its memory
+/// has sealed (§6.2.3), in a fixed order.
+#[derive(Component, Debug, Clone, Default, PartialEq, Eq)]
+pub struct WallCheck(pub Vec<Pos>);
 
 /// The M′×M′ frame with `at` at (x0, y0) inside it, moved into the field if it sticks out.
 pub fn local_frame(at: Pos, params: &TeslismaParams, width: u32, height: u32) -> (Pos, Pos) {
@@ -65,11 +74,11 @@ pub(super) fn act(
     params: Res<StrategyParams>,
     mut memories: ResMut<Memories>,
     mut search: Local<PathSearch>,
-    mut agents: Query<(Explorer, &mut Teslisma, &mut FillerState, &mut Route, &mut Edaea)>,
+    mut agents: Query<(Explorer, &mut Teslisma, &mut FillerState, &mut Route, &mut WallCheck, &mut Edaea)>,
 ) {
     let params = &*params;
     let tp = &params.teslisma;
-    for (mut a, mut t, mut filler, mut doors, mut e) in &mut agents {
+    for (mut a, mut t, mut filler, mut doors, mut check, mut e) in &mut agents {
         let filling = t.role == Role::Filler && filler.phase == Phase::Filling && a.is_active();
         e.paused = !filling;
         if t.role != Role::Filler || !a.is_active() {
@@ -115,6 +124,36 @@ pub(super) fn act(
                     }
                 }
             }
+            Phase::Confirming => {
+                // On along the wall: to the nearest cell of the walk not stood on yet. What it
+                // senses there is in its memory; once the walk is done (or the rest of it out
+                // of reach) EDAEA looks again, and explores whatever the walk opened.
+                a.intent.0 = None;
+                // A cell of the walk a teammate stands on is followed past (it may be a
+                // Pebble resting there for good).
+                let window = a.window;
+                let taken = |p: Pos| NEIGHBOURS_8.iter().position(|&d| d == p - here).is_some_and(|k| window.0[k].agent_id().is_some());
+                check.0.retain(|&p| p != here && !taken(p));
+                let route = (!check.0.is_empty())
+                    .then(|| {
+                        let walk = &check.0;
+                        let goal = |p: Pos| walk.binary_search_by_key(&(p.y, p.x), |q| (q.y, q.x)).is_ok();
+                        search.nearest(memory, here, params.moves(), |p| memory.is_free(p), goal, None, &mut a.rng.rng)
+                    })
+                    .flatten();
+                match route {
+                    // Blocked by teammates for long, it leaves the rest of the walk.
+                    Some(route) if route.length > 0 && t.waited <= 2 * params.patience => {
+                        t.waited = if a.head(route.first, params.moves(), params, |_| true).is_some() { 0 } else { t.waited + 1 };
+                    }
+                    _ => {
+                        check.0.clear();
+                        t.waited = 0;
+                        filler.phase = Phase::Filling;
+                        e.paused = false;
+                    }
+                }
+            }
             Phase::None | Phase::Filling | Phase::Done => {}
         }
     }
@@ -126,10 +165,10 @@ pub(super) fn act(
 pub(super) fn finish(
     params: Res<StrategyParams>,
     mut memories: ResMut<Memories>,
-    mut agents: Query<(&MemorySlot, &mut AgentState, &Teslisma, &mut FillerState)>,
+    mut agents: Query<(&MemorySlot, &mut AgentState, &Teslisma, &mut FillerState, &mut WallCheck)>,
 ) {
     let tp = &params.teslisma;
-    for (slot, mut state, t, mut filler) in &mut agents {
+    for (slot, mut state, t, mut filler, mut check) in &mut agents {
         if t.role != Role::Filler || filler.phase != Phase::Filling || !matches!(*state, AgentState::Returning | AgentState::Finished) {
             continue;
         }
@@ -142,6 +181,15 @@ pub(super) fn finish(
             filler.growths += 1;
             *state = AgentState::Active;
             continue;
+        }
+        if tp.confirm_sealed && !filler.confirmed {
+            filler.confirmed = true;
+            check.0 = memory.sealed_wall_walk();
+            if !check.0.is_empty() {
+                filler.phase = Phase::Confirming;
+                *state = AgentState::Active;
+                continue;
+            }
         }
         filler.filled = memory.fill_enclosed(tp.virtual_wall as f32);
         memory.set_frame(None);

@@ -26,7 +26,7 @@ pub mod wall;
 use bevy::prelude::*;
 use serde::{Deserialize, Serialize};
 
-pub use filler::FillerState;
+pub use filler::{FillerState, WallCheck};
 pub use wall::{Hand, WallFollower, WallMoves};
 
 use super::{Decider, edaea};
@@ -52,6 +52,7 @@ pub(super) fn equip(agent: &mut EntityCommands) {
         Teslisma::default(),
         Lead::default(),
         FillerState::default(),
+        WallCheck::default(),
         Route::default(),
         Docking::default(),
         edaea::Edaea::paused(),
@@ -218,8 +219,11 @@ pub struct TeslismaParams {
     /// Steps a member out of sight of the one ahead tries to reconnect before its part of the
     /// chain goes on alone (Alg 16: "during that one step").
     pub reconnect_steps: u32,
-    /// A Filler's virtual walls yield to a teammate's right of way: one that blocks a
-    /// teammate steps aside even out of its frame, so no corridor stays blocked.
+    /// Before automatic filling, a Filler follows the walls of the areas its memory has
+    /// sealed, to make sure no entrance remains (§6.2.3, the paragraph on odometry errors).
+    pub confirm_sealed: bool,
+    /// A lost agent gives way to the teammates it sees (it may be blocking them) and never
+    /// gives up while one is in sight, so no corridor stays blocked.
     pub give_way: bool,
     /// k of eq 6.2 (12, which gives eq 6.3's 6 = 12/2).
     pub k: f64,
@@ -251,6 +255,7 @@ impl Default for TeslismaParams {
             claimed_share: 0.5,
             wall_moves: WallMoves::Eight,
             reconnect_steps: 1,
+            confirm_sealed: true,
             give_way: true,
             k: 12.0,
             virtual_wall: 0.75,

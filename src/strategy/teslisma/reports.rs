@@ -23,7 +23,7 @@ pub(super) fn deliver(
             docking.reported |= docked;
             docking.deliver = false;
         }
-        let working = t.role == Role::Filler && matches!(filler.phase, Phase::Filling | Phase::Travelling(_));
+        let working = t.role == Role::Filler && matches!(filler.phase, Phase::Filling | Phase::Confirming | Phase::Travelling(_));
         reporter.set_if_neq(Reporter {
             awaiting_orders: docking.reported && filler.phase == Phase::Done,
             claim: filler.frame.filter(|_| working),
