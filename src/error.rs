@@ -73,9 +73,24 @@ impl std::error::Error for Error {}
 
 pub type Result<T> = std::result::Result<T, Error>;
 
-/// Reading a file the user named: a missing or unreadable file is bad input.
+/// Bytes of one input file (a scenario, a field, a map, a map's image); see `crate::limits`.
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
+
+/// Reading a file the user named: a missing or unreadable file is bad input, and so is one
+/// past [`MAX_FILE_BYTES`], refused without reading more (so `/dev/zero` ends at once).
 pub fn read_input(path: &std::path::Path) -> Result<Vec<u8>> {
-    std::fs::read(path).map_err(|e| Error::input(format!("{}: cannot read: {e}", path.display())))
+    use std::io::Read;
+    let fail = |e: std::io::Error| Error::input(format!("{}: cannot read: {e}", path.display()));
+    let file = std::fs::File::open(path).map_err(fail)?;
+    if file.metadata().is_ok_and(|m| m.is_dir()) {
+        return Err(Error::input(format!("{}: is a directory, not a file", path.display())));
+    }
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes).map_err(fail)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(Error::input(format!("{}: larger than the limit of {MAX_FILE_BYTES} bytes (docs/reliability.md)", path.display())));
+    }
+    Ok(bytes)
 }
 
 /// Writes `bytes` to `path` through a sibling temporary file and a rename, so a reader never
@@ -83,10 +98,11 @@ pub fn read_input(path: &std::path::Path) -> Result<Vec<u8>> {
 pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> Result<()> {
     let file_name = path.file_name().ok_or_else(|| Error::input(format!("{}: not a file path", path.display())))?;
     let tmp = path.with_file_name(format!(".{}.tmp-{}", file_name.to_string_lossy(), std::process::id()));
-    let fail = |e: std::io::Error| Error::internal(format!("{}: cannot write: {e}", path.display()));
-    std::fs::write(&tmp, bytes).map_err(fail)?;
-    std::fs::rename(&tmp, path).map_err(|e| {
+    let fail = |e: std::io::Error| {
+        // A disk-full or failed rename leaves no temporary file behind.
         let _ = std::fs::remove_file(&tmp);
-        fail(e)
-    })
+        Error::internal(format!("{}: cannot write: {e}", path.display()))
+    };
+    std::fs::write(&tmp, bytes).map_err(fail)?;
+    std::fs::rename(&tmp, path).map_err(fail)
 }

@@ -4,7 +4,7 @@
 //! into that dissertation.
 //!
 //! The modules are layers, each importing only from the ones below it (README, Layout;
-//! `tests/layers.rs` checks it): `error`, `rng`, `stats`, `brownian` → `schedule` → `field`
+//! `tests/layers.rs` checks it): `error`, `limits`, `rng`, `stats`, `brownian` → `schedule` → `field`
 //! → `performance` → `agent` → `memory` → `mother` → `strategy` → `metrics` → `run` →
 //! `scenario` → `campaign` → `report` → `gui`.
 
@@ -15,6 +15,7 @@ pub mod error;
 pub mod field;
 #[cfg(feature = "gui")]
 pub mod gui;
+pub mod limits;
 pub mod memory;
 pub mod metrics;
 pub mod mother;

@@ -6,8 +6,9 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 /// Bottom first. The binary (`main.rs`, `cli/`) stands above them all.
-const LAYERS: [&str; 17] = [
+const LAYERS: [&str; 18] = [
     "error",
+    "limits",
     "rng",
     "stats",
     "brownian",

@@ -13,6 +13,7 @@ use super::grid::{CellKind, FieldMap, NEIGHBOURS_4, Pos};
 use super::import::{ImportOptions, Raster, nearest_free_to_origin};
 use super::{ros, stage};
 use crate::error::{Error, Result, read_input, write_atomically};
+use crate::limits;
 
 /// The formats a field can be kept in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -142,6 +143,7 @@ pub fn to_ron(field: &FieldMap) -> String {
 fn from_ron(bytes: &[u8]) -> Result<FieldMap> {
     let text = std::str::from_utf8(bytes).map_err(|e| Error::input(format!("not UTF-8 text: {e}")))?;
     let file: FieldFile = ron::from_str(text)?;
+    limits::cells(file.width as u64, file.height as u64, limits::MAX_FIELD_CELLS)?;
     if file.rows.len() != file.height as usize {
         return Err(Error::input(format!("{} rows for a height of {}", file.rows.len(), file.height)));
     }
@@ -243,10 +245,28 @@ fn to_png(field: &FieldMap) -> Result<Vec<u8>> {
     Ok(out.into_inner())
 }
 
+/// An image (PNG, PGM) decoded only once its header's size is within the map limit.
+pub(super) fn decode_image(bytes: &[u8], format: Option<image::ImageFormat>) -> std::result::Result<image::DynamicImage, String> {
+    let reader = || {
+        let cursor = std::io::Cursor::new(bytes);
+        match format {
+            Some(f) => Ok(image::ImageReader::with_format(cursor, f)),
+            None => image::ImageReader::new(cursor).with_guessed_format().map_err(|e| e.to_string()),
+        }
+    };
+    let (w, h) = reader()?.into_dimensions().map_err(|e| e.to_string())?;
+    limits::cells(w as u64, h as u64, limits::MAX_MAP_CELLS).map_err(|e| e.to_string())?;
+    let mut reader = reader()?;
+    let mut caps = image::Limits::default();
+    caps.max_image_width = Some(limits::MAX_SIDE as u32);
+    caps.max_image_height = Some(limits::MAX_SIDE as u32);
+    caps.max_alloc = Some(256 << 20);
+    reader.limits(caps);
+    reader.decode().map_err(|e| e.to_string())
+}
+
 fn from_png(bytes: &[u8]) -> Result<FieldMap> {
-    let img = image::load_from_memory_with_format(bytes, image::ImageFormat::Png)
-        .map_err(|e| Error::input(format!("not a readable PNG: {e}")))?
-        .to_rgb8();
+    let img = decode_image(bytes, Some(image::ImageFormat::Png)).map_err(|e| Error::input(format!("not a readable PNG: {e}")))?.to_rgb8();
     let (w, h) = img.dimensions();
     let mut kinds = vec![CellKind::Obstacle; w as usize * h as usize];
     for (x, row, px) in img.enumerate_pixels() {
@@ -291,6 +311,7 @@ fn from_moving_ai(bytes: &[u8]) -> Result<FieldMap> {
     let height = number(header("height")?, "height", 2)?;
     let width = number(header("width")?, "width", 3)?;
     header("map")?;
+    limits::cells(width as u64, height as u64, limits::MAX_FIELD_CELLS).map_err(|e| e.context("3:1"))?;
     let mut kinds = vec![CellKind::Obstacle; width as usize * height as usize];
     let mut rows = 0usize;
     for (n, line) in lines {

@@ -42,13 +42,16 @@ impl GeneratorParams {
 
     /// Rejects what Alg 1 cannot generate, before any work is done.
     pub fn validate(&self) -> Result<()> {
-        if self.width == 0 || self.height == 0 {
-            return Err(Error::input(format!("field size {}x{}: both sides must be at least 1", self.width, self.height)));
+        use crate::limits;
+        limits::cells(self.width as u64, self.height as u64, limits::MAX_FIELD_CELLS).map_err(|e| e.context("field"))?;
+        // A victim lies beyond Chebyshev distance 2 of the entrance (0, 0) (place_victims).
+        if self.width < 4 || self.height < 4 || (self.width < 5 && self.height < 5) {
+            return Err(Error::input(format!(
+                "field size {}x{}: a 2x2 victim away from the entrance needs at least 4x5 or 5x4",
+                self.width, self.height
+            )));
         }
-        if self.width < 4 || self.height < 4 {
-            return Err(Error::input(format!("field size {}x{}: a 2x2 victim needs a field of at least 4x4", self.width, self.height)));
-        }
-        let max = max_victims(self.width, self.height);
+        let max = max_victims(self.width, self.height).min(limits::MAX_VICTIMS as u32);
         if self.victims == 0 || self.victims > max {
             return Err(Error::input(format!(
                 "{} victims for a {}x{} field: between 1 and {max} fit (§3.2.2)",
@@ -58,14 +61,21 @@ impl GeneratorParams {
         if self.generators == 0 {
             return Err(Error::input("at least 1 generator agent is needed"));
         }
+        limits::at_most("generators", self.generators as u64, limits::MAX_GENERATORS)?;
         if let Some((lo, hi)) = self.fdp_band
             && !(lo.is_finite() && hi.is_finite() && lo <= hi)
         {
             return Err(Error::input(format!("FDP band {lo}..{hi} is empty")));
         }
+        if let Some((lo, hi)) = self.fdp_band
+            && (hi < 2.0 || lo > 3.0)
+        {
+            return Err(Error::input(format!("FDP band {lo}..{hi} lies outside [2, 3], where every field's FDP is")));
+        }
         if self.max_attempts == 0 {
             return Err(Error::input("max_attempts must be at least 1"));
         }
+        limits::at_most("max_attempts", self.max_attempts as u64, limits::MAX_ATTEMPTS)?;
         Ok(())
     }
 }

@@ -61,10 +61,8 @@ impl FieldMap {
         if width == 0 || height == 0 {
             return Err(Error::input(format!("field size {width}x{height}: both sides must be at least 1")));
         }
-        let cells = (width as usize).checked_mul(height as usize).filter(|&n| n <= 1 << 26);
-        let Some(cells) = cells else {
-            return Err(Error::input(format!("field size {width}x{height} is too large (at most 2^26 cells)")));
-        };
+        let cells =
+            crate::limits::cells(width as u64, height as u64, crate::limits::MAX_FIELD_CELLS).map_err(|e| e.context("field"))? as usize;
         Ok(Self { width, height, entrance: Pos::ZERO, kinds: vec![kind; cells], victims: Vec::new() })
     }
 
@@ -84,6 +82,7 @@ impl FieldMap {
     }
 
     fn check(&self) -> Result<()> {
+        crate::limits::at_most("victims", self.victims.len() as u64, crate::limits::MAX_VICTIMS)?;
         let mut expected = vec![false; self.kinds.len()];
         for (k, &v) in self.victims.iter().enumerate() {
             for c in victim_cells(v) {

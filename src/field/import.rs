@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 use super::generator::place_on_rubble;
 use super::grid::{CellKind, FieldMap, Pos, victim_cells};
 use crate::error::{Error, Result};
+use crate::limits;
 
 /// The side of a usar cell in metres (SPEC §2).
 pub const CELL_SIZE_M: f64 = 0.1;
@@ -135,8 +136,25 @@ impl Raster {
         if self.kinds.contains(&CellKind::Victim) {
             return Err(Error::input("a map with victim cells cannot be resampled; give the victims instead"));
         }
-        let size = |n: u32| ((n as f64 * from / to).floor() as u32).max(1);
+        let ratio = from / to;
+        if !(1.0 / limits::MAX_RESAMPLING..=limits::MAX_RESAMPLING).contains(&ratio) {
+            return Err(Error::input(format!(
+                "resampling {from} m cells to {to} m is a factor of {ratio}, over the limit of {} either way (docs/reliability.md)",
+                limits::MAX_RESAMPLING
+            )));
+        }
+        // Checked before anything is allocated: the field the resampling would make.
+        let size = |n: u32| (n as f64 * ratio).floor().max(1.0);
         let (w, h) = (size(self.width), size(self.height));
+        if w * h > limits::MAX_FIELD_CELLS as f64 || w.max(h) > limits::MAX_SIDE as f64 {
+            return Err(Error::input(format!(
+                "resampling the {}x{} map by {ratio} gives {w}x{h} cells, over the limit of {} cells (docs/reliability.md)",
+                self.width,
+                self.height,
+                limits::MAX_FIELD_CELLS
+            )));
+        }
+        let (w, h) = (w as u32, h as u32);
         let span = |i: u32, n: u32| {
             let lo = ((i as f64 * to / from).floor() as u32).min(n - 1);
             let hi = ((((i + 1) as f64 * to / from).ceil() as u32).max(lo + 1)).min(n);

@@ -14,7 +14,7 @@ use super::grid::{CellKind, FieldMap, NEIGHBOURS_8, Pos, victim_cells};
 use super::{Cell, Discovered, Victim};
 
 /// At most this many victims per field: the window index keeps one bit per victim.
-pub const MAX_VICTIMS_PER_FIELD: usize = 64;
+pub const MAX_VICTIMS_PER_FIELD: usize = crate::limits::MAX_VICTIMS as usize;
 /// Agent ids stay below the codes reserved for terrain.
 pub const MAX_AGENTS: usize = CellCode::FREE.0 as usize;
 

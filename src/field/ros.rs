@@ -47,7 +47,7 @@ pub fn read(path: &Path) -> Result<Raster> {
     let yaml = parse_yaml(text).map_err(|e| e.in_file(path))?;
     let image_path = path.parent().unwrap_or(Path::new(".")).join(&yaml.image);
     let bytes = read_input(&image_path)?;
-    let img = image::load_from_memory(&bytes)
+    let img = super::files::decode_image(&bytes, None)
         .map_err(|e| Error::input(format!("not a readable PGM or PNG image: {e}")).in_file(&image_path))?
         .to_luma8();
     let (w, h) = img.dimensions();
@@ -167,7 +167,7 @@ fn parse_yaml(text: &str) -> Result<MapYaml> {
     if !has_image || !has_resolution {
         return Err(Error::input("a map_server YAML needs 'image' and 'resolution'"));
     }
-    if yaml.resolution.is_nan() || yaml.resolution <= 0.0 {
+    if !(yaml.resolution.is_finite() && yaml.resolution > 0.0) {
         return Err(Error::input(format!("resolution {} must be positive", yaml.resolution)));
     }
     Ok(yaml)

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result, read_input};
 use crate::field::import::ImportOptions;
 use crate::field::{GeneratorParams, GeneratorStop};
+use crate::limits;
 use crate::memory::{Kidnap, MemoryMode, Odometry};
 use crate::metrics::StopRule;
 use crate::run::RunConfig;
@@ -333,8 +334,37 @@ impl Scenario {
             if team.agents == 0 {
                 return Err(Error::input(format!("teams[{i}]: agents must be at least 1")));
             }
+            limits::at_most("agents", team.agents as u64, limits::MAX_AGENTS).map_err(|e| e.context(format!("teams[{i}]")))?;
         }
+        self.check_sizes()?;
         self.spec.validate()
+    }
+
+    /// The campaign's size against `crate::limits`, in checked arithmetic: its runs, the cells
+    /// of its generated fields kept at once, and each team on each generated field.
+    fn check_sizes(&self) -> Result<()> {
+        let fields = self.fields.iter().try_fold(0u64, |n, f| n.checked_add(f.count() as u64)).unwrap_or(u64::MAX);
+        let teams = self.teams.len() as u64;
+        limits::product("runs: fields x goals x runs x teams =", &[fields, self.goals as u64, self.runs as u64, teams], limits::MAX_RUNS)?;
+        let mut cells = 0u64;
+        for (i, source) in self.fields.iter().enumerate() {
+            let Some(p) = source.generator_params() else { continue };
+            let area = p.width as u64 * p.height as u64;
+            let kept =
+                limits::product("cells of fields x goals:", &[area, source.count() as u64, self.goals as u64], limits::MAX_CAMPAIGN_CELLS)
+                    .map_err(|e| e.context(format!("fields[{i}]")))?;
+            cells = cells.saturating_add(kept);
+            for team in &self.teams {
+                self.check_team(team, area).map_err(|e| e.context(format!("fields[{i}]")))?;
+            }
+        }
+        limits::at_most("cells of all fields x goals:", cells, limits::MAX_CAMPAIGN_CELLS)?;
+        Ok(())
+    }
+
+    /// A team on a field of `cells` cells: every agent may keep a memory of it.
+    pub fn check_team(&self, team: &Team, cells: u64) -> Result<()> {
+        limits::product("agents x cells:", &[team.agents as u64, cells], limits::MAX_AGENT_CELLS).map(|_| ())
     }
 
     /// The configuration of every run of `team`.
@@ -344,12 +374,13 @@ impl Scenario {
 
     /// Fields in the campaign.
     pub fn field_count(&self) -> usize {
-        self.fields.iter().map(|f| f.count() as usize).sum()
+        self.fields.iter().fold(0usize, |n, f| n.saturating_add(f.count() as usize))
     }
 
-    /// Runs in the campaign: fields × goals × runs × teams.
+    /// Runs in the campaign: fields × goals × runs × teams (at most `limits::MAX_RUNS` in a
+    /// validated scenario; saturating, never wrapping, in one that is not).
     pub fn run_count(&self) -> usize {
-        self.field_count() * self.goals as usize * self.runs as usize * self.teams.len()
+        [self.goals as usize, self.runs as usize, self.teams.len()].iter().fold(self.field_count(), |n, &f| n.saturating_mul(f))
     }
 }
 
