@@ -7,6 +7,22 @@ use std::sync::Arc;
 
 use clap::{Parser, Subcommand};
 
+/// The binary's `print!` and `println!` (textual scope: they shadow std's in every module
+/// below): a closed stdout (`usar … | head`) ends the process quietly with exit 0, as Unix
+/// tools do, and any other failed write with exit 1 and a message, where std's would panic.
+macro_rules! print {
+    ($($arg:tt)*) => { $crate::write_stdout(format_args!($($arg)*)) };
+}
+macro_rules! println {
+    () => { $crate::write_stdout(format_args!("\n")) };
+    ($($arg:tt)*) => { $crate::write_stdout(format_args!("{}\n", format_args!($($arg)*))) };
+}
+/// A line on stderr that a closed stderr drops instead of panicking.
+#[macro_export]
+macro_rules! note {
+    ($($arg:tt)*) => { $crate::write_stderr(format_args!("{}\n", format_args!($($arg)*))) };
+}
+
 mod cli;
 use serde_json::json;
 
@@ -93,10 +109,12 @@ enum Command {
         /// Generate a field of this size (e.g. 33x33) from the seed.
         #[arg(long, value_parser = parse_size)]
         size: Option<(u32, u32)>,
-        #[arg(long, default_value_t = 1, requires = "size")]
-        victims: u32,
-        #[arg(long, default_value_t = 1, requires = "size")]
-        generators: u32,
+        /// Victims of the generated field (default 1; a field file brings its own).
+        #[arg(long, requires = "size")]
+        victims: Option<u32>,
+        /// Generator agents of the generated field (default 1).
+        #[arg(long, requires = "size")]
+        generators: Option<u32>,
         /// Exploration strategy.
         #[arg(long, default_value = "brw", value_parser = parse_algorithm)]
         algorithm: Algorithm,
@@ -205,15 +223,47 @@ fn parse_stop(s: &str) -> std::result::Result<StopRule, String> {
     StopRule::parse(s).map_err(|e| e.to_string())
 }
 
+fn write_stdout(args: std::fmt::Arguments) {
+    use std::io::Write;
+    if let Err(e) = std::io::stdout().lock().write_fmt(args) {
+        stdout_failed(e);
+    }
+}
+
+fn stdout_failed(e: std::io::Error) -> ! {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        std::process::exit(0);
+    }
+    write_stderr(format_args!("error: cannot write to stdout: {e}\n"));
+    std::process::exit(1);
+}
+
+fn write_stderr(args: std::fmt::Arguments) {
+    let _ = std::io::Write::write_fmt(&mut std::io::stderr(), args);
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    match dispatch(cli.command) {
+    let result = dispatch(cli.command);
+    if let Err(e) = std::io::Write::flush(&mut std::io::stdout()) {
+        stdout_failed(e);
+    }
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
+            note!("error: {e}");
             ExitCode::from(e.exit_code() as u8)
         }
     }
+}
+
+/// Where there is no display, the windowing library would panic: say so instead.
+#[cfg(feature = "gui")]
+fn check_display() -> Result<()> {
+    if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
+        return Err(Error::input("no display: use `--no-default-features` or xvfb-run"));
+    }
+    Ok(())
 }
 
 fn dispatch(command: Option<Command>) -> Result<()> {
@@ -222,6 +272,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
         #[cfg(feature = "gui")]
         Some(Command::Gui { scenario, screenshot, frames, play }) => {
             let file = quickstart_or(scenario.as_deref())?;
+            check_display()?;
             let options = usar::gui::GuiOptions { screenshot: screenshot.zip(frames), play };
             usar::gui::run(usar::gui::Settings::from_scenario(&file), options)
         }
@@ -285,6 +336,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             let map = match (field, size) {
                 (Some(path), _) => files::load(&path)?,
                 (None, Some((w, h))) => {
+                    let (victims, generators) = (victims.unwrap_or(1), generators.unwrap_or(1));
                     let params = GeneratorParams { victims, generators, ..GeneratorParams::new(w, h) };
                     generate(&params, derive_seed(seed, &[stream::FIELD]))?.field
                 }
@@ -292,7 +344,11 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             };
             let mut spec = RunSpec { stop, max_steps, battery, trace_every, ..RunSpec::default() };
             memory.apply(&mut spec);
-            let config = spec.run_config(&Team { algorithm, agents, name: None });
+            spec.validate()?;
+            let team = Team { algorithm, agents, name: None };
+            usar::limits::at_most("--agents", agents as u64, usar::limits::MAX_AGENTS)?;
+            usar::limits::product("--agents x cells:", &[agents as u64, map.kinds().len() as u64], usar::limits::MAX_AGENT_CELLS)?;
+            let config = spec.run_config(&team);
             let complexity = Complexity::of(&map);
             let map = Arc::new(map);
             if let Some(path) = &memory_map

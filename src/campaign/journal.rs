@@ -2,11 +2,13 @@
 //! it ends, so a campaign killed half-way loses only the runs in flight. `usar run --resume`
 //! reads it back and skips what is there; `usar merge` joins the journals of shards.
 //!
-//! The first line names the campaign (scenario file and hash, shard). A kill can cut the last
-//! line short; reading keeps complete lines only, and resuming truncates the file to them.
+//! The first line names the campaign (scenario file and hash, the hashes of the files it
+//! reads, shard). A kill can cut the last line short; reading keeps complete lines only, and
+//! resuming truncates the file to them. Reading streams line by line with a cap on a line's
+//! length, so a hostile file cannot claim unbounded memory.
 
 use std::fs::{File, OpenOptions};
-use std::io::{Read, Seek, SeekFrom, Write};
+use std::io::{BufRead, BufReader, Read, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
@@ -14,6 +16,8 @@ use serde::{Deserialize, Serialize};
 
 use super::{FailedRun, RunRecord, Shard};
 use crate::error::{Error, Result};
+use crate::limits::MAX_JOURNAL_LINE;
+use crate::scenario::InputFile;
 
 /// The journal's file name inside a campaign directory.
 pub const JOURNAL: &str = "runs.jsonl";
@@ -24,6 +28,41 @@ pub struct JournalHeader {
     pub scenario_file: PathBuf,
     pub scenario_hash: String,
     pub shard: Shard,
+    /// The field files the scenario reads, with their hashes (none for generated fields).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub inputs: Vec<InputFile>,
+}
+
+impl JournalHeader {
+    /// Why runs recorded under `self` cannot be joined with runs of `now`: another
+    /// scenario, or a field file changed, added or gone since (named).
+    pub fn differs_from(&self, now: &Self) -> Option<String> {
+        if self.scenario_hash != now.scenario_hash {
+            return Some(format!(
+                "holds runs of scenario {} (hash {}); this is {} (hash {})",
+                self.scenario_file.display(),
+                self.scenario_hash,
+                now.scenario_file.display(),
+                now.scenario_hash
+            ));
+        }
+        for file in &now.inputs {
+            match self.inputs.iter().find(|f| f.file == file.file) {
+                Some(f) if f.hash == file.hash => {}
+                Some(f) => {
+                    return Some(format!(
+                        "field file {} changed since these runs (hash {}, now {}): the runs would mix two maps",
+                        file.file, f.hash, file.hash
+                    ));
+                }
+                None => return Some(format!("field file {} has no recorded hash: these runs may be of another map", file.file)),
+            }
+        }
+        if let Some(f) = self.inputs.iter().find(|f| !now.inputs.iter().any(|n| n.file == f.file)) {
+            return Some(format!("field file {} of these runs is no longer read by the scenario", f.file));
+        }
+        None
+    }
 }
 
 /// One line after the header.
@@ -54,17 +93,11 @@ impl Journal {
     pub fn resume(dir: &Path, header: &JournalHeader) -> Result<(Self, Vec<Entry>)> {
         let path = dir.join(JOURNAL);
         let (found, entries, complete) = read_journal(&path)?;
-        if found.scenario_hash != header.scenario_hash || found.shard != header.shard {
-            return Err(Error::input(format!(
-                "{}: holds runs of scenario {} (hash {}), shard {}; this is {} (hash {}), shard {}",
-                path.display(),
-                found.scenario_file.display(),
-                found.scenario_hash,
-                found.shard,
-                header.scenario_file.display(),
-                header.scenario_hash,
-                header.shard
-            )));
+        if let Some(why) = found.differs_from(header) {
+            return Err(Error::input(format!("{}: {why}; use --force to start again, or another --out", path.display())));
+        }
+        if found.shard != header.shard {
+            return Err(Error::input(format!("{}: holds runs of shard {}; this is shard {}", path.display(), found.shard, header.shard)));
         }
         let mut file = OpenOptions::new().write(true).open(&path).map_err(|e| Error::internal(format!("{}: {e}", path.display())))?;
         file.set_len(complete)
@@ -83,20 +116,42 @@ impl Journal {
 
 /// Reads a journal: its header, its complete entries, and the length in bytes they take.
 pub fn read_journal(path: &Path) -> Result<(JournalHeader, Vec<Entry>, u64)> {
-    let mut text = String::new();
-    File::open(path)
-        .and_then(|mut f| f.read_to_string(&mut text))
-        .map_err(|e| Error::input(format!("{}: cannot read the campaign journal: {e}", path.display())))?;
-    // Only what ends in a newline was written whole.
-    let complete = text.rfind('\n').map_or(0, |i| i + 1);
-    let mut lines = text[..complete].lines().enumerate();
-    let bad = |n: usize, e: serde_json::Error| Error::input(format!("{}:{}: not a journal line: {e}", path.display(), n + 1));
-    let header: JournalHeader = match lines.next() {
-        Some((n, line)) => serde_json::from_str(line).map_err(|e| bad(n, e))?,
-        None => return Err(Error::input(format!("{}: an empty journal", path.display()))),
-    };
-    let entries = lines.map(|(n, line)| serde_json::from_str(line).map_err(|e| bad(n, e))).collect::<Result<Vec<Entry>>>()?;
-    Ok((header, entries, complete as u64))
+    let unreadable = |e: std::io::Error| Error::input(format!("{}: cannot read the campaign journal: {e}", path.display()));
+    let file = File::open(path).map_err(unreadable)?;
+    if file.metadata().is_ok_and(|m| m.is_dir()) {
+        return Err(Error::input(format!("{}: is a directory, not a journal", path.display())));
+    }
+    read_lines(BufReader::new(file)).map_err(|e| e.in_file(path))
+}
+
+/// The journal in `reader`: header, complete entries, and their length in bytes.
+pub fn read_lines(mut reader: impl BufRead) -> Result<(JournalHeader, Vec<Entry>, u64)> {
+    let mut header: Option<JournalHeader> = None;
+    let mut entries = Vec::new();
+    let (mut complete, mut line, mut n) = (0u64, Vec::new(), 0usize);
+    loop {
+        line.clear();
+        let read = reader
+            .by_ref()
+            .take(MAX_JOURNAL_LINE as u64 + 1)
+            .read_until(b'\n', &mut line)
+            .map_err(|e| Error::input(format!("cannot read the campaign journal: {e}")))?;
+        n += 1;
+        if line.last() != Some(&b'\n') {
+            if read > MAX_JOURNAL_LINE {
+                return Err(Error::input(format!("{n}:1: a journal line longer than {MAX_JOURNAL_LINE} bytes")));
+            }
+            break; // the end, or a line a kill cut short: only what ends in a newline was written whole
+        }
+        let bad = |e: serde_json::Error| Error::input(format!("{n}:1: not a journal line: {e}"));
+        match header {
+            None => header = Some(serde_json::from_slice(&line).map_err(bad)?),
+            Some(_) => entries.push(serde_json::from_slice(&line).map_err(bad)?),
+        }
+        complete += read as u64;
+    }
+    let header = header.ok_or_else(|| Error::input("an empty journal"))?;
+    Ok((header, entries, complete))
 }
 
 #[cfg(test)]
@@ -107,7 +162,7 @@ mod tests {
     #[test]
     fn a_line_cut_short_by_a_kill_is_dropped_and_truncated_on_resume() {
         let dir = std::env::temp_dir().join(format!("usar-journal-{}", std::process::id()));
-        let header = JournalHeader { scenario_file: "s.ron".into(), scenario_hash: "abc".into(), shard: Shard::WHOLE };
+        let header = JournalHeader { scenario_file: "s.ron".into(), scenario_hash: "abc".into(), shard: Shard::WHOLE, inputs: Vec::new() };
         let journal = Journal::create(&dir, &header).unwrap();
         let failed = |run| Entry::Failed(FailedRun { key: RunKey { field: 0, goal: 0, run, team: 0 }, seed: 7, message: "boom".into() });
         journal.append(&failed(0)).unwrap();

@@ -3,7 +3,9 @@
 //! count: every run's seed comes from its place in the campaign alone.
 
 mod estimate;
+mod integrity;
 mod journal;
+mod lock;
 mod output;
 mod progress;
 
@@ -17,7 +19,9 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 pub use estimate::{BenchmarkFit, ParamEstimate, benchmark_fit, estimate_params};
-pub use journal::{Entry, JOURNAL, Journal, JournalHeader, read_journal};
+pub use integrity::clear_outputs;
+pub use journal::{Entry, JOURNAL, Journal, JournalHeader, read_journal, read_lines};
+pub use lock::{DirLock, LOCK};
 pub use output::{Comparison, Results, write_results};
 pub use progress::Progress;
 
@@ -26,7 +30,7 @@ use crate::field::{Complexity, FieldMap, generate, relocate_victims};
 use crate::metrics::RunOutcome;
 use crate::rng::{derive_seed, stream};
 use crate::run::Sim;
-use crate::scenario::{FieldSource, ScenarioFile};
+use crate::scenario::{FieldSource, InputFile, ScenarioFile};
 
 /// A field of the campaign with where it came from and its complexity.
 #[derive(Debug, Clone)]
@@ -118,11 +122,14 @@ pub struct RunPlan<'a> {
 pub struct Campaign {
     pub file: ScenarioFile,
     pub fields: Vec<CampaignField>,
+    /// The field files read, hashed before they were loaded.
+    pub inputs: Vec<InputFile>,
 }
 
 impl Campaign {
     /// Generates or loads every field (in parallel) and checks every team fits on each.
     pub fn prepare(file: ScenarioFile) -> Result<Self> {
+        let inputs = file.inputs().map_err(|e| e.context(file.path.display()))?;
         let scenario = &file.scenario;
         let mut jobs = Vec::new();
         for (group, source) in scenario.fields.iter().enumerate() {
@@ -135,6 +142,9 @@ impl Campaign {
             .enumerate()
             .map(|(index, &(group, k, source))| {
                 let mut field = make_field(&file, index, group, k, source)?;
+                let cells = field.map.kinds().len() as u64;
+                crate::limits::product("cells x goals:", &[cells, scenario.goals as u64], crate::limits::MAX_CAMPAIGN_CELLS)
+                    .map_err(|e| e.context(format!("{}: field {index}", file.path.display())))?;
                 for g in 1..scenario.goals as u64 {
                     let seed = derive_seed(scenario.seed, &[stream::VICTIMS, index as u64, g]);
                     let moved = relocate_victims(&field.map, seed)
@@ -146,13 +156,16 @@ impl Campaign {
             .collect::<Result<Vec<_>>>()?;
         for field in &fields {
             for (t, team) in scenario.teams.iter().enumerate() {
-                scenario
-                    .run_config(team)
-                    .validate(&field.map)
-                    .map_err(|e| e.context(format!("{}: field {} ({}), team {t}", file.path.display(), field.index, field.source)))?;
+                let place = || format!("{}: field {} ({}), team {t}", file.path.display(), field.index, field.source);
+                scenario.check_team(team, field.map.kinds().len() as u64).map_err(|e| e.context(place()))?;
+                scenario.run_config(team).validate(&field.map).map_err(|e| e.context(place()))?;
             }
         }
-        Ok(Self { file, fields })
+        // Hashed before and after loading: a file changed while the campaign read it is refused.
+        if file.inputs()? != inputs {
+            return Err(Error::input(format!("{}: a field file changed while it was being read", file.path.display())));
+        }
+        Ok(Self { file, fields, inputs })
     }
 
     /// The seed of a run: from the scenario seed and the run's field, goal and run index.

@@ -44,7 +44,10 @@ impl Progress {
                 *last = Instant::now();
                 let elapsed = self.started.elapsed().as_secs_f64();
                 let eta = elapsed / done as f64 * (self.total - done) as f64;
-                eprintln!("progress: {done}/{} runs ({:.0} %), eta {eta:.0} s", self.total, 100.0 * done as f64 / self.total as f64);
+                // A closed stderr must not end the campaign: the line is dropped.
+                let line =
+                    format!("progress: {done}/{} runs ({:.0} %), eta {eta:.0} s\n", self.total, 100.0 * done as f64 / self.total as f64);
+                let _ = std::io::Write::write_all(&mut std::io::stderr(), line.as_bytes());
             }
         }
     }

@@ -68,7 +68,7 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
             let o = sim.outcome();
             let agent_steps = o.agent_steps.iter().map(|&s| s as u64).sum();
             if !args.json && args.runs >= 10 && (r + 1) % (args.runs / 10) == 0 {
-                eprintln!("usar bench: {} of {} runs", r + 1, args.runs);
+                crate::note!("usar bench: {} of {} runs", r + 1, args.runs);
             }
             Timed { seed, steps: o.steps, agent_steps, discovery: o.first_discovery_step, reset, seconds }
         })

@@ -5,7 +5,7 @@ use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
 use usar::campaign::{
-    Campaign, Entry, JOURNAL, Journal, JournalHeader, Progress, Results, RunKey, RunPlan, Shard, benchmark_fit, estimate_params,
+    Campaign, DirLock, Entry, JOURNAL, Journal, Progress, Results, RunKey, RunPlan, Shard, benchmark_fit, clear_outputs, estimate_params,
     read_journal, write_results,
 };
 use usar::error::{Error, Result, write_atomically};
@@ -78,8 +78,17 @@ pub struct EstimateArgs {
     pub exec: Execution,
 }
 
-/// Refuses to write into a directory that already holds results, unless forced.
+/// Refuses to write into a directory that already holds results, unless forced; forced, the
+/// old outputs are removed before anything new is written (call it with the lock held).
 fn check_out_dir(out: &Path, force: bool) -> Result<()> {
+    refuse_results(out, force)?;
+    if force {
+        clear_outputs(out)?;
+    }
+    Ok(())
+}
+
+fn refuse_results(out: &Path, force: bool) -> Result<()> {
     if out.exists() && !out.is_dir() {
         return Err(Error::input(format!("{}: exists and is not a directory", out.display())));
     }
@@ -102,10 +111,6 @@ fn thread_count(threads: Option<usize>) -> Result<usize> {
     Ok(threads)
 }
 
-fn header(campaign: &Campaign, shard: Shard) -> JournalHeader {
-    JournalHeader { scenario_file: campaign.file.path.clone(), scenario_hash: campaign.file.hash.clone(), shard }
-}
-
 /// Runs what `plan` asks for with a progress display.
 fn execute(campaign: &Campaign, exec: Execution, plan: &RunPlan) -> Result<Results> {
     let threads = thread_count(exec.threads)?;
@@ -117,9 +122,12 @@ fn execute(campaign: &Campaign, exec: Execution, plan: &RunPlan) -> Result<Resul
 fn run_into(args: &RunArgs) -> Result<(Campaign, Results)> {
     let campaign = Campaign::prepare(ScenarioFile::load(&args.scenario)?)?;
     let shard = args.shard.unwrap_or(Shard::WHOLE);
-    let header = header(&campaign, shard);
+    let header = campaign.header(shard);
+    let _lock = DirLock::acquire(&args.out)?;
     let (journal, earlier) = if args.resume && args.out.join(JOURNAL).exists() {
-        Journal::resume(&args.out, &header)?
+        let (journal, earlier) = Journal::resume(&args.out, &header)?;
+        campaign.check_entries(&args.out.join(JOURNAL), Some(shard), &earlier)?;
+        (journal, earlier)
     } else {
         check_out_dir(&args.out, args.exec.force)?;
         (Journal::create(&args.out, &header)?, Vec::new())
@@ -132,7 +140,11 @@ fn run_into(args: &RunArgs) -> Result<(Campaign, Results)> {
         })
         .collect();
     if args.resume && !args.exec.quiet {
-        eprintln!("resuming: {} runs done, {} to go", done.len(), campaign.planned(&RunPlan { shard, done: &done, journal: None }).len());
+        crate::note!(
+            "resuming: {} runs done, {} to go",
+            done.len(),
+            campaign.planned(&RunPlan { shard, done: &done, journal: None }).len()
+        );
     }
     let mut results = execute(&campaign, args.exec, &RunPlan { shard, done: &done, journal: Some(&journal) })?;
     results.add(earlier);
@@ -177,8 +189,15 @@ pub struct ThesisArgs {
 /// Checks one scenario file: its schema, and that its field files load; returns its summary.
 fn validate_scenario(path: &Path) -> Result<(String, usize)> {
     let file = ScenarioFile::load(path)?;
-    for source in &file.scenario.fields {
-        file.load_field(source).map_err(|e| e.context(path.display()))?;
+    file.inputs().map_err(|e| e.context(path.display()))?;
+    for (i, source) in file.scenario.fields.iter().enumerate() {
+        // A field file is checked with every team as the campaign will check it.
+        let Some(map) = file.load_field(source).map_err(|e| e.context(path.display()))? else { continue };
+        for (t, team) in file.scenario.teams.iter().enumerate() {
+            let place = || format!("{}: fields[{i}], team {t}", path.display());
+            file.scenario.check_team(team, map.kinds().len() as u64).map_err(|e| e.context(place()))?;
+            file.scenario.run_config(team).validate(&map).map_err(|e| e.context(place()))?;
+        }
     }
     let s = &file.scenario;
     let line = format!(
@@ -195,7 +214,8 @@ fn validate_scenario(path: &Path) -> Result<(String, usize)> {
 
 /// `usar validate`: a scenario, or a thesis list and every scene it names.
 pub fn validate(path: &Path) -> Result<()> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
+    let bytes = usar::error::read_input(path)?;
+    let text = String::from_utf8_lossy(&bytes);
     let Ok(list) = ron::from_str::<Thesis>(&text) else {
         println!("ok: {}", validate_scenario(path)?.0);
         return Ok(());
@@ -215,8 +235,9 @@ pub fn validate(path: &Path) -> Result<()> {
 /// report.md over them with every scene's wall time and its claims beside the dissertation's.
 pub fn thesis(args: &ThesisArgs) -> Result<()> {
     use std::fmt::Write as _;
-    let text = std::fs::read_to_string(&args.list).map_err(|e| Error::input(format!("{}: {e}", args.list.display())))?;
-    let list: Thesis = ron::from_str(&text).map_err(|e| Error::input(format!("{}: {e}", args.list.display())))?;
+    let bytes = usar::error::read_input(&args.list)?;
+    let text = std::str::from_utf8(&bytes).map_err(|e| Error::input(format!("{}: not UTF-8 text: {e}", args.list.display())))?;
+    let list: Thesis = ron::from_str(text).map_err(|e| Error::input(format!("{}: {e}", args.list.display())))?;
     let base = args.list.parent().unwrap_or(Path::new("."));
     let mut index = format!("# {}
 
@@ -233,17 +254,19 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
         let stem = path.file_stem().map_or("scene".into(), |s| s.to_string_lossy().into_owned());
         let out = args.out.join(&stem);
         if !args.exec.quiet {
-            eprintln!("{stem}: running");
+            crate::note!("{stem}: running");
         }
         let t = std::time::Instant::now();
         let run = RunArgs { scenario: path.clone(), out: out.clone(), shard: None, resume: args.resume, exec: args.exec };
         let done_before = args.resume && out.join("runs.csv").exists();
         let (campaign, results) = if done_before {
+            let _lock = DirLock::acquire(&out)?;
             let (c, r, _) = load_runs(std::slice::from_ref(&out), Some(&path))?;
             (c, r)
         } else {
             run_into(&run)?
         };
+        let _lock = DirLock::acquire(&out)?;
         // A scene finished by an earlier call keeps the wall time its manifest recorded.
         let recorded = || -> Option<f64> {
             let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).ok()?).ok()?;
@@ -282,7 +305,11 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
 fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>) -> Result<(Campaign, Results, Vec<Shard>)> {
     let mut parts = Vec::new();
     for dir in dirs {
-        let (header, entries, _) = read_journal(&dir.join(JOURNAL))?;
+        let journal = dir.join(JOURNAL);
+        if !journal.exists() {
+            return Err(Error::input(format!("{}: no campaign journal ({JOURNAL}) in it", dir.display())));
+        }
+        let (header, entries, _) = read_journal(&journal)?;
         parts.push((dir, header, entries));
     }
     let first = parts[0].1.clone();
@@ -308,6 +335,13 @@ fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>) -> Result<(Campaign, Res
         )));
     }
     let campaign = Campaign::prepare(file)?;
+    for (dir, h, entries) in &parts {
+        let journal = dir.join(JOURNAL);
+        if let Some(why) = h.differs_from(&campaign.header(h.shard)) {
+            return Err(Error::input(format!("{}: {why}", journal.display())));
+        }
+        campaign.check_entries(&journal, Some(h.shard), entries)?;
+    }
     let shards: Vec<Shard> = parts.iter().map(|p| p.1.shard).collect();
     let mut results = Results { runs: Vec::new(), failed: Vec::new(), wall_seconds: 0.0, threads: 0 };
     for (_, _, entries) in parts {
@@ -322,9 +356,10 @@ fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>) -> Result<(Campaign, Res
 
 /// `usar merge`: the shards' journals joined into the outputs one unsharded run gives.
 pub fn merge(args: &MergeArgs) -> Result<()> {
-    check_out_dir(&args.out, args.force)?;
+    refuse_results(&args.out, args.force)?;
+    let _locks = DirLock::acquire_all(args.dirs.iter().map(PathBuf::as_path).chain([args.out.as_path()]))?;
     let (campaign, results, shards) = load_runs(&args.dirs, args.scenario.as_deref())?;
-    let missing = campaign.run_count() - results.runs.len() - results.failed.len();
+    let missing = campaign.run_count().saturating_sub(results.runs.len() + results.failed.len());
     if missing > 0 {
         let listed: Vec<String> = shards.iter().map(Shard::to_string).collect();
         return Err(Error::input(format!(
@@ -333,7 +368,8 @@ pub fn merge(args: &MergeArgs) -> Result<()> {
             listed.join(", ")
         )));
     }
-    let journal = Journal::create(&args.out, &header(&campaign, Shard::WHOLE))?;
+    check_out_dir(&args.out, args.force)?;
+    let journal = Journal::create(&args.out, &campaign.header(Shard::WHOLE))?;
     for r in &results.runs {
         journal.append(&Entry::Run(Box::new(r.clone())))?;
     }
@@ -358,6 +394,7 @@ pub struct ReportArgs {
 
 /// `usar report`: report.md and plots/ in the campaign's directory.
 pub fn report(args: &ReportArgs) -> Result<()> {
+    let _lock = DirLock::acquire(&args.dir)?;
     let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref())?;
     let path = usar::report::write_report(&campaign, &results, &args.dir)?;
     println!("wrote {} ({} runs)", path.display(), results.runs.len());
@@ -386,6 +423,7 @@ pub struct FitArgs {
 /// dissertation's W = (64, 42) on the same fields; writes benchmark.json into the directory.
 pub fn fit_benchmark(args: &FitArgs) -> Result<()> {
     use usar::metrics::benchmark;
+    let _lock = DirLock::acquire(&args.dir)?;
     let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref())?;
     let fit = benchmark_fit(&campaign, &results, args.team.as_deref(), args.lambda)?;
     let text = serde_json::to_string_pretty(&fit).map_err(|e| Error::internal(format!("JSON: {e}")))? + "\n";
@@ -414,11 +452,15 @@ pub fn fit_benchmark(args: &FitArgs) -> Result<()> {
 /// `usar estimate-params`.
 pub fn estimate(args: &EstimateArgs) -> Result<()> {
     if let Some(out) = &args.out {
-        check_out_dir(out, args.exec.force)?;
+        refuse_results(out, args.exec.force)?;
     }
     let campaign = Campaign::prepare(ScenarioFile::load(&args.scenario)?)?;
+    let _lock = args.out.as_deref().map(DirLock::acquire).transpose()?;
+    if let Some(out) = &args.out {
+        check_out_dir(out, args.exec.force)?;
+    }
     let done = HashSet::new();
-    let journal = args.out.as_ref().map(|out| Journal::create(out, &header(&campaign, Shard::WHOLE))).transpose()?;
+    let journal = args.out.as_ref().map(|out| Journal::create(out, &campaign.header(Shard::WHOLE))).transpose()?;
     let results = execute(&campaign, args.exec, &RunPlan { shard: Shard::WHOLE, done: &done, journal: journal.as_ref() })?;
     let estimates = estimate_params(&campaign, &results, args.n);
     let text = serde_json::to_string_pretty(&estimates).map_err(|e| Error::internal(format!("JSON: {e}")))?;

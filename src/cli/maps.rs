@@ -129,5 +129,9 @@ fn parse_ints<const N: usize>(s: &str) -> std::result::Result<[i64; N], String> 
     if array.iter().any(|&v| v < 0) {
         return Err(format!("'{s}': cells are counted from 0"));
     }
+    // So that every later cast to a cell coordinate is exact, never a wrap.
+    if let Some(v) = array.iter().find(|&&v| v > i32::MAX as i64) {
+        return Err(format!("'{s}': {v} is out of range (at most {})", i32::MAX));
+    }
     Ok(array)
 }

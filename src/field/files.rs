@@ -73,6 +73,15 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<FieldMap> {
     raster.into_field(options).map_err(|e| e.context(path.display()))
 }
 
+/// The other files a field file reads, by their names relative to its folder: a ROS map's
+/// image.
+pub fn companions(path: &Path) -> Result<Vec<String>> {
+    match FieldFormat::of_path(path)? {
+        FieldFormat::Ros => Ok(vec![ros::image_name(path)?]),
+        _ => Ok(Vec::new()),
+    }
+}
+
 /// Writes a field atomically in the format its extension names (a Stage world with one agent;
 /// see [`stage::write`] for a team).
 pub fn save(field: &FieldMap, path: &Path) -> Result<()> {

@@ -168,6 +168,7 @@ pub fn relocate_victims(field: &FieldMap, seed: u64) -> Result<FieldMap> {
 /// without such rubble (thin walls, as in MovingAI mazes) gets them on the floor instead, on
 /// blocks whose loss leaves every other reachable cell reachable.
 pub fn place_on_rubble(field: &mut FieldMap, count: usize, seed: u64) -> Result<()> {
+    crate::limits::at_most("victims", (field.victims().len() + count) as u64, crate::limits::MAX_VICTIMS)?;
     let reachable = field.reachable();
     let reachable_count = reachable.iter().filter(|&&r| r).count();
     let rubble = |p: Pos| field.kind(p) == Some(CellKind::Obstacle);

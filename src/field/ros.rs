@@ -40,11 +40,20 @@ enum Mode {
     Raw,
 }
 
-/// Reads a map_server YAML and its image into a raster (victims from usar's extra keys).
-pub fn read(path: &Path) -> Result<Raster> {
+fn read_yaml(path: &Path) -> Result<MapYaml> {
     let text = read_input(path)?;
     let text = std::str::from_utf8(&text).map_err(|e| Error::input(format!("not UTF-8 text: {e}")).in_file(path))?;
-    let yaml = parse_yaml(text).map_err(|e| e.in_file(path))?;
+    parse_yaml(text).map_err(|e| e.in_file(path))
+}
+
+/// The image a map_server YAML names, relative to the YAML's folder.
+pub fn image_name(path: &Path) -> Result<String> {
+    Ok(read_yaml(path)?.image)
+}
+
+/// Reads a map_server YAML and its image into a raster (victims from usar's extra keys).
+pub fn read(path: &Path) -> Result<Raster> {
+    let yaml = read_yaml(path)?;
     let image_path = path.parent().unwrap_or(Path::new(".")).join(&yaml.image);
     let bytes = read_input(&image_path)?;
     let img = super::files::decode_image(&bytes, None)

@@ -246,6 +246,14 @@ impl Team {
     }
 }
 
+/// A file a scenario's fields are read from, as the scenario names it (a ROS map's image
+/// beside its YAML), with the FNV-1a hash of its bytes.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct InputFile {
+    pub file: String,
+    pub hash: String,
+}
+
 /// A scenario read from a file, with where it came from.
 #[derive(Debug, Clone)]
 pub struct ScenarioFile {
@@ -276,6 +284,27 @@ impl ScenarioFile {
             FieldSource::File(path) => crate::field::files::load(&self.resolve(path)).map(Some),
             FieldSource::Import { path, options } => crate::field::files::import(&self.resolve(path), options).map(Some),
         }
+    }
+
+    /// Every file the fields are read from, hashed: a campaign records them, and resuming or
+    /// merging refuses runs made while any of them was different.
+    pub fn inputs(&self) -> Result<Vec<InputFile>> {
+        let mut inputs: Vec<InputFile> = Vec::new();
+        for source in &self.scenario.fields {
+            let (FieldSource::File(name) | FieldSource::Import { path: name, .. }) = source else { continue };
+            let resolved = self.resolve(name);
+            let mut files = vec![(name.clone(), resolved.clone())];
+            for other in crate::field::files::companions(&resolved)? {
+                let beside = |p: &Path| p.parent().unwrap_or(Path::new("")).join(&other);
+                files.push((beside(Path::new(name)).display().to_string(), beside(&resolved)));
+            }
+            for (file, path) in files {
+                if !inputs.iter().any(|i| i.file == file) {
+                    inputs.push(InputFile { hash: fnv1a(&read_input(&path)?), file });
+                }
+            }
+        }
+        Ok(inputs)
     }
 
     /// The file a source names, as written in the scenario.
