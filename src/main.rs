@@ -110,10 +110,10 @@ enum Command {
         #[arg(long, value_parser = parse_size)]
         size: Option<(u32, u32)>,
         /// Victims of the generated field (default 1; a field file brings its own).
-        #[arg(long, requires = "size")]
+        #[arg(long)]
         victims: Option<u32>,
         /// Generator agents of the generated field (default 1).
-        #[arg(long, requires = "size")]
+        #[arg(long)]
         generators: Option<u32>,
         /// Exploration strategy.
         #[arg(long, default_value = "brw", value_parser = parse_algorithm)]
@@ -333,6 +333,9 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             memory_map,
             json,
         }) => {
+            if field.is_some() && (victims.is_some() || generators.is_some()) {
+                return Err(Error::input("--victims and --generators shape a generated field (--size); a field file brings its own"));
+            }
             let map = match (field, size) {
                 (Some(path), _) => files::load(&path)?,
                 (None, Some((w, h))) => {

@@ -82,7 +82,8 @@ fn config() -> ProptestConfig {
 /// Edits that reach past a parser's first check: bytes overwritten, inserted or removed, and
 /// numbers a hostile file would write.
 fn mutated(seeds: Vec<Vec<u8>>) -> impl Strategy<Value = Vec<u8>> {
-    const NUMBERS: [&str; 8] = ["4294967295", "-1", "1e308", "NaN", "0", "18446744073709551616", "100000", "1e-9"];
+    const NUMBERS: [&str; 10] =
+        ["4294967295", "-1", "1e308", "NaN", "0", "18446744073709551616", "100000", "1e-9", "2147483647", "-2147483648"];
     let ops = prop::collection::vec((any::<prop::sample::Index>(), 0u8..4, any::<u8>()), 1..8);
     (prop::sample::select(seeds), ops).prop_map(|(mut bytes, ops)| {
         for (at, op, byte) in ops {

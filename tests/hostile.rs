@@ -21,6 +21,13 @@ fn write(dir: &Path, name: &str, bytes: impl AsRef<[u8]>) -> String {
     path.display().to_string()
 }
 
+/// Exit 2 with an `error:` line mentioning `needle` first (clap adds a usage hint below).
+fn bad_flag(out: &Output, needle: &str) {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "stderr: {stderr}");
+    assert!(stderr.starts_with("error: ") && stderr.lines().next().unwrap().contains(needle), "'{needle}' in: {stderr}");
+}
+
 /// Exit 2 with a single `error:` line mentioning `needle`.
 fn bad(out: &Output, needle: &str) {
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -89,8 +96,8 @@ fn import_with_a_tiny_cell_size_is_refused() {
     let map = write(&dir, "m.map", "type octile\nheight 4\nwidth 4\nmap\n....\n....\n....\n....\n");
     let out = dir.join("f.ron").display().to_string();
     bad(&usar(&["import", &map, "--out", &out, "--resolution", "0.1", "--cell-size", "1e-9"]), "limit");
-    bad(&usar(&["import", &map, "--out", &out, "--entrance", "4294967296,0"]), "out of range");
-    bad(&usar(&["import", &map, "--out", &out, "--crop", "0,0,4294967297,1"]), "out of range");
+    bad_flag(&usar(&["import", &map, "--out", &out, "--entrance", "4294967296,0"]), "out of range");
+    bad_flag(&usar(&["import", &map, "--out", &out, "--crop", "0,0,4294967297,1"]), "out of range");
     assert!(!Path::new(&out).exists(), "nothing written");
 }
 
@@ -124,9 +131,7 @@ fn sim_on_a_field_file_refuses_the_generator_flags_instead_of_ignoring_them() {
     let dir = scratch("sim");
     let map = dir.join("f.ron").display().to_string();
     assert!(usar(&["generate", "--size", "20x20", "--out", &map]).status.success());
-    let out = usar(&["sim", "--field", &map, "--victims", "2"]);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).starts_with("error:"));
+    bad(&usar(&["sim", "--field", &map, "--victims", "2"]), "--victims");
     bad(&usar(&["sim", "--size", "20x20", "--agents", "4000000000"]), "agents");
 }
 

@@ -403,7 +403,7 @@ impl Campaign {
 
     fn manifest(&self, results: &Results, shards: &[Shard]) -> String {
         let s = &self.file.scenario;
-        let m = json!({
+        let mut m = json!({
             "program": "usar",
             "version": env!("CARGO_PKG_VERSION"),
             "scenario": s.name,
@@ -419,6 +419,10 @@ impl Campaign {
             "threads": results.threads,
             "wall_seconds": results.wall_seconds,
         });
+        // The field files read and their hashes (generated fields read none).
+        if !self.inputs.is_empty() {
+            m["inputs"] = json!(self.inputs);
+        }
         serde_json::to_string_pretty(&m).expect("JSON") + "\n"
     }
 

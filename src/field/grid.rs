@@ -42,7 +42,8 @@ pub const NEIGHBOURS_4: [Pos; 4] = [IVec2::new(1, 0), IVec2::new(0, 1), IVec2::n
 
 /// The four cells of the 2×2 victim block whose south-west cell is `sw`.
 pub fn victim_cells(sw: Pos) -> [Pos; 4] {
-    [sw, sw + IVec2::X, sw + IVec2::Y, sw + IVec2::ONE]
+    // Saturating: a victim a file puts at i32::MAX is outside every field, not a panic.
+    [sw, sw.saturating_add(IVec2::X), sw.saturating_add(IVec2::Y), sw.saturating_add(IVec2::ONE)]
 }
 
 /// A search field: terrain, the victims' south-west cells, and the entrance.

@@ -122,7 +122,7 @@ impl Raster {
             return Err(Error::input(format!("crop ({x0}, {y0}, {w}, {h}) does not fit in the {}x{} map", self.width, self.height)));
         }
         let kinds = (y0..y0 + h).flat_map(|y| (x0..x0 + w).map(move |x| (x, y))).map(|(x, y)| self.kind(x, y)).collect();
-        let entrance = self.entrance.map(|e| e - IVec2::new(x0 as i32, y0 as i32));
+        let entrance = self.entrance.map(|e| e.saturating_sub(IVec2::new(x0 as i32, y0 as i32)));
         Ok(Self { width: w, height: h, kinds, resolution: self.resolution, entrance })
     }
 
