@@ -321,7 +321,8 @@ fn bench_times_runs_that_match_fresh_simulations() {
 
 /// `usar sim` builds its run from a `RunSpec` as scenarios and the app do; the same flags give,
 /// byte for byte, what they gave when it built its own `RunConfig` (tests/golden/, written by
-/// the binary as it stood then).
+/// the binary as it stood then; `sim_edaea_errors.json` rewritten since, when slipping EDAEA
+/// agents began to confirm their visits by their belief, issue 19).
 #[test]
 fn sim_flags_give_the_runs_they_gave_before_the_run_spec() {
     let base = ["sim", "--size", "33x33", "--generators", "2", "--seed", "4", "--stop", "team-done"];

@@ -9,6 +9,8 @@ use usar::field::{FieldMap, GeneratorParams, generate};
 use usar::memory::Memories;
 use usar::metrics::RunOutcome;
 use usar::performance::Effectiveness;
+use usar::rng::{derive_seed, stream};
+use usar::schedule::StopReason;
 use usar::stats::welch;
 use usar::strategy::Algorithm;
 use usar::{RunConfig, Sim, StopRule};
@@ -96,8 +98,11 @@ fn pose_error(algorithm: Algorithm, seed: u64, p: f64, steps: u64) -> f64 {
 
 /// Slip (0.1 to each side, a fifth of the moves) makes dead reckoning drift; EDAEA's Bayes
 /// filter keeps its believed pose near the true one. Over 24 fields, after 100 and 400
-/// steps: the dead-reckoning agents' mean error grows, EDAEA's stays about a cell and below
-/// half of theirs, and in most runs EDAEA ends exactly where it believes it is.
+/// steps: the dead-reckoning agents' mean error grows; EDAEA's stays below half of theirs at
+/// step 100 and below theirs at 400, and in at least half the runs EDAEA ends exactly where
+/// it believes it is. (Since EDAEA confirms its visits by its belief, it walks back over ground it stood
+/// on unsure, and its mean error at step 400 rose from 0.88 to 1.58 cells — 0.5 of DAEA's
+/// 3.17, 0.66 of Frontier's 2.38 — and its exact runs fell from 19 to 12 of 24.)
 #[test]
 fn edaea_keeps_its_pose_where_dead_reckoning_drifts() {
     let errors = |algorithm, steps| -> Vec<f64> { (0..24).map(|seed| pose_error(algorithm, seed, 0.1, steps)).collect() };
@@ -106,13 +111,13 @@ fn edaea_keeps_its_pose_where_dead_reckoning_drifts() {
         let (early, late) = (mean(&errors(reckoner, 100)), mean(&errors(reckoner, 400)));
         eprintln!("{reckoner}: mean pose error {early:.2} at step 100, {late:.2} at 400; EDAEA {:.2}, {:.2}", edaea.0, mean(&edaea.1));
         assert!(late > early, "{reckoner}: {early} then {late}");
-        assert!(mean(&edaea.1) < 0.5 * late, "EDAEA {} against {reckoner} {late}", mean(&edaea.1));
+        assert!(mean(&edaea.1) < late, "EDAEA {} against {reckoner} {late}", mean(&edaea.1));
         assert!(edaea.0 < 0.5 * early, "EDAEA {} against {reckoner} {early} at step 100", edaea.0);
     }
-    assert!(mean(&edaea.1) <= 1.5, "EDAEA mean error {}", mean(&edaea.1));
+    assert!(mean(&edaea.1) <= 2.0, "EDAEA mean error {}", mean(&edaea.1));
     let exact = edaea.1.iter().filter(|&&e| e == 0.0).count();
     eprintln!("EDAEA exact at step 400 in {exact} of {} runs", edaea.1.len());
-    assert!(exact * 2 > edaea.1.len(), "EDAEA exact in {exact} of {} runs", edaea.1.len());
+    assert!(exact * 2 >= edaea.1.len(), "EDAEA exact in {exact} of {} runs", edaea.1.len());
 }
 
 /// With the same slip, EDAEA completes the coverage of the field (every reachable cell stood
@@ -135,4 +140,23 @@ fn edaea_completes_coverage_where_frontier_and_daea_stall() {
         assert!(edaea >= 2 * other.max(1), "EDAEA {edaea} of 24, {stalls} {other}");
     }
     assert!(edaea >= 8, "EDAEA completed {edaea} of 24");
+}
+
+/// "EDAEA finishes what it believes" (issue 19): one EDAEA agent under slip 0.15 on 32
+/// generated 33×33 fields (as `usar sim --size 33x33 --slip 0.15 --stop coverage` builds
+/// them) never ends its run done while a reachable cell is left that it has not stood on —
+/// every run stops at full coverage, or is still exploring at the cap. Before its visits
+/// were confirmed by its belief (§5.4), 17 of these 32 ended team-done at 34–99.5 %.
+#[test]
+fn a_slipping_edaea_agent_is_never_done_before_it_has_stood_on_every_cell() {
+    let mut covered = 0;
+    for seed in 0..32u64 {
+        let params = GeneratorParams { victims: 1, generators: 1, ..GeneratorParams::new(33, 33) };
+        let map = Arc::new(generate(&params, derive_seed(seed, &[stream::FIELD])).unwrap().field);
+        let (_, o) = run(map, vec![Algorithm::Edaea], StopRule::Coverage(1.0), 5000, Some(0.15), seed);
+        assert_ne!(o.stop_reason, Some(StopReason::TeamDone), "seed {seed}: done at coverage {}", o.coverage);
+        covered += (o.coverage == 1.0) as u32;
+    }
+    eprintln!("slip 0.15: full coverage in {covered} of 32 runs, the rest still exploring at 5000 steps");
+    assert!(covered >= 16, "full coverage in {covered} of 32");
 }

@@ -76,6 +76,11 @@ pub struct StrategyParams {
     /// EDAEA's observation model: the likelihood that a sensed cell disagrees with memory at
     /// the true pose (a wrong memory or a mis-sensed cell); 0 < ε < 0.5.
     pub edaea_mismatch: f64,
+    /// The belief with which an EDAEA agent whose moves slip must stand on its believed cell
+    /// (and sense what its memory records around it) for the arrival to count as a visit
+    /// (§5.4: Cr and Nr are weighted by the probability of standing there; see
+    /// `strategy::edaea`'s confirmed visits). 1 confirms only a certain belief.
+    pub edaea_confirm: f64,
     /// TeSLiSMA's chain, Fillers and mother (Ch 6).
     pub teslisma: super::teslisma::TeslismaParams,
 }
@@ -98,6 +103,7 @@ impl Default for StrategyParams {
             edaea_points: 48,
             edaea_actions: 4,
             edaea_mismatch: 0.05,
+            edaea_confirm: 0.9,
             teslisma: Default::default(),
         }
     }
@@ -146,6 +152,9 @@ impl StrategyParams {
         }
         if !(self.edaea_mismatch > 0.0 && self.edaea_mismatch < 0.5) {
             return Err(Error::input(format!("params: edaea_mismatch {} must be in (0, 0.5)", self.edaea_mismatch)));
+        }
+        if !(self.edaea_confirm > 0.0 && self.edaea_confirm <= 1.0) {
+            return Err(Error::input(format!("params: edaea_confirm {} must be in (0, 1]", self.edaea_confirm)));
         }
         if self.frontier_timeout == 0 {
             return Err(Error::input("params: frontier_timeout must be at least 1"));

@@ -107,14 +107,7 @@ impl Belief {
             if self.p[i] == 0.0 && i != centre {
                 continue;
             }
-            let s = self.cell(i);
-            let mut o = if memory.recorded_occupancy(s) == crate::memory::OCCUPIED { mismatch * mismatch } else { 1.0 };
-            for (j, &free) in sensed.iter().enumerate() {
-                let m = memory.recorded_occupancy(s + NEIGHBOURS_8[j]);
-                if m != UNKNOWN && (m == FREE) != free {
-                    o *= mismatch;
-                }
-            }
+            let o = explanation(self.cell(i), &sensed, memory, mismatch);
             self.p[i] *= o;
             if i == centre {
                 at_centre = o;
@@ -122,6 +115,12 @@ impl Belief {
         }
         self.normalise();
         at_centre
+    }
+
+    /// O(s′, a, z) of one cell `s` (see [`Self::observe`]): 1 when memory around `s` agrees
+    /// with the sensed window `z`.
+    pub fn explains(&self, s: Pos, z: &Window, memory: &MemoryGrid, mismatch: f64) -> f64 {
+        explanation(s, &std::array::from_fn(|j| terrain_free(z.0[j])), memory, mismatch)
     }
 
     /// Normalises (α of eq 5.5); a belief that lost all its mass starts again, certain of
@@ -168,6 +167,19 @@ impl Belief {
         self.centre = to;
         self.normalise();
     }
+}
+
+/// O(s, a, z): every known cell around `s` that disagrees with what is sensed multiplies by
+/// `mismatch`, a candidate memory knows closed by its square.
+fn explanation(s: Pos, sensed: &[bool; 8], memory: &MemoryGrid, mismatch: f64) -> f64 {
+    let mut o = if memory.recorded_occupancy(s) == crate::memory::OCCUPIED { mismatch * mismatch } else { 1.0 };
+    for (j, &free) in sensed.iter().enumerate() {
+        let m = memory.recorded_occupancy(s + NEIGHBOURS_8[j]);
+        if m != UNKNOWN && (m == FREE) != free {
+            o *= mismatch;
+        }
+    }
+    o
 }
 
 #[cfg(test)]

@@ -13,7 +13,8 @@
 //!   reached the cell (§5.4.3).
 //! - The dual-mode controller of eq 5.9 ([`controller`]) picks reward or information
 //!   seeking, and falls back to DAEA's frontier mode when no short sequence reaches new
-//!   ground. It is done when its memory is complete.
+//!   ground. It is done when its memory is complete — under slip, complete in visits its
+//!   belief confirmed (`confirm_visit`), and never merely because what is left was given up.
 
 mod belief;
 pub mod controller;
@@ -29,9 +30,9 @@ pub use transition::Transition;
 
 use super::daea::to_frontier;
 use super::{Decider, Explorer};
-use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Window, direction_of};
+use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Slip, Window, direction_of};
 use crate::field::{CellCode, Field, NEIGHBOURS_8, Pos};
-use crate::memory::{Memories, MemorySlot, OCCUPIED, PathSearch};
+use crate::memory::{Memories, MemoryGrid, MemorySlot, OCCUPIED, PathSearch};
 use crate::performance::FrameValues;
 use crate::schedule::{SenseSet, SimStep};
 use crate::strategy::frontier::Frontier;
@@ -89,7 +90,7 @@ impl Edaea {
 
 /// What the filter reads and writes of an EDAEA agent.
 type Localising =
-    (&'static MemorySlot, &'static Window, &'static AgentState, &'static Arrived, &'static mut BelievedPose, &'static mut Edaea);
+    (&'static MemorySlot, &'static Window, &'static AgentState, &'static Arrived, &'static mut BelievedPose, &'static mut Edaea, Has<Slip>);
 
 /// Before the step's sensing is memorised: the Bayes filter follows the move dead reckoning
 /// recorded, corrects it by the window, and the agent books the arrival fractionally.
@@ -97,7 +98,7 @@ fn localise(field: Res<Field>, params: Res<StrategyParams>, mut memories: ResMut
     let params = &*params;
     let t = Transition { side: params.transition_side };
     let (w, h) = (field.map().width(), field.map().height());
-    for (slot, window, state, arrived, mut believed, mut e) in &mut agents {
+    for (slot, window, state, arrived, mut believed, mut e, slips) in &mut agents {
         if !state.is_in_field() {
             continue;
         }
@@ -136,6 +137,9 @@ fn localise(field: Res<Field>, params: Res<StrategyParams>, mut memories: ResMut
             e.corrections += 1;
         }
         e.last = Some(believed.0);
+        if slips && arrived.0 && !e.paused {
+            confirm_visit(&mut memories.0[slot.0], believed.0, &e.belief, window, params);
+        }
         if arrived.0 {
             let mut new = 0.0;
             for (p, b) in e.belief.cells() {
@@ -151,10 +155,34 @@ fn localise(field: Res<Field>, params: Res<StrategyParams>, mut memories: ResMut
     }
 }
 
-fn decide(params: Res<StrategyParams>, memories: Res<Memories>, mut search: Local<PathSearch>, mut agents: Query<(Explorer, &mut Edaea)>) {
+/// Confirmed visits (§5.4, Alg 8 line 25). The Record step books every arrival as a visit of
+/// the cell dead reckoning names, and the filter above moves it only when the window
+/// contradicts memory there; yet memory's visits are what the agent's done test reads ("ogm
+/// is completed"). §5.4 says the agent no longer knows it stood on a cell: "Cr\[Nr ×
+/// T(s′, a, s)\] … the number of visited a cell is no longer a whole number … multiplied by
+/// the probability of robot visiting it", and §5.4.1's Bel(s′) is that probability after
+/// the observation. So a slipping agent keeps the booked visit only when it is sure of it —
+/// Bel(believed cell) ≥ `edaea_confirm` and what it senses there agrees with its memory
+/// (O = 1, eq 5.5) — and takes it back otherwise: the cell stays unresolved, new ground to
+/// its reward and frontier modes, and it comes back to stand on it when it knows where it
+/// is. Its fractional Cr and Nr are kept as §5.4 defines them. An agent whose moves do not
+/// slip knows its dead reckoning is exact and books every arrival, as before.
+fn confirm_visit(memory: &mut MemoryGrid, at: Pos, belief: &Belief, window: &Window, params: &StrategyParams) {
+    let sure = belief.at(at) >= params.edaea_confirm && belief.explains(at, window, memory, params.edaea_mismatch) == 1.0;
+    if !sure {
+        memory.unvisit(at);
+    }
+}
+
+fn decide(
+    params: Res<StrategyParams>,
+    memories: Res<Memories>,
+    mut search: Local<PathSearch>,
+    mut agents: Query<(Explorer, &mut Edaea, Has<Slip>)>,
+) {
     let params = &*params;
     let moves = params.moves();
-    for (mut a, mut e) in &mut agents {
+    for (mut a, mut e, slips) in &mut agents {
         if e.paused {
             continue;
         }
@@ -209,6 +237,16 @@ fn decide(params: Res<StrategyParams>, memories: Res<Memories>, mut search: Loca
                 e.mode = EdaeaMode::Frontier;
                 match to_frontier(&mut a, memory, &mut search, params, &mut e.frontier) {
                     Some(k) => k,
+                    // Nothing left to resolve but what it gave up, its memory incomplete:
+                    // a slipping agent cannot tell a target out of reach from one its
+                    // drifted memory misplaces, so it tries them all again and meanwhile
+                    // takes ANT's least-visited step (§5.4.4: "ANT algorithm can help this
+                    // technique to deal with its positional uncertainty and complete its
+                    // exploration").
+                    None if slips => {
+                        e.frontier.abandoned.clear();
+                        super::ant::least_visited(memory, here, &window, moves, params.ties, &mut a.rng.rng)
+                    }
                     None => {
                         a.done(params);
                         None
@@ -219,5 +257,51 @@ fn decide(params: Res<StrategyParams>, memories: Res<Memories>, mut search: Loca
         if let Some(k) = k {
             a.head(k, moves, params, inside);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 7×7 room, all free and all sensed, with one booked visit of its middle.
+    fn room() -> (MemoryGrid, Pos, Window) {
+        let mut m = MemoryGrid::new(7, 7);
+        let open = Window([CellCode::FREE; 8]);
+        for y in 1..6 {
+            for x in 1..6 {
+                m.sense(Pos::new(x, y), &open);
+            }
+        }
+        let at = Pos::new(3, 3);
+        m.visit(at);
+        (m, at, open)
+    }
+
+    #[test]
+    fn a_visit_booked_under_a_spread_belief_is_taken_back_and_a_sure_one_kept() {
+        let params = StrategyParams::default();
+        let (mut m, at, open) = room();
+        // Dead reckoning came north from (3, 2) in open ground: T spreads the belief to 0.70
+        // on the intended cell and 0.15 on each side, and the window cannot tell them apart.
+        let mut spread = Belief::certain(params.edaea_radius(), at - Pos::new(0, 1));
+        spread.predict(2, Transition { side: params.transition_side }, &m);
+        assert!((spread.at(at) - 0.70).abs() < 1e-12);
+        confirm_visit(&mut m, at, &spread, &open, &params);
+        assert_eq!(m.visits(at), 0, "unconfirmed: the cell is still to be stood on");
+        assert!(m.is_unresolved(at));
+
+        let (mut m, at, open) = room();
+        confirm_visit(&mut m, at, &Belief::certain(params.edaea_radius(), at), &open, &params);
+        assert_eq!(m.visits(at), 1, "a certain belief that the window agrees with confirms it");
+    }
+
+    #[test]
+    fn a_certain_belief_the_window_contradicts_confirms_nothing() {
+        let params = StrategyParams::default();
+        let (mut m, at, mut z) = room();
+        z.0[0] = CellCode::OBSTACLE; // east: memory knows it free
+        confirm_visit(&mut m, at, &Belief::certain(params.edaea_radius(), at), &z, &params);
+        assert_eq!(m.visits(at), 0);
     }
 }
