@@ -58,11 +58,6 @@ impl RunSpec {
 
     /// Rejects rules that cannot hold on any field, whatever the team.
     pub fn validate(&self) -> Result<()> {
-        // Frame sides are cast to cell coordinates in the run: bounded like a field's side.
-        let t = &self.params.teslisma;
-        for (key, value) in [("local_frame", t.local_frame), ("frame_offset", t.frame_offset), ("frame_growth", t.frame_growth)] {
-            crate::limits::at_most(&format!("params: teslisma {key}"), value as u64, crate::limits::MAX_SIDE)?;
-        }
         self.config(Vec::new()).validate_rules()
     }
 

@@ -101,6 +101,13 @@ const FIG6_13_14: &[ClaimSpec] = &[
         teams: &[(Algorithm::Teslisma, 4, "TeSLiSMA"), (Algorithm::Teslisma, 12, "TeSLiSMA")],
         metric: Metric::FullCoverage,
     },
+    OneAgainstTeams {
+        what: "95 %-coverage time, the same teams",
+        stated: "not stated; §6.6 sends more agents where less than 95 % is explored",
+        one: (Algorithm::Edaea, 1, "EDAEA"),
+        teams: &[(Algorithm::Teslisma, 4, "TeSLiSMA"), (Algorithm::Teslisma, 12, "TeSLiSMA")],
+        metric: Metric::NinetyFivePercent,
+    },
     EveryRunCovers {
         what: "TeSLiSMA-12 runs reaching full coverage",
         stated: "every run (Fig 6.13–6.14)",
@@ -110,14 +117,24 @@ const FIG6_13_14: &[ClaimSpec] = &[
 ];
 
 /// §6.3, Fig 6.15: 30 agents cover 100×100 in about 12 hours.
-const FIG6_15: &[ClaimSpec] = &[Hours {
-    what: "full-coverage time of 30 agents on 100x100",
-    stated: "about 12 hours (§6.3)",
-    algorithm: Algorithm::Teslisma,
-    agents: 30,
-    metric: Metric::FullCoverage,
-    hours: 12.0,
-}];
+const FIG6_15: &[ClaimSpec] = &[
+    Hours {
+        what: "full-coverage time of 30 agents on 100x100",
+        stated: "about 12 hours (§6.3)",
+        algorithm: Algorithm::Teslisma,
+        agents: 30,
+        metric: Metric::FullCoverage,
+        hours: 12.0,
+    },
+    Hours {
+        what: "95 %-coverage time of 30 agents on 100x100, against the full-coverage claim",
+        stated: "about 12 hours to full coverage (§6.3; §6.6's 95 %)",
+        algorithm: Algorithm::Teslisma,
+        agents: 30,
+        metric: Metric::NinetyFivePercent,
+        hours: 12.0,
+    },
+];
 
 /// §6.3.2, Fig 6.16: a kidnapped agent recovers in 47 steps on average, 54 at most.
 const FIG6_16: &[ClaimSpec] =

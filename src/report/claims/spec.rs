@@ -14,6 +14,8 @@ pub(super) enum Metric {
     FullCoverage,
     /// Steps to 60 % coverage (§6.4).
     SixtyPercent,
+    /// Steps to 95 % coverage (§6.6: "if less than 95 % … is explored", more agents are sent).
+    NinetyFivePercent,
     /// 1 for a run that stood on every reachable cell, else 0 (§5.3).
     Completed,
     /// The share of EDAEA's information episodes that reached new ground (§5.4.2).
@@ -26,6 +28,7 @@ impl Metric {
             Self::Discovery => o.first_discovery_step.map(|s| s as f64),
             Self::FullCoverage => o.coverage_steps[4].map(|s| s as f64),
             Self::SixtyPercent => o.coverage_steps[1].map(|s| s as f64),
+            Self::NinetyFivePercent => o.coverage_steps[3].map(|s| s as f64),
             Self::Completed => Some((o.coverage >= 1.0) as u32 as f64),
             Self::FrontierReach => o.frontier_reach_share(),
         }

@@ -304,6 +304,10 @@ impl TeslismaParams {
     }
 
     pub fn validate(&self) -> Result<()> {
+        // Frame sides are cast to cell coordinates in the run: bounded like a field's side.
+        for (key, value) in [("local_frame", self.local_frame), ("frame_offset", self.frame_offset), ("frame_growth", self.frame_growth)] {
+            crate::limits::at_most(&format!("params: teslisma {key}"), value as u64, crate::limits::MAX_SIDE)?;
+        }
         if !(0.0..1.0).contains(&self.pebbles) {
             return Err(Error::input(format!("params: teslisma pebbles {} must be in [0, 1)", self.pebbles)));
         }

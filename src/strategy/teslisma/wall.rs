@@ -75,7 +75,7 @@ impl WallFollower {
     pub fn commit(&mut self, k: usize) {
         self.heading = match (k % 2, self.hand) {
             (0, _) => k / 2,
-            (_, Hand::Left) => (k + 1) / 2 % 4,
+            (_, Hand::Left) => k.div_ceil(2) % 4,
             (_, Hand::Right) => (k - 1) / 2,
         };
     }

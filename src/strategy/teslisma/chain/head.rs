@@ -18,7 +18,10 @@ pub(super) fn head(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) ->
     let step = t.wall.next(me.window, |id| Some(id) == avoid || ctx.is_pebble(id)).0;
     // Back at the mother, about to walk the same wall again: the loop is closed (§6.2.1)
     // and the Head delivers its interior memory, then fills.
-    if me.pose == ctx.entrance && t.previous.is_some() && step == WallFollower::start(me.window, t.wall.hand, t.wall.moves).next(me.window, |_| false).0 {
+    if me.pose == ctx.entrance
+        && t.previous.is_some()
+        && step == WallFollower::start(me.window, t.wall.hand, t.wall.moves).next(me.window, |_| false).0
+    {
         return Act::DeliverAndFill;
     }
     // Back in a state of its walk (cell and heading) it was in before: wall following is

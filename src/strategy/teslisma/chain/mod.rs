@@ -332,7 +332,9 @@ pub(super) fn act(
             t.previous = Some(last);
             // Round a wall's end diagonally (Alg 18), the heading turns to the side; with
             // four moves a diagonal step (reconnecting) leaves it as it was.
-            if let Some(k) = NEIGHBOURS_8.iter().position(|&d| d == pose.0 - last).filter(|k| k % 2 == 0 || t.wall.moves == WallMoves::Eight) {
+            if let Some(k) =
+                NEIGHBOURS_8.iter().position(|&d| d == pose.0 - last).filter(|k| k % 2 == 0 || t.wall.moves == WallMoves::Eight)
+            {
                 t.wall.commit(k);
             }
             // A Head that moved is no longer blocked (a Lost one keeps counting its tries).
