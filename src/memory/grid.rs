@@ -520,6 +520,41 @@ mod tests {
         Window([CellCode::FREE; 8])
     }
 
+    /// A 5×5 memory: the ring stood on, the 3×3 inside it believed rubble around an unknown
+    /// centre — a sealed area, one wall cell of which (2, 1) may be false.
+    fn sealed_centre() -> MemoryGrid {
+        let mut m = MemoryGrid::new(5, 5);
+        m.load(|p| {
+            let inner = (1..=3).contains(&p.x) && (1..=3).contains(&p.y);
+            match (inner, p == Pos::new(2, 2)) {
+                (_, true) => (UNKNOWN, false),
+                (true, false) => (OCCUPIED, false),
+                (false, false) => (FREE, true),
+            }
+        });
+        m
+    }
+
+    #[test]
+    fn a_sealed_area_is_walked_round_and_a_false_wall_found_on_the_walk_unseals_it() {
+        // Before filling, the walk round the sealed centre is every ring cell (each is next
+        // to one of its walls); believed, the centre is filled as rubble.
+        let m = sealed_centre();
+        assert_eq!(m.sealed_wall_walk().len(), 16);
+        assert_eq!(m.clone().fill_enclosed(0.75), (1, 0));
+        // On the walk, standing on (2, 0), the agent sees (2, 1) is a pathway: the area is no
+        // longer sealed, so it is not filled with 1 (EDAEA has a cell to explore there).
+        let mut m = m;
+        let o = CellCode::OBSTACLE;
+        m.sense(
+            Pos::new(2, 0),
+            &Window([CellCode::FREE, o, CellCode::FREE, o, CellCode::FREE, CellCode::OUTSIDE, CellCode::OUTSIDE, CellCode::OUTSIDE]),
+        );
+        assert!(m.is_unresolved(Pos::new(2, 1)));
+        assert!(m.sealed_wall_walk().is_empty());
+        assert_eq!(m.fill_enclosed(0.75), (0, 1));
+    }
+
     #[test]
     fn sensing_and_visiting_resolve_cells_and_complete_a_closed_room() {
         // A 3×3 frame: standing in the middle senses all of it.

@@ -383,3 +383,21 @@ fn a_filler_is_not_dropped_where_its_frame_is_claimed() {
     assert!(gaps(&distributed[..3]).iter().all(|&g| g >= 30), "{distributed:?}");
     assert!(gaps(&anywhere[..3]).iter().all(|&g| g < 25), "{anywhere:?}");
 }
+
+#[test]
+fn a_filler_walks_round_a_sealed_block_before_it_fills_it() {
+    // A room with a 3×3 block of rubble whose centre no window ever shows: a sealed area.
+    let rows = [".........", ".........", "...@@@...", "...@@@...", "...@@@...", ".........", "........."];
+    for confirm in [true, false] {
+        let mut sim = sim(&rows, vec![Algorithm::Teslisma], |p| p.confirm_sealed = confirm);
+        let mut walked = false;
+        while sim.stopped().is_none() {
+            sim.step();
+            walked |= team(&mut sim)[0].4.phase == Phase::Confirming;
+        }
+        let filler = team(&mut sim)[0].4;
+        assert_eq!(walked, confirm, "the wall walk (§6.2.3) is taken exactly when the rule is on");
+        assert!(filler.confirmed == confirm && filler.filled.0 >= 1, "the centre is then filled as rubble: {filler:?}");
+        assert_done(&mut sim);
+    }
+}
