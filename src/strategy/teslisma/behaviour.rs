@@ -131,6 +131,17 @@ fn chain_of_five(reconnect_steps: u32) -> Sim {
     sim
 }
 
+/// A chain of five whose agent `k` is carried `back` cells off its path (a slip or kidnap it
+/// did not see); after a step it has seen it is cut off.
+fn broken_chain(reconnect_steps: u32, k: u16, back: i32) -> Sim {
+    let mut sim = chain_of_five(reconnect_steps);
+    let at = team(&mut sim)[k as usize].1;
+    teleport(&mut sim, k, Pos::new((at.x - back).max(1), 0));
+    sim.step();
+    assert_eq!(team(&mut sim)[k as usize].3.role, Role::Lost, "agent {k} sees it is cut off");
+    sim
+}
+
 #[test]
 fn a_broken_chain_decides_after_the_one_step_alg_16_allows() {
     // Agent k is carried off the chain's path: 1 cell back its step toward the one ahead
@@ -140,11 +151,7 @@ fn a_broken_chain_decides_after_the_one_step_alg_16_allows() {
     let mut reconnected = 0;
     for k in 1..5u16 {
         for back in [1, 12] {
-            let mut sim = chain_of_five(1);
-            let at = team(&mut sim)[k as usize].1;
-            teleport(&mut sim, k, Pos::new((at.x - back).max(1), 0));
-            sim.step();
-            assert_eq!(team(&mut sim)[k as usize].3.role, Role::Lost, "agent {k} sees it is cut off");
+            let mut sim = broken_chain(1, k, back);
             sim.step();
             let me = &team(&mut sim)[k as usize].3;
             let part = 5 - k as usize;
@@ -166,11 +173,7 @@ fn a_broken_chain_reconnects_or_splits() {
     // break leads that chain.
     for k in 1..5u16 {
         for back in [1, 12] {
-            let mut sim = chain_of_five(4);
-            let at = team(&mut sim)[k as usize].1;
-            teleport(&mut sim, k, Pos::new((at.x - back).max(1), 0));
-            sim.step();
-            assert_eq!(team(&mut sim)[k as usize].3.role, Role::Lost, "agent {k} sees it is cut off");
+            let mut sim = broken_chain(4, k, back);
             for _ in 0..10 {
                 sim.step();
             }

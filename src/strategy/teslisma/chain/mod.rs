@@ -124,10 +124,9 @@ struct Context<'a> {
     /// Somebody still explores: a teammate in the field that is no Pebble, or one the
     /// mother has yet to send in.
     exploring: bool,
-    /// The frames the team's Fillers have claimed, the field's size and cells.
+    /// The frames the team's Fillers have claimed, and the field's size.
     claimed: Vec<(Pos, Pos)>,
     size: (u32, u32),
-    cells: u64,
 }
 
 impl Context<'_> {
@@ -156,7 +155,7 @@ impl Context<'_> {
     fn release_plan(&self, id: u16) -> (usize, Option<usize>) {
         let (len, nnr) = (self.chains.len[id as usize], self.nnr(id));
         match self.params.spreading {
-            Spreading::Technique3 if self.params.technique3_fits(self.cells, len) => (nnr, None),
+            Spreading::Technique3 if self.params.technique3_fits(self.size.0 as u64 * self.size.1 as u64, len) => (nnr, None),
             _ if self.params.release_pair && nnr >= 2 => (1, Some(nnr - 1)),
             _ => (1, None),
         }
@@ -309,7 +308,6 @@ pub(super) fn act(
         exploring: snap.iter().flatten().any(|m| m.role != Role::Pebble) || mothers.iter().any(|m| !m.all_released()),
         claimed,
         size: (field.map().width(), field.map().height()),
-        cells: field.map().width() as u64 * field.map().height() as u64,
     };
     for (agent, pose, believed, window, mut state, arrived, slot, mut intent, mut t, mut lead, mut filler, mut docking) in &mut agents {
         if *state != AgentState::Active || t.role == Role::Filler {
