@@ -82,6 +82,27 @@ fn with_rf_teammates_merge_grids_fillers_negotiate_links_and_the_team_still_cove
     assert!(links > 0, "Fillers that met formed Link chains (§6.3.1)");
 }
 
+/// Replays run `key` of a scene whose first field group is cut to `fields` fields (the
+/// fields and seeds are the scene's own), with the run's configuration changed by `tune`:
+/// how it stopped, after how many steps, and how many agents ended lost (Finished).
+fn replay(scene: &str, fields: u32, key: usar::campaign::RunKey, tune: impl FnOnce(&mut RunConfig)) -> (Option<StopReason>, u64, usize) {
+    use usar::campaign::Campaign;
+    use usar::scenario::{FieldSource, ScenarioFile};
+    let mut file = ScenarioFile::load(std::path::Path::new(scene)).unwrap();
+    if let FieldSource::Generate { count, .. } = &mut file.scenario.fields[0] {
+        *count = fields;
+    }
+    let campaign = Campaign::prepare(file).unwrap();
+    let scenario = &campaign.file.scenario;
+    let mut config = scenario.run_config(&scenario.teams[key.team]);
+    tune(&mut config);
+    let mut sim = Sim::new(campaign.fields[key.field].goals[key.goal].clone(), config, campaign.run_seed(key)).unwrap();
+    let out = sim.run();
+    let world = sim.world_mut();
+    let lost = world.query::<&AgentState>().iter(world).filter(|s| **s == AgentState::Finished).count();
+    (out.stop_reason, out.steps, lost)
+}
+
 /// Fig 7.1's field 4, run 45 (6.6 % odometry error): under the former rules two Fillers,
 /// lost by beliefs the error drifted, give up in a one-cell corridor and seal the way home
 /// of two teammates behind them — the run reached the 20 000-step cap (at 4000 steps one
@@ -89,15 +110,8 @@ fn with_rf_teammates_merge_grids_fillers_negotiate_links_and_the_team_still_cove
 /// gives way to the teammates it sees clears the corridor.
 #[test]
 fn a_corridor_blocked_by_lost_fillers_clears_when_they_give_way() {
-    use usar::campaign::{Campaign, RunKey};
-    use usar::scenario::{FieldSource, ScenarioFile};
+    use usar::campaign::RunKey;
     use usar::strategy::teslisma::{TeslismaParams, WallMoves};
-    let mut file = ScenarioFile::load(std::path::Path::new("scenes/fig7_1_multiagent.ron")).unwrap();
-    if let FieldSource::Generate { count, .. } = &mut file.scenario.fields[0] {
-        *count = 5;
-    }
-    let campaign = Campaign::prepare(file).unwrap();
-    let scenario = &campaign.file.scenario;
     let key = RunKey { field: 4, goal: 0, run: 45, team: 4 };
     let former = TeslismaParams {
         max_release_steps: u32::MAX,
@@ -106,21 +120,45 @@ fn a_corridor_blocked_by_lost_fillers_clears_when_they_give_way() {
         wall_moves: WallMoves::Four,
         reconnect_steps: 4,
         confirm_sealed: false,
+        relocalise_lost: false,
         ..TeslismaParams::default()
     };
     let outcome = |give_way: bool| {
-        let mut config = scenario.run_config(&scenario.teams[4]);
-        config.params.teslisma = TeslismaParams { give_way, ..former };
-        config.max_steps = 4000;
-        let mut sim = Sim::new(campaign.fields[4].goals[0].clone(), config, campaign.run_seed(key)).unwrap();
-        let out = sim.run();
-        let world = sim.world_mut();
-        let lost = world.query::<&AgentState>().iter(world).filter(|s| **s == AgentState::Finished).count();
-        (out.stop_reason, out.steps, lost)
+        replay("scenes/fig7_1_multiagent.ron", 5, key, |config| {
+            config.params.teslisma = TeslismaParams { give_way, ..former };
+            config.max_steps = 4000;
+        })
     };
     let (blocked, steps, lost) = outcome(false);
     assert_eq!((blocked, steps), (Some(StopReason::MaxSteps), 4000), "{lost} lost");
     assert!(lost >= 1, "a lost Filler stays in the corridor: {lost}");
     let (cleared, steps, _) = outcome(true);
     assert_eq!(cleared, Some(StopReason::FirstVictim), "the victim is found after {steps} steps");
+}
+
+/// Runs of the thesis scenes that reached their step cap before the stall fixes of issue 19
+/// (each named by what held it), replayed at the scene's own cap: every one now ends as
+/// its scene's stop rule says, before the cap.
+#[test]
+fn the_runs_that_stalled_at_the_cap_now_end() {
+    use usar::campaign::RunKey;
+    let key = |field, run, team| RunKey { field, goal: 0, run, team };
+    let cases = [
+        // A lost Filler resting in a corridor never saw the teammate that came up to it.
+        ("scenes/fig7_1_multiagent.ron", 66, key(65, 6, 4), StopReason::FirstVictim),
+        // A Filler one cell from home by its drifted belief, walking into the border for ever.
+        ("scenes/fig7_1_multiagent.ron", 39, key(38, 31, 4), StopReason::FirstVictim),
+        // A belief the filter moved back and forth on the way home: the mother waited for it.
+        ("scenes/sec8_1_1_pvalues.ron", 20, key(10, 63, 1), StopReason::FirstVictim),
+        // A lost agent at a corridor's mouth and a wall walk giving way to it step after step.
+        ("scenes/sec8_1_1_pvalues.ron", 20, key(35, 83, 1), StopReason::FirstVictim),
+        // A chain of four circling a one-cell island, each Head handing over to the next.
+        ("scenes/fig6_14_tech2_50.ron", 61, key(60, 0, 1), StopReason::Coverage),
+        // A wall walk whose way on changed at every step.
+        ("scenes/fig6_16_kidnap.ron", 7, key(6, 43, 0), StopReason::TeamDone),
+    ];
+    for (scene, fields, key, stop) in cases {
+        let (reason, steps, _) = replay(scene, fields, key, |_| {});
+        assert_eq!(reason, Some(stop), "{scene} {key:?}: {steps} steps");
+    }
 }

@@ -17,7 +17,8 @@ pub(super) fn plugin(app: &mut App) {
 
 /// On the entrance the agent docks; elsewhere it heads for where it believes the entrance
 /// is. An agent that believes it is home but is not (its pose drifted), or finds no way home
-/// in its memory, is lost and stops.
+/// in its memory — a memory that holds the entrance as rubble is one its drifted belief has
+/// written where the entrance is not — is lost and stops.
 fn walk_home(
     params: Res<StrategyParams>,
     mut field: ResMut<Field>,
@@ -41,7 +42,9 @@ fn walk_home(
         let memory = &memories.0[a.slot.0];
         let here = a.believed.0;
         let route = (here != entrance)
-            .then(|| search.nearest(memory, here, moves, |p| memory.is_free(p), |p| p == entrance, None, &mut a.rng.rng))
+            .then(|| {
+                search.nearest(memory, here, moves, |p| memory.is_free(p), |p| p == entrance && memory.is_free(p), None, &mut a.rng.rng)
+            })
             .flatten();
         match route {
             Some(route) => {

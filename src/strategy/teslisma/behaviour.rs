@@ -274,7 +274,7 @@ fn the_chain_leaves_pebbles_by_the_wall_that_stay_put_and_come_home_last() {
 fn a_kidnapped_filler_stops_mapping_follows_the_wall_and_relocalises_at_a_pebble_or_teammate() {
     use crate::agent::{BelievedPose, Window};
     use crate::memory::{KidnapLog, Memories};
-    let (mut recovered, mut helped, mut home) = (0, 0, 0);
+    let (mut recovered, mut helped) = (0, 0);
     for seed in 0..16 {
         let mut sim = pebbled(seed, true);
         // Run until a Pebble stands and some Filler is filling out of everyone's sight.
@@ -297,7 +297,12 @@ fn a_kidnapped_filler_stops_mapping_follows_the_wall_and_relocalises_at_a_pebble
                 break Some(m.0);
             }
         };
-        let Some(victim) = victim else { continue };
+        let Some(victim) = victim else {
+            // No Filler was ever alone with a Pebble standing: nobody is kidnapped, and the
+            // team still finishes.
+            assert_eq!(sim.outcome().stop_reason, Some(crate::schedule::StopReason::TeamDone), "field {seed}");
+            continue;
+        };
         let e = entity(&sim, victim);
         let pose = sim.world().get::<Pose>(e).unwrap().0;
         sim.world_mut().get_mut::<BelievedPose>(e).unwrap().0 = pose + Pos::new(if pose.x >= 3 { -3 } else { 3 }, 0);
@@ -323,17 +328,15 @@ fn a_kidnapped_filler_stops_mapping_follows_the_wall_and_relocalises_at_a_pebble
         recovered += 1;
         // Not assert_done: a visit EDAEA's belief matching moved while the agent was lost
         // may be merged onto rubble, and a cell it walked then may stay uncovered — a kidnap
-        // does cost the map. Most teams still come home (docs/results.md: Fig 6.16's stalls).
+        // does cost the map. Every team comes home.
         let outcome = sim.run();
-        if outcome.stop_reason == Some(crate::schedule::StopReason::TeamDone) {
-            assert!(outcome.coverage > 0.99, "field {seed}: {}", outcome.coverage);
-            assert!(team(&mut sim).iter().all(|m| m.2 == AgentState::Docked), "field {seed}");
-            home += 1;
-        }
+        assert_eq!(outcome.stop_reason, Some(crate::schedule::StopReason::TeamDone), "field {seed}: {} steps", outcome.steps);
+        assert!(outcome.coverage > 0.99, "field {seed}: {}", outcome.coverage);
+        let states: Vec<_> = team(&mut sim).iter().map(|m| m.2).collect();
+        assert!(states.iter().all(|&s| s == AgentState::Docked), "field {seed}: {states:?}");
     }
     assert!(recovered >= 5, "{recovered} of 16 fields had a lone Filler to kidnap");
     assert!(helped * 2 >= recovered, "{helped} of {recovered} re-localised by a Pebble or teammate in sight");
-    assert!(home * 5 >= recovered * 4, "{home} of {recovered} teams came home");
 }
 
 /// The cells where Fillers left the chain, in the order they did, on a corridor two rows
@@ -403,4 +406,64 @@ fn a_filler_walks_round_a_sealed_block_before_it_fills_it() {
         assert!(filler.confirmed == confirm && filler.filled.0 >= 1, "the centre is then filled as rubble: {filler:?}");
         assert_done(&mut sim);
     }
+}
+
+/// Two agents in a room: the second, once released, is made lost by hand — its belief five
+/// cells off and no way home (as `walk_home` leaves it) — right beside the first.
+fn lost_beside_a_teammate(relocalise: bool) -> (Sim, Pos) {
+    use crate::agent::BelievedPose;
+    let rows = [".........", ".........", ".........", "........."];
+    let mut sim = sim(&rows, vec![Algorithm::Teslisma; 2], |p| p.relocalise_lost = relocalise);
+    for _ in 0..6 {
+        sim.step();
+    }
+    let first = team(&mut sim)[0].1;
+    let beside = [Pos::new(1, 0), Pos::new(-1, 0), Pos::new(0, 1), Pos::new(0, -1)]
+        .map(|d| first + d)
+        .into_iter()
+        .find(|&p| p.x >= 0 && p.y >= 0 && p.x < 9 && p.y < 4 && sim.world().resource::<Field>().is_open(p))
+        .unwrap();
+    teleport(&mut sim, 1, beside);
+    let e = entity(&sim, 1);
+    sim.world_mut().get_mut::<BelievedPose>(e).unwrap().0 = beside + Pos::new(5, 0);
+    *sim.world_mut().get_mut::<AgentState>(e).unwrap() = AgentState::Finished;
+    (sim, beside)
+}
+
+#[test]
+fn a_lost_agent_relocalises_at_a_teammate_in_sight() {
+    use crate::agent::BelievedPose;
+    // §6.3.2: its belief becomes the teammate's plus the offset it sees — its pose, as the
+    // teammate's belief is true — and it looks for its way home again.
+    let (mut sim, at) = lost_beside_a_teammate(true);
+    sim.step();
+    let e = entity(&sim, 1);
+    assert_eq!(sim.world().get::<BelievedPose>(e).unwrap().0, at);
+    assert_eq!(*sim.world().get::<AgentState>(e).unwrap(), AgentState::Returning);
+    // With the reading off it keeps its belief and walks the wall (or steps aside).
+    let (mut sim, _) = lost_beside_a_teammate(false);
+    sim.step();
+    let e = entity(&sim, 1);
+    let (pose, believed) = (sim.world().get::<Pose>(e).unwrap().0, sim.world().get::<BelievedPose>(e).unwrap().0);
+    assert_eq!(believed - pose, Pos::new(5, 0), "its belief is still five cells off");
+}
+
+#[test]
+fn a_lost_agent_that_walks_up_to_the_mother_is_taken_in() {
+    // It has given up (its wall walk is over) and stands on the entrance: the mother takes
+    // it in, whatever it believes.
+    let (mut sim, _) = lost_beside_a_teammate(false);
+    let entrance = sim.world().resource::<Field>().map().entrance();
+    if !sim.world().resource::<Field>().is_open(entrance) {
+        // The first agent stands there: swap them round the room.
+        teleport(&mut sim, 0, Pos::new(8, 3));
+    }
+    teleport(&mut sim, 1, entrance);
+    let e = entity(&sim, 1);
+    sim.world_mut().get_mut::<crate::agent::BelievedPose>(e).unwrap().0 = Pos::new(6, 2);
+    sim.world_mut().get_mut::<Teslisma>(e).unwrap().lost_steps = u32::MAX;
+    for _ in 0..2 {
+        sim.step();
+    }
+    assert_eq!(*sim.world().get::<AgentState>(e).unwrap(), AgentState::Docked);
 }

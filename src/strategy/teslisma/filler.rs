@@ -49,6 +49,9 @@ pub struct FillerState {
     pub filled: (usize, usize),
     /// It has followed the walls of its frame's sealed areas (§6.2.3).
     pub confirmed: bool,
+    /// Cells of that walk left when it last got one nearer its end, and steps since.
+    pub walk_left: usize,
+    pub walk_stalled: u32,
 }
 
 /// The cells a Filler still has to stand on to follow the walls of the areas its memory
@@ -100,8 +103,9 @@ pub(super) fn act(
                 match route {
                     Some(route) if route.length > 1 => {
                         // Blocked on its way in by teammates (walking home head-on in a
-                        // one-cell corridor, none can give way): it turns back home too.
-                        if a.head(route.first, params.moves(), params, |_| true).is_none() {
+                        // one-cell corridor, none can give way), or giving way to them step
+                        // after step: it turns back home too.
+                        if a.head(route.first, params.moves(), params, |_| true) != Some(route.first) {
                             t.waited += 1;
                             if t.waited > 2 * params.patience {
                                 t.waited = 0;
@@ -134,6 +138,16 @@ pub(super) fn act(
                 let window = a.window;
                 let taken = |p: Pos| NEIGHBOURS_8.iter().position(|&d| d == p - here).is_some_and(|k| window.0[k].agent_id().is_some());
                 check.0.retain(|&p| p != here && !taken(p));
+                // A walk that stands on no new cell of it for longer than any way across the
+                // field leads nowhere (its way on keeps changing as it senses): it ends.
+                if check.0.len() < filler.walk_left {
+                    (filler.walk_left, filler.walk_stalled) = (check.0.len(), 0);
+                } else {
+                    filler.walk_stalled += 1;
+                }
+                if filler.walk_stalled > 4 * (memory.width() + memory.height()) {
+                    check.0.clear();
+                }
                 let route = (!check.0.is_empty())
                     .then(|| {
                         let walk = &check.0;
@@ -142,9 +156,11 @@ pub(super) fn act(
                     })
                     .flatten();
                 match route {
-                    // Blocked by teammates for long, it leaves the rest of the walk.
+                    // Blocked by teammates for long, or giving way to them step after
+                    // step, it leaves the rest of the walk.
                     Some(route) if route.length > 0 && t.waited <= 2 * params.patience => {
-                        t.waited = if a.head(route.first, params.moves(), params, |_| true).is_some() { 0 } else { t.waited + 1 };
+                        t.waited =
+                            if a.head(route.first, params.moves(), params, |_| true) == Some(route.first) { 0 } else { t.waited + 1 };
                     }
                     _ => {
                         check.0.clear();
@@ -185,6 +201,7 @@ pub(super) fn finish(
         if tp.confirm_sealed && !filler.confirmed {
             filler.confirmed = true;
             check.0 = memory.sealed_wall_walk();
+            (filler.walk_left, filler.walk_stalled) = (check.0.len(), 0);
             if !check.0.is_empty() {
                 filler.phase = Phase::Confirming;
                 *state = AgentState::Active;

@@ -136,6 +136,8 @@ pub struct Teslisma {
     pub split_off: bool,
     /// Steps it has walked the wall finding no way home (see `pebble::walk_lost`).
     pub lost_steps: u32,
+    /// Steps it has walked home through its memory since it set out (or re-localised).
+    pub homing: u32,
     /// Times it left its frame in a Link chain (§6.3.1).
     pub links: u32,
 }
@@ -225,6 +227,9 @@ pub struct TeslismaParams {
     /// A lost agent gives way to the teammates it sees (it may be blocking them) and never
     /// gives up while one is in sight, so no corridor stays blocked.
     pub give_way: bool,
+    /// A lost agent (no way home in its memory) re-localises at a Pebble or a teammate in
+    /// sight, as a kidnapped one does (§6.3.2).
+    pub relocalise_lost: bool,
     /// k of eq 6.2 (12, which gives eq 6.3's 6 = 12/2).
     pub k: f64,
     /// Occupancy of cells behind a virtual wall after automatic filling (Fig 6.11: 0.75).
@@ -257,6 +262,7 @@ impl Default for TeslismaParams {
             reconnect_steps: 1,
             confirm_sealed: true,
             give_way: true,
+            relocalise_lost: true,
             k: 12.0,
             virtual_wall: 0.75,
             merge_confidence: 0.95,

@@ -61,35 +61,90 @@ pub(super) fn relocalise(
 }
 
 /// An agent that finds no way home in its memory — a kidnap's or an odometry error's
-/// phantom rubble across its path (§5.7) — does not stop where it stands, where in a
-/// one-cell corridor it would block the team for good: it follows the wall, sensing as it
-/// goes, and looks for a way home again next step; for at most 4·(W + H) steps. With
+/// phantom rubble across its path, or a belief EDAEA's filter drifted (§5.7) — does not stop
+/// where it stands, where in a one-cell corridor it would block the team for good: it
+/// follows the wall, sensing as it goes, and looks for a way home again next step; for at
+/// most 4·(W + H) steps. With `relocalise_lost` it is lost as a kidnapped agent is (§6.3.2):
+/// a Pebble or a teammate that is not lost itself in its window gives it that helper's
+/// belief plus the offset it sees, and it looks for its way home from there. With
 /// `give_way`, a teammate in its window is one it may be blocking: it steps away from it
 /// (whatever its memory says of the cell, its window shows it open), and never gives up
-/// while one is in sight — so a lost agent never seals a corridor.
+/// while one is in sight — it keeps sensing where it rests, so a teammate that comes up to
+/// it later is seen too, and a lost agent never seals a corridor.
 pub(super) fn walk_lost(
     params: Res<StrategyParams>,
     field: Res<Field>,
-    mut agents: Query<(&Pose, &Window, &mut AgentState, &mut Intent, &mut Teslisma)>,
+    mut agents: Query<(&Agent, &Pose, &mut BelievedPose, &mut Window, &mut AgentState, &mut Intent, &mut Teslisma)>,
 ) {
     if !params.return_home {
         return;
     }
     let (w, h) = (field.map().width(), field.map().height());
-    let give_way = params.teslisma.give_way;
-    for (pose, window, mut state, mut intent, mut t) in &mut agents {
-        let blocking = give_way && window.0.iter().any(|c| c.agent_id().is_some());
-        if *state != AgentState::Finished || pose.0 == field.map().entrance() || (t.lost_steps >= 4 * (w + h) && !blocking) {
+    let tp = &params.teslisma;
+    // Helpers by id: where they are and believe they are; lost ones (no way home, this step)
+    // and those off the grid help nobody.
+    let helpers: Vec<(u16, Pos, Pos, bool)> = agents
+        .iter()
+        .filter(|m| m.4.is_in_field() || m.6.role == Role::Pebble)
+        .map(|(a, pose, believed, .., t)| (a.id, pose.0, believed.0, t.role == Role::Pebble))
+        .collect();
+    let cap = 4 * (w + h);
+    for (_, pose, mut believed, mut window, mut state, mut intent, mut t) in &mut agents {
+        match *state {
+            // A walk home through memory longer than any way home — a belief the filter
+            // keeps moving between two places, each with its own way home — is no way home:
+            // it rests (and gives way, and re-localises) as a lost agent does.
+            AgentState::Returning if tp.relocalise_lost => {
+                t.homing += 1;
+                if t.homing > cap {
+                    t.homing = 0;
+                    t.lost_steps = t.lost_steps.max(cap);
+                    *state = AgentState::Finished;
+                    intent.0 = None;
+                }
+                continue;
+            }
+            AgentState::Finished => {}
+            _ => {
+                t.homing = 0;
+                continue;
+            }
+        }
+        // Walked up to the mother: she takes it in, whatever it believes.
+        if pose.0 == field.map().entrance() {
+            *state = AgentState::Returning;
+            continue;
+        }
+        if tp.give_way || tp.relocalise_lost {
+            // A robot at rest still senses (the step's sensing passed it by).
+            window.0 = field.window(pose.0);
+        }
+        let blocking = tp.give_way && window.0.iter().any(|c| c.agent_id().is_some());
+        if tp.relocalise_lost {
+            let helper =
+                window.0.iter().filter_map(|c| c.agent_id()).filter_map(|m| helpers.iter().find(|x| x.0 == m)).min_by_key(|x| (!x.3, x.0));
+            if let Some(&(_, at, their_belief, _)) = helper
+                && believed.0 != their_belief + (pose.0 - at)
+            {
+                believed.0 = their_belief + (pose.0 - at);
+                t.homing = 0;
+                *state = AgentState::Returning;
+                intent.0 = None;
+                continue;
+            }
+        }
+        if t.lost_steps >= cap && !blocking {
             continue;
         }
         t.lost_steps = t.lost_steps.saturating_add(1);
         *state = AgentState::Returning;
-        intent.0 = if blocking { step_aside(pose.0, window) } else { wall_step(&mut t.wall, pose.0, window, |_| false) };
+        intent.0 = if blocking { step_aside(pose.0, &window) } else { wall_step(&mut t.wall, pose.0, &window, |_| false) };
     }
 }
 
 /// The open cell of the window farthest from the teammates in it (the first such, counter-
-/// clockwise from east), if it takes the agent farther from them than it is.
+/// clockwise from east), if it takes the agent no nearer to them than it is: at a corridor's
+/// mouth a step to the side clears the cell a teammate comes out by.
 fn step_aside(at: Pos, window: &Window) -> Option<Pos> {
     let mates: Vec<Pos> = (0..8).filter(|&k| window.0[k].agent_id().is_some()).map(|k| at + NEIGHBOURS_8[k]).collect();
     let distance = |p: Pos| mates.iter().map(|&m| (m - p).abs().max_element()).sum::<i32>();
@@ -97,7 +152,7 @@ fn step_aside(at: Pos, window: &Window) -> Option<Pos> {
     (0..8)
         .filter(|&k| moves.can_move(window, k))
         .map(|k| at + NEIGHBOURS_8[k])
-        .filter(|&p| distance(p) > distance(at))
+        .filter(|&p| distance(p) >= distance(at))
         .max_by_key(|&p| (distance(p), std::cmp::Reverse(NEIGHBOURS_8.iter().position(|&d| d == p - at))))
 }
 
@@ -119,6 +174,23 @@ mod tests {
 
     fn ring(open: [bool; 8]) -> Window {
         Window(open.map(|o| if o { CellCode::FREE } else { CellCode::OBSTACLE }))
+    }
+
+    #[test]
+    fn a_lost_agent_gives_way_along_a_corridor_and_sideways_at_its_mouth() {
+        // In a one-cell corridor (E, W open) with a teammate to the east: back west.
+        let mut w = ring([true, false, false, false, true, false, false, false]);
+        w.0[0] = CellCode::agent(3);
+        assert_eq!(step_aside(Pos::ZERO, &w), Some(Pos::new(-1, 0)));
+        // At a corridor's mouth (the teammate comes up from the south, the room's row E–W
+        // open, north closed): no cell is farther from it, a step to the side clears its way.
+        let mut w = ring([true, false, false, false, true, false, true, false]);
+        w.0[6] = CellCode::agent(3);
+        assert_eq!(step_aside(Pos::ZERO, &w), Some(Pos::new(1, 0)));
+        // Boxed in with it: nowhere to go.
+        let mut w = ring([false, false, false, false, false, false, true, false]);
+        w.0[6] = CellCode::agent(3);
+        assert_eq!(step_aside(Pos::ZERO, &w), None);
     }
 
     #[test]

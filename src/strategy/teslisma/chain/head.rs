@@ -93,6 +93,10 @@ pub(super) fn head(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) ->
                     t.reverse_to = behind;
                     Act::Wait
                 }
+                // Its own chain ahead of it: the chain fills a ring of cells round an island
+                // of rubble, and the Head would only hand over to the next member in the
+                // same ring — the loop is closed (§6.2.1), the Head fills.
+                Some(id) if ctx.chains.front.get(id as usize) == Some(&me.id) => Act::Fill,
                 Some(_) => {
                     // A teammate in the way: wait for it to leave; stuck, hand over (Alg 17).
                     t.waited += 1;
