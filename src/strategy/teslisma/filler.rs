@@ -12,7 +12,7 @@ use bevy::prelude::*;
 use crate::strategy::StrategyParams;
 
 use super::{Role, Route, Teslisma, TeslismaParams};
-use crate::agent::AgentState;
+use crate::agent::{AgentState, Battery};
 use crate::field::{NEIGHBOURS_8, Pos};
 use crate::memory::frame::grown;
 use crate::memory::{Memories, MemoryGrid, MemorySlot, PathSearch};
@@ -181,10 +181,14 @@ pub(super) fn act(
 pub(super) fn finish(
     params: Res<StrategyParams>,
     mut memories: ResMut<Memories>,
-    mut agents: Query<(&MemorySlot, &mut AgentState, &Teslisma, &mut FillerState, &mut WallCheck)>,
+    mut agents: Query<(&MemorySlot, &mut AgentState, &Teslisma, &mut FillerState, &mut WallCheck, Option<&Battery>)>,
 ) {
     let tp = &params.teslisma;
-    for (slot, mut state, t, mut filler, mut check) in &mut agents {
+    for (slot, mut state, t, mut filler, mut check, battery) in &mut agents {
+        // A spent battery, not a finished frame: it stands where it is.
+        if battery.is_some_and(|b| b.0 == 0) {
+            continue;
+        }
         if t.role != Role::Filler || filler.phase != Phase::Filling || !matches!(*state, AgentState::Returning | AgentState::Finished) {
             continue;
         }

@@ -1,7 +1,7 @@
 //! Pebble tracking and kidnap recovery (§5.7, §6.3.2, Fig 6.16).
 //!
 //! Every Peb_steps (eq 6.7) the chain's Tail stays behind next to the wall as a Pebble
-//! (white LED), until pna = 20 % of the team are (see `chain`). A kidnapped agent — its
+//! (white LED), until pna = `pebbles` · tna of the team are (§6.3.2: 20 %; see `chain`). A kidnapped agent — its
 //! last records lost, its belief thrown back (`crate::memory::Kidnap`) — leaves its task,
 //! follows the wall, and re-localises as soon as a Pebble or a teammate is in its window:
 //! its belief becomes the helper's belief plus the offset it sees between them (both come
@@ -14,7 +14,7 @@ use crate::strategy::StrategyParams;
 
 use super::wall::{WallFollower, WallStep};
 use super::{Role, Teslisma};
-use crate::agent::{Agent, AgentState, BelievedPose, Intent, Pose, Window, terrain_free};
+use crate::agent::{Agent, AgentState, Battery, BelievedPose, Intent, Pose, Window, terrain_free};
 use crate::field::{Field, NEIGHBOURS_8, Pos};
 use crate::memory::KidnapLog;
 use crate::strategy::edaea::Edaea;
@@ -74,22 +74,28 @@ pub(super) fn relocalise(
 pub(super) fn walk_lost(
     params: Res<StrategyParams>,
     field: Res<Field>,
-    mut agents: Query<(&Agent, &Pose, &mut BelievedPose, &mut Window, &mut AgentState, &mut Intent, &mut Teslisma)>,
+    mut agents: Query<(&Agent, &Pose, &mut BelievedPose, &mut Window, &mut AgentState, &mut Intent, &mut Teslisma, Option<&Battery>)>,
 ) {
     if !params.return_home {
         return;
     }
     let (w, h) = (field.map().width(), field.map().height());
     let tp = &params.teslisma;
-    // Helpers by id: where they are and believe they are; lost ones (no way home, this step)
-    // and those off the grid help nobody.
+    // Helpers by id: where they are and believe they are. Lost ones (no way home, this step)
+    // and those off the grid help nobody; a Pebble (never kidnapped, never lost: it does not
+    // move) always does.
     let helpers: Vec<(u16, Pos, Pos, bool)> = agents
         .iter()
         .filter(|m| m.4.is_in_field() || m.6.role == Role::Pebble)
-        .map(|(a, pose, believed, .., t)| (a.id, pose.0, believed.0, t.role == Role::Pebble))
+        .map(|(a, pose, believed, _, _, _, t, _)| (a.id, pose.0, believed.0, t.role == Role::Pebble))
         .collect();
+    let pebble = |id: u16| helpers.iter().any(|h| h.0 == id && h.3);
     let cap = 4 * (w + h);
-    for (_, pose, mut believed, mut window, mut state, mut intent, mut t) in &mut agents {
+    for (_, pose, mut believed, mut window, mut state, mut intent, mut t, battery) in &mut agents {
+        // A spent battery stops it for good.
+        if battery.is_some_and(|b| b.0 == 0) {
+            continue;
+        }
         match *state {
             // A walk home through memory longer than any way home — a belief the filter
             // keeps moving between two places, each with its own way home — is no way home:
@@ -119,7 +125,8 @@ pub(super) fn walk_lost(
             // A robot at rest still senses (the step's sensing passed it by).
             window.0 = field.window(pose.0);
         }
-        let blocking = tp.give_way && window.0.iter().any(|c| c.agent_id().is_some());
+        // A Pebble is no teammate to give way to (it stays), and a wall to walk along.
+        let blocking = tp.give_way && window.0.iter().any(|c| c.agent_id().is_some_and(|id| !pebble(id)));
         if tp.relocalise_lost {
             let helper =
                 window.0.iter().filter_map(|c| c.agent_id()).filter_map(|m| helpers.iter().find(|x| x.0 == m)).min_by_key(|x| (!x.3, x.0));
@@ -138,7 +145,7 @@ pub(super) fn walk_lost(
         }
         t.lost_steps = t.lost_steps.saturating_add(1);
         *state = AgentState::Returning;
-        intent.0 = if blocking { step_aside(pose.0, &window) } else { wall_step(&mut t.wall, pose.0, &window, |_| false) };
+        intent.0 = if blocking { step_aside(pose.0, &window) } else { wall_step(&mut t.wall, pose.0, &window, pebble) };
     }
 }
 

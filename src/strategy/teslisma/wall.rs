@@ -7,7 +7,7 @@
 //! which passes the corner of the wall's end; it never squeezes between two closed cells.
 //! The reading `WallMoves::Four` walks in the 4-neighbourhood instead (the diagonal becomes
 //! a step and a turn; docs/interpretations.md). Its `counter > 3` (four turns without a
-//! move) is the stuck agent of Alg 17. Teammates are not walls — the agent waits for them —
+//! move) is an enclosed agent: the Head fills there (`chain::head`). Teammates are not walls — the agent waits for them —
 //! except those it has been told to treat as obstacles (the Idle Head of Fig 6.4, Pebbles).
 
 use serde::{Deserialize, Serialize};
