@@ -156,6 +156,9 @@ fn the_runs_that_stalled_at_the_cap_now_end() {
         ("scenes/fig6_14_tech2_50.ron", 61, key(60, 0, 1), StopReason::Coverage),
         // A wall walk whose way on changed at every step.
         ("scenes/fig6_16_kidnap.ron", 7, key(6, 43, 0), StopReason::TeamDone),
+        // A Filler walking home shut in a dead-end pocket by a chain of two whose Heads took
+        // turns to wait for it.
+        ("scenes/fig6_16_kidnap.ron", 18, key(17, 14, 0), StopReason::TeamDone),
     ];
     for (scene, fields, key, stop) in cases {
         let (reason, steps, _) = replay(scene, fields, key, |_| {});

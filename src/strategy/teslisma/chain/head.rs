@@ -97,12 +97,19 @@ pub(super) fn head(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) ->
                 // of rubble, and the Head would only hand over to the next member in the
                 // same ring — the loop is closed (§6.2.1), the Head fills.
                 Some(id) if ctx.chains.front.get(id as usize) == Some(&me.id) => Act::Fill,
-                Some(_) => {
+                Some(id) => {
                     // A teammate in the way: wait for it to leave; stuck, hand over (Alg 17).
                     t.waited += 1;
                     if t.waited > ctx.patience {
-                        t.role = Role::Idle;
                         t.waited = 0;
+                        if ctx.member(id).is_none() {
+                            // A teammate walking home (or lost) has the right of way (§5.6:
+                            // "priority to returning robots"): the Head walks round it as
+                            // round a wall, and its chain follows it out of the way.
+                            t.avoid = Some(id);
+                        } else {
+                            t.role = Role::Idle;
+                        }
                         Act::Wait
                     } else {
                         Act::MoveTo(target)
