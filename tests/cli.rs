@@ -70,9 +70,21 @@ fn existing_results_are_kept_unless_forced() {
     let before = std::fs::read(out_dir.join("runs.csv")).unwrap();
     assert_bad_input(&usar(&args), "already holds results");
     assert_eq!(std::fs::read(out_dir.join("runs.csv")).unwrap(), before);
+    // Forced, with a smaller campaign in the same file: what is left is that campaign's
+    // outputs alone, none of the first one's (its third field file, its 42 rows).
+    write(&scenario, &SMALL.replace("count: 3", "count: 1").replace("runs: 7", "runs: 2"));
     let mut forced = args.to_vec();
     forced.push("--force");
-    assert!(usar(&forced).status.success());
+    let out = usar(&forced);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let runs = std::fs::read_to_string(out_dir.join("runs.csv")).unwrap();
+    assert_eq!(runs.lines().count(), 1 + 2 * 2, "header + 1 field x 2 runs x 2 teams");
+    let journal = std::fs::read_to_string(out_dir.join("runs.jsonl")).unwrap();
+    assert_eq!(journal.lines().count(), 1 + 2 * 2, "the journal restarted: its header and the 4 new runs");
+    assert!(out_dir.join("fields/field_0000.ron").exists());
+    assert!(!out_dir.join("fields/field_0002.ron").exists(), "the first campaign's third field is gone");
+    let manifest: serde_json::Value = serde_json::from_slice(&std::fs::read(out_dir.join("manifest.json")).unwrap()).unwrap();
+    assert_eq!(manifest["runs"], 4, "{manifest}");
 }
 
 #[test]
@@ -238,9 +250,17 @@ fn every_scene_validates_and_the_documented_example_parses() {
     usar::scenario::ScenarioFile::parse(example.as_bytes(), Path::new("docs/scenarios.md")).expect("the example parses");
 }
 
+/// Every strategy, with each error model, on a 30×30 field until the team is done or 5000
+/// steps: the run ends by the rule it reports; every strategy but BRW and ANT ends by itself
+/// without errors — the Oracle at the victim, Frontier knowing every cell, the others having
+/// stood on every reachable cell; and the error models change the runs of memory-based teams
+/// only (SPEC §5: they act on the memory's dead reckoning).
 #[test]
 fn sim_runs_every_strategy_with_each_error_model() {
-    for algorithm in ["ant", "tree", "oracle", "brick-mortar", "hybrid-brick-mortar", "frontier", "eant"] {
+    let algorithms =
+        ["brw", "ant", "tree", "oracle", "brick-mortar", "hybrid-brick-mortar", "frontier", "daea", "edaea", "eant", "teslisma"];
+    for algorithm in algorithms {
+        let mut outcomes = Vec::new();
         for errors in [&[][..], &["--odometry", "15"][..], &["--slip", "0.15", "--kidnap", "50"][..]] {
             let mut args = vec!["sim", "--size", "30x30", "--algorithm", algorithm, "--agents", "3", "--seed", "4"];
             args.extend_from_slice(&["--stop", "team-done", "--max-steps", "5000", "--json"]);
@@ -249,7 +269,32 @@ fn sim_runs_every_strategy_with_each_error_model() {
             assert!(out.status.success(), "{algorithm} {errors:?}: {}", String::from_utf8_lossy(&out.stderr));
             let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
             assert_eq!(json["algorithm"], algorithm);
-            assert!(json["steps"].as_u64().unwrap() <= 5000);
+            let (steps, reason) = (json["steps"].as_u64().unwrap(), json["stop_reason"].as_str().unwrap());
+            let agent_steps: Vec<u64> = json["agent_steps"].as_array().unwrap().iter().map(|s| s.as_u64().unwrap()).collect();
+            assert_eq!(agent_steps.len(), 3, "{algorithm} {errors:?}");
+            assert!(
+                agent_steps.iter().all(|&s| s <= steps) && agent_steps[0] > 0,
+                "{algorithm} {errors:?}: {agent_steps:?} in {steps} steps"
+            );
+            match reason {
+                "max-steps" => assert_eq!(steps, 5000, "{algorithm} {errors:?}"),
+                "team-done" => assert!(steps < 5000, "{algorithm} {errors:?}"),
+                other => panic!("{algorithm} {errors:?}: stopped by {other}"),
+            }
+            if errors.is_empty() {
+                let knows_when_done = !["brw", "ant"].contains(&algorithm);
+                assert_eq!(reason == "team-done", knows_when_done, "{algorithm} without errors: {reason}");
+                if knows_when_done && !["oracle", "frontier"].contains(&algorithm) {
+                    assert_eq!(json["coverage"], 1.0, "{algorithm}: done means every reachable cell stood on");
+                }
+            }
+            outcomes.push(json);
+        }
+        let memory: usar::strategy::Algorithm = algorithm.parse().unwrap();
+        if memory.uses_memory() {
+            assert!(outcomes[1] != outcomes[0] && outcomes[2] != outcomes[0], "{algorithm}: the error models change the run");
+        } else {
+            assert!(outcomes.iter().all(|o| *o == outcomes[0]), "{algorithm} keeps no memory: the error models do not act on it");
         }
     }
     assert_bad_input(&usar(&["sim", "--size", "30x30", "--algorithm", "tree", "--slip", "0.9"]), "slip");
@@ -273,6 +318,18 @@ fn import_and_export_convert_maps_and_refuse_bad_input() {
         assert!(target.exists());
     }
     assert!(dir.join("room.pgm").exists() && dir.join("room.png").exists(), "images beside the YAML and the world");
+    // The PNG and MovingAI exports read back as the field itself: cells, entrance, victim.
+    let imported = usar::field::files::load(&field).unwrap();
+    assert_eq!(imported.victims(), &[bevy::math::IVec2::new(3, 2)]);
+    for name in ["back.png", "back.map"] {
+        assert_eq!(usar::field::files::load(&dir.join(name)).unwrap(), imported, "{name} read back");
+    }
+    // The world names its bitmap, which is the field's pathways in white.
+    let world = std::fs::read_to_string(dir.join("room.world")).unwrap();
+    assert!(world.contains("room.png") && world.contains("8x6 cells"), "{world}");
+    let bitmap = image::open(dir.join("room.png")).unwrap().to_luma8();
+    let white = bitmap.pixels().filter(|p| p.0[0] == 255).count();
+    assert_eq!(white, imported.free_cells(), "one white pixel per pathway cell");
     let json = usar(&["sim", "--field", dir.join("room.yaml").to_str().unwrap(), "--algorithm", "oracle", "--agents", "1", "--json"]);
     let json: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
     assert_eq!(json["field"]["victims"], serde_json::json!([[3, 2]]), "the ROS export keeps the victim");
@@ -344,4 +401,59 @@ fn sim_flags_give_the_runs_they_gave_before_the_run_spec() {
         let want = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(golden)).unwrap();
         assert_eq!(String::from_utf8_lossy(&out.stdout), want, "usar {}", args.join(" "));
     }
+}
+
+/// `usar sim --memory-map` writes the team's merged memory (the mother's eq 6.6 map): read
+/// back pixel by pixel it is the map the same run built in the library gives, and, TREE
+/// having stood on every reachable cell without errors, it holds each of them free and
+/// decides no cell wrongly.
+#[test]
+fn the_memory_map_is_the_mothers_map_of_the_run() {
+    use usar::field::{CellKind, files};
+    let dir = tmp("memory_map");
+    let field = dir.join("f.ron");
+    let out = usar(&["generate", "--size", "25x25", "--generators", "2", "--seed", "6", "--out", field.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let yaml = dir.join("memory.yaml");
+    let args = ["sim", "--field", field.to_str().unwrap(), "--algorithm", "tree", "--agents", "2", "--seed", "3", "--stop", "team-done"];
+    let out = usar(&[&args[..], &["--memory-map", yaml.to_str().unwrap()]].concat());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+
+    let map = std::sync::Arc::new(files::load(&field).unwrap());
+    let spec = usar::scenario::RunSpec { stop: usar::StopRule::TeamDone, ..Default::default() };
+    let config = spec.run_config(&usar::scenario::Team { algorithm: usar::strategy::Algorithm::Tree, agents: 2, name: None });
+    let mut sim = usar::Sim::new(map.clone(), config, 3).unwrap();
+    let outcome = sim.run();
+    assert_eq!(outcome.covered_cells, map.reachable_cells());
+    let mother = usar::mother::team_map(sim.world()).unwrap();
+
+    let pgm = std::fs::read(dir.join("memory.pgm")).unwrap();
+    let (w, h) = (map.width() as usize, map.height() as usize);
+    let header = format!("P5\n# usar\n{w} {h}\n255\n");
+    assert!(pgm.starts_with(header.as_bytes()) && pgm.len() == header.len() + w * h, "a {w}x{h} PGM");
+    let pixels = &pgm[header.len()..];
+    let reachable = map.reachable();
+    let mut free = 0;
+    for i in 0..map.cell_count() {
+        let p = map.pos(i);
+        let pixel = pixels[(h - 1 - p.y as usize) * w + p.x as usize];
+        let belief = match pixel {
+            254 => Some(true),
+            0 => Some(false),
+            205 => None,
+            other => panic!("pixel {other} at {p:?}"),
+        };
+        assert_eq!(belief, mother.belief(p), "{p:?}: the written map against the mother's");
+        assert!(!reachable[i] || belief == Some(true), "reachable {p:?} not free in the memory map");
+        assert!(belief.is_none_or(|f| f == (map.kind(p) == Some(CellKind::Free))), "{p:?} decided wrongly");
+        free += (belief == Some(true)) as usize;
+    }
+    assert_eq!(free, map.reachable_cells(), "free in the map: exactly the reachable cells");
+    let yaml_text = std::fs::read_to_string(&yaml).unwrap();
+    assert!(yaml_text.starts_with("image: memory.pgm\n") && yaml_text.contains("mode: trinary"), "{yaml_text}");
+
+    assert_bad_input(&usar(&[&args[..], &["--memory-map", dir.join("m.png").to_str().unwrap()]].concat()), "a ROS map is a .yaml file");
+    let b = dir.join("b.yaml");
+    let brw = ["sim", "--field", field.to_str().unwrap(), "--algorithm", "brw", "--memory-map", b.to_str().unwrap()];
+    assert_bad_input(&usar(&brw), "keeps no memory");
 }
