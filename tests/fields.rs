@@ -84,11 +84,16 @@ proptest! {
     #[test]
     fn relocated_victims_keep_the_pathways_and_stay_discoverable(params in params(), seed in any::<u64>(), goal in any::<u64>()) {
         let field = generate(&params, seed).unwrap().field;
-        // A field with no room left for its victims elsewhere is rejected, not passed:
-        // proptest fails the test if that happens too often to be checking anything.
-        let moved = usar::field::relocate_victims(&field, goal);
-        prop_assume!(moved.is_ok());
-        let moved = moved.unwrap();
+        // A field with no room left for its victims elsewhere is refused as bad input, for
+        // that reason only (the error path itself: `a_field_without_room_for_its_victims_…`).
+        let moved = match usar::field::relocate_victims(&field, goal) {
+            Ok(moved) => moved,
+            Err(e) => {
+                prop_assert_eq!(e.exit_code(), 2);
+                prop_assert!(e.to_string().starts_with("no room for "), "{}", e);
+                return Ok(());
+            }
+        };
         prop_assert_eq!(moved.victims().len(), field.victims().len());
         let free = |f: &FieldMap| (0..f.cell_count()).filter(|&i| f.kinds()[i] == CellKind::Free).collect::<Vec<_>>();
         prop_assert_eq!(free(&moved), free(&field), "pathways unchanged, so FDP is");
@@ -108,6 +113,29 @@ proptest! {
     fn same_seed_same_field(params in params(), seed in any::<u64>()) {
         prop_assert_eq!(generate(&params, seed).unwrap().field, generate(&params, seed).unwrap().field);
     }
+}
+
+/// Relocation (§3.3's goals) puts victims only on 2×2 blocks beyond Chebyshev 2 of the
+/// entrance corner; a 4×4 field has none, so its victim cannot move and the field is refused,
+/// named, rather than given back unchanged. A campaign asking for a second goal on it says so.
+#[test]
+fn a_field_without_room_for_its_victims_elsewhere_is_refused() {
+    let field = files::from_rows(&["@@@@", "@VV@", "@VV@", "...."]).unwrap();
+    assert_eq!(field.victims(), &[IVec2::new(1, 1)]);
+    let e = usar::field::relocate_victims(&field, 7).unwrap_err();
+    assert_eq!(e.exit_code(), 2);
+    assert_eq!(e.to_string(), "no room for 1 victims next to the pathways of this 4x4 field");
+
+    let dir = std::env::temp_dir().join(format!("usar-fields-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    files::save(&field, &dir.join("tiny.ron")).unwrap();
+    let scene = "Scenario(name: \"tiny\", seed: 1, fields: [File(\"tiny.ron\")], goals: 2, runs: 1, \
+                 teams: [Team(algorithm: Brw, agents: 1)], stop: FirstVictim, max_steps: 100)";
+    let file = usar::scenario::ScenarioFile::parse(scene.as_bytes(), &dir.join("tiny_scene.ron")).unwrap();
+    let Err(e) = usar::campaign::Campaign::prepare(file) else { panic!("a second goal on a field with no room is refused") };
+    assert_eq!(e.exit_code(), 2);
+    assert!(e.to_string().contains("no room for 1 victims"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

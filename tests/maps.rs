@@ -178,7 +178,10 @@ fn a_512_map_runs_brw_and_ant_teams() {
     for algorithm in [Algorithm::Brw, Algorithm::Ant] {
         let config = RunConfig { stop: StopRule::MaxSteps, max_steps: 2000, ..RunConfig::new(vec![algorithm; 10]) };
         let o = Sim::new(field.clone(), config, 2).unwrap().run();
-        assert_eq!(o.steps, 2000);
+        assert_eq!(o.stop_reason, Some(StopReason::MaxSteps), "{algorithm}: stopped by the budget, not a failure");
+        // Released one a step from the entrance, each agent walks nearly every step.
+        assert_eq!(o.agent_steps.len(), 10);
+        assert!(o.agent_steps.iter().all(|&s| s > 1500), "{algorithm}: every agent walked: {:?}", o.agent_steps);
         assert!(o.covered_cells > 100, "{algorithm}: {} cells", o.covered_cells);
     }
 }
