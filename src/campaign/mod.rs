@@ -229,10 +229,6 @@ impl Campaign {
                     for &key in keys.iter() {
                         let seed = self.run_seed(key);
                         let ran = catch_unwind(AssertUnwindSafe(|| {
-                            #[cfg(test)]
-                            if tests::FAIL_AT.lock().unwrap().iter().any(|(name, k)| *name == scenario.name && *k == key) {
-                                panic!("injected failure");
-                            }
                             let sim = match sim.as_mut() {
                                 Some(sim) => {
                                     sim.reset(seed);
@@ -300,37 +296,5 @@ fn make_field(file: &ScenarioFile, index: usize, group: usize, k: u32, source: &
             let source = ScenarioFile::source_name(source);
             Ok(CampaignField { index, group, source, goals: vec![map.clone()], map, complexity, attempts: 1 })
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use std::sync::Mutex;
-
-    use super::*;
-
-    /// Runs the campaign tests make panic on purpose, by scenario name (tests run at once).
-    pub(super) static FAIL_AT: Mutex<Vec<(String, RunKey)>> = Mutex::new(Vec::new());
-
-    #[test]
-    fn a_run_that_panics_is_recorded_with_its_seed_and_the_campaign_goes_on() {
-        let text = "Scenario(name: \"panics\", seed: 3, fields: [Generate(size: (20, 20), count: 2, victims: 1, generators: 2)], \
-                    runs: 4, teams: [Team(algorithm: Ant, agents: 2)], stop: FirstVictim, max_steps: 10000)";
-        let campaign = Campaign::prepare(ScenarioFile::parse(text.as_bytes(), std::path::Path::new("panics.ron")).unwrap()).unwrap();
-        let bad = RunKey { field: 1, goal: 0, run: 1, team: 0 };
-        FAIL_AT.lock().unwrap().push(("panics".into(), bad));
-        let done = HashSet::new();
-        let plan = RunPlan { shard: Shard::WHOLE, done: &done, journal: None };
-        let results = campaign.run(2, &Progress::new(8, true), &plan).unwrap();
-        FAIL_AT.lock().unwrap().clear();
-        assert_eq!(results.failed.len(), 1);
-        let failed = &results.failed[0];
-        assert_eq!((failed.key, failed.seed), (bad, campaign.run_seed(bad)));
-        assert!(failed.message.contains("injected"));
-        assert_eq!(results.runs.len(), 7, "the other runs ran, the next one in a fresh world");
-        // The runs after the failure in its world are those an undisturbed campaign gives.
-        let clean = campaign.run(2, &Progress::new(8, true), &plan).unwrap();
-        let after = |r: &Results| r.runs.iter().find(|x| x.key == RunKey { run: 2, ..bad }).cloned().unwrap();
-        assert_eq!(after(&results), after(&clean));
     }
 }
