@@ -275,3 +275,64 @@ fn the_memory_completeness_count_stays_exact_under_errors() {
         }
     }
 }
+
+/// Poses of the agents by id, and each agent's steps in the field.
+fn poses_by_id(sim: &mut Sim) -> Vec<(u16, IVec2, u32)> {
+    let mut v: Vec<_> =
+        sim.world_mut().query::<(&Agent, &Pose, &usar::agent::StepsTaken)>().iter(sim.world()).map(|(a, p, s)| (a.id, p.0, s.0)).collect();
+    v.sort_by_key(|x| x.0);
+    v
+}
+
+/// How EANT differs from ANT (§7.1), first: for its first NP = 20 steps each EANT agent
+/// follows its default angle — N, NE, E by id in turn — so on an open floor three agents
+/// released at the corner (0,0) fan out along the column, the diagonal and the row, one cell
+/// a step. ANT agents, each taking a least-visited neighbour, keep to no such ray.
+#[test]
+fn eant_agents_scatter_along_their_default_angles_and_ant_agents_do_not() {
+    let open: Vec<String> = (0..24).map(|_| ".".repeat(24)).collect();
+    let rows: Vec<&str> = open.iter().map(String::as_str).collect();
+    let map = Arc::new(files::from_rows(&rows).unwrap());
+    assert_eq!(map.entrance(), IVec2::ZERO);
+    let on_ray = |id: u16, p: IVec2| match id % 3 {
+        0 => p.x == 0,
+        1 => p.x == p.y,
+        _ => p.y == 0,
+    };
+    let mut eant = Sim::new(map.clone(), config(Algorithm::Eant, 3, StopRule::MaxSteps, 1000), 4).unwrap();
+    for _ in 0..15 {
+        eant.step();
+    }
+    let agents = poses_by_id(&mut eant);
+    assert_eq!(agents.len(), 3);
+    for &(id, p, steps) in &agents {
+        assert!(steps >= 10, "agent {id} in the field {steps} steps");
+        assert!(on_ray(id, p), "EANT agent {id} at {p:?} off its default angle");
+        assert_eq!(p.x.max(p.y) as u32, steps, "agent {id}: one cell along its angle each step");
+    }
+    let mut ant = Sim::new(map, config(Algorithm::Ant, 3, StopRule::MaxSteps, 1000), 4).unwrap();
+    for _ in 0..15 {
+        ant.step();
+    }
+    let agents = poses_by_id(&mut ant);
+    assert!(agents.iter().any(|&(id, p, _)| !on_ray(id, p)), "ANT agents all on EANT's rays: {agents:?}");
+}
+
+/// How EANT differs from ANT, second: an EANT agent stops once its memory frame is complete
+/// (Alg 9), so a team-done run ends by itself with the field covered; an ANT agent cannot
+/// tell that it has covered the field (§7.1) and walks on until the step budget.
+#[test]
+fn eant_stops_by_itself_when_its_memory_is_complete_and_ant_never_does() {
+    for seed in 0..3 {
+        let map = field(16, 2, 40 + seed);
+        let budget = 60 * map.reachable_cells() as u64;
+        let eant = Sim::new(map.clone(), config(Algorithm::Eant, 2, StopRule::TeamDone, budget), seed).unwrap().run();
+        assert_eq!(eant.stop_reason, Some(StopReason::TeamDone), "seed {seed}");
+        assert_eq!(eant.covered_cells, eant.reachable_cells);
+        let mut ant = Sim::new(map, config(Algorithm::Ant, 2, StopRule::TeamDone, budget), seed).unwrap();
+        let o = ant.run();
+        assert_eq!(o.stop_reason, Some(StopReason::MaxSteps), "seed {seed}");
+        assert_eq!(o.covered_cells, o.reachable_cells, "seed {seed}: ANT covered the field long before, and walked on");
+        assert!(states(&mut ant).iter().all(|s| *s == AgentState::Active), "ANT agents still exploring at the budget");
+    }
+}
