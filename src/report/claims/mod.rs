@@ -165,4 +165,200 @@ mod tests {
         assert_eq!((got[0].ours.as_str(), got[0].difference.as_str()), ("4.00 × its time", "30.0 steps more"));
         assert!(v.evaluate(&ClaimSpec::Together(&[CLOSE, TO_ORACLE])).is_empty(), "no Oracle team");
     }
+
+    /// Six fields in two groups of three (fields 0–2, 3–5), two runs each, of `teams`; every
+    /// run's outcome then set by `set` from its key, so each claim's numbers follow by hand.
+    fn hand_made(teams: &str, set: impl Fn(crate::campaign::RunKey, &mut crate::metrics::RunOutcome)) -> (Campaign, Results) {
+        let text = format!(
+            "Scenario(name: \"hand\", seed: 3, runs: 2, stop: FirstVictim, max_steps: 5, teams: [{teams}], \
+             fields: [Generate(size: (16, 16), count: 3, victims: 1, generators: 2), Generate(size: (16, 16), count: 3, victims: 1, generators: 2)])"
+        );
+        let campaign = Campaign::prepare(ScenarioFile::parse(text.as_bytes(), Path::new("hand.ron")).unwrap()).unwrap();
+        let done = HashSet::new();
+        let mut results = campaign.run(1, &Progress::new(0, true), &RunPlan { shard: Shard::WHOLE, done: &done, journal: None }).unwrap();
+        assert_eq!(results.runs.len(), 6 * 2 * campaign.file.scenario.teams.len());
+        assert_eq!(campaign.fields.iter().map(|f| f.group).collect::<Vec<_>>(), [0, 0, 0, 1, 1, 1]);
+        for r in &mut results.runs {
+            set(r.key, &mut r.outcome);
+        }
+        (campaign, results)
+    }
+
+    /// BRW finds the victim at 100 + 10 f + run steps on field f (per-field means 100.5,
+    /// 110.5, …, 150.5; overall 125.5); the Oracle at 20; ANT-1 at 60 and 80 (mean 70);
+    /// ANT-3 at 30 and 40 (mean 35), covering everything in 1000 and 1200 steps (mean 1100)
+    /// on its first run only, kidnapped and recovered in 30 and 60 steps.
+    fn four_teams() -> (Campaign, Results) {
+        hand_made(
+            "Team(algorithm: Brw, agents: 1), Team(algorithm: Oracle, agents: 1), Team(algorithm: Ant, agents: 1), Team(algorithm: Ant, agents: 3)",
+            |k, o| {
+                let (f, run) = (k.field as u64, k.run as u64);
+                o.first_discovery_step = Some(match k.team {
+                    0 => 100 + 10 * f + run,
+                    1 => 20,
+                    2 => [60, 80][k.run],
+                    _ => [30, 40][k.run],
+                });
+                o.coverage = if k.team == 3 && k.run == 0 { 1.0 } else { 0.5 };
+                o.coverage_steps[4] = (k.team == 3).then_some([1000, 1200][k.run]);
+                o.kidnap = (k.team == 3).then_some((100, Some([30, 60][k.run])));
+                // Q_EE and R_SC: BRW 3.0 and 0.5, ANT-1 1.5 and 0.25 on group 1; 100 on group 0.
+                let group1 = k.field >= 3;
+                o.q_ee_m2_per_hour = Some(match (k.team, group1) {
+                    (_, false) => 100.0,
+                    (0, true) => 3.0,
+                    _ => 1.5,
+                });
+                o.r_sc_m2_per_hour = Some(if k.team == 0 { 0.5 } else { 0.25 });
+            },
+        )
+    }
+
+    fn one(v: &View, spec: &ClaimSpec) -> (String, String) {
+        let got = v.evaluate(spec);
+        assert_eq!(got.len(), 1, "{spec:?}: {got:?}");
+        (got[0].ours.clone(), got[0].difference.clone())
+    }
+
+    fn pair(ours: &str, difference: &str) -> (String, String) {
+        (ours.into(), difference.into())
+    }
+
+    #[test]
+    fn the_team_claims_read_the_hand_set_means() {
+        let (campaign, results) = four_teams();
+        let v = View { campaign: &campaign, results: &results };
+        let fastest = ClaimSpec::FastestAgainst { what: "", stated: "", algorithm: Algorithm::Brw, name: "BRW" };
+        assert_eq!(one(&v, &fastest), pair("ant-3 at 35.0 steps; BRW 125.5", "BRW 3.59 × the fastest"), "125.5 / 35 = 3.586");
+        let faster =
+            ClaimSpec::FasterThan { what: "", stated: "", a: Algorithm::Ant, b: Algorithm::Brw, of: "BRW's time", difference: "see Welch" };
+        assert_eq!(one(&v, &faster), pair("0.558 × BRW's time", "see Welch"), "the first ANT team: 70 / 125.5");
+        let lone = ClaimSpec::Lone {
+            what: "",
+            stated: "",
+            one: (Algorithm::Oracle, "Oracle"),
+            others: &[(Algorithm::Ant, "ANT"), (Algorithm::Brw, "BRW")],
+        };
+        assert_eq!(one(&v, &lone), pair("Oracle 20.0, ANT 70.0, BRW 125.5 steps", "ANT 3.5×, BRW 6.3× the Oracle"));
+        let size = ClaimSpec::TeamSize { what: "", stated: "", algorithm: Algorithm::Ant, small: 1, large: 3, metric: Metric::Discovery };
+        assert_eq!(one(&v, &size), pair("70.0 and 35.0 steps", "3 agents: 0.50 × the time of 1"));
+        let hours =
+            ClaimSpec::Hours { what: "", stated: "", algorithm: Algorithm::Ant, agents: 3, metric: Metric::FullCoverage, hours: 10.0 };
+        assert_eq!(one(&v, &hours), pair("1100 steps = 11.0 hours", "1.10 × the stated time"), "1100 steps of 36 s");
+        let covers = ClaimSpec::EveryRunCovers { what: "", stated: "", algorithm: Algorithm::Ant, agents: 3 };
+        assert_eq!(one(&v, &covers), pair("50.0 %", "–"), "one run of two covers");
+        let absent = ClaimSpec::EveryRunCovers { what: "", stated: "", algorithm: Algorithm::Ant, agents: 7 };
+        assert!(v.evaluate(&absent).is_empty(), "no ANT team of 7");
+        let kidnap = ClaimSpec::KidnapRecovery { stated_mean: "", mean: 40.0, stated_longest: "", longest: 50.0 };
+        let got = v.evaluate(&kidnap);
+        assert_eq!(got.len(), 2);
+        assert_eq!((got[0].ours.as_str(), got[0].difference.as_str()), ("45.0 steps over 12 kidnaps", "+5.0 steps"));
+        assert_eq!((got[1].ours.as_str(), got[1].difference.as_str()), ("60 steps", "+10 steps"));
+        let efficiency = ClaimSpec::Efficiency {
+            what: "",
+            stated: "",
+            agents: 1,
+            group: 1,
+            a: (Algorithm::Brw, "BRW"),
+            b: (Algorithm::Ant, "ANT"),
+            stated_q: (2.0, 1.0),
+        };
+        assert_eq!(
+            one(&v, &efficiency),
+            pair("BRW 3.000, ANT 1.500; R_SC 0.50 and 0.25", "BRW 2.00 × ANT (stated 2.00 ×)"),
+            "group 1 only"
+        );
+    }
+
+    /// BRW and ANT-1 as above; what the statistics give on these samples is computed here
+    /// with the tested helpers of `crate::stats`, and the claims must report exactly it.
+    #[test]
+    fn the_statistical_claims_test_the_right_samples() {
+        let (campaign, results) = hand_made("Team(algorithm: Brw, agents: 1), Team(algorithm: Ant, agents: 1)", |k, o| {
+            o.first_discovery_step = Some(if k.team == 0 { 100 + 10 * k.field as u64 + k.run as u64 } else { [60, 80][k.run] });
+        });
+        let v = View { campaign: &campaign, results: &results };
+        let means: Vec<f64> = (0..6).map(|f| 100.5 + 10.0 * f as f64).collect();
+        let fdp: Vec<f64> = campaign.fields.iter().map(|f| f.complexity.fdp).collect();
+        let (r, p) = crate::stats::pearson(&fdp, &means).unwrap();
+        let correlation = ClaimSpec::Correlation { algorithm: Algorithm::Brw, against: "fdp", stated: "positive", positive: true };
+        let got = v.evaluate(&correlation);
+        assert_eq!(got[0].what, "brw mean discovery against FDP");
+        assert_eq!((got[0].ours.clone(), got[0].difference.clone()), (format!("r = {r:+.3} (p = {p:.2e})"), agreement(r, p, true)));
+
+        let welch = ClaimSpec::WelchPerGroup { a: "BRW", a_short: "B", b: "ANT", stated_p: &["< 0.1"], section: "§x" };
+        let got = v.evaluate(&welch);
+        assert_eq!(got.len(), 2, "one claim per field group");
+        for (g, c) in got.iter().enumerate() {
+            let f0 = 3 * g as u64;
+            let brw: Vec<f64> = (f0..f0 + 3).flat_map(|f| [100 + 10 * f, 101 + 10 * f]).map(|s| s as f64).collect();
+            let (_, _, p) = crate::stats::welch(&brw, &[60.0, 80.0, 60.0, 80.0, 60.0, 80.0]).unwrap();
+            assert_eq!(c.what, format!("ANT against BRW, level {}", g + 1));
+            assert_eq!(c.dissertation, format!("ANT faster, p {} (§x)", ["< 0.1", "–"][g]), "a level with no stated p");
+            assert_eq!(c.ours, format!("BRW {:.1}, ANT 70.0 steps, p = {p:.2e}", [110.5, 140.5][g]));
+            assert_eq!(c.difference, "ANT faster");
+        }
+    }
+
+    /// The benchmark claims (Alg 5): W fitted to BRW's per-field means by least squares and
+    /// the prediction of the dissertation's W, both worked out here from each field's P(f).
+    #[test]
+    fn the_benchmark_claims_fit_and_predict_from_the_fields() {
+        use crate::metrics::benchmark::psd;
+        let (campaign, results) = hand_made("Team(algorithm: Brw, agents: 1)", |k, o| {
+            o.first_discovery_step = Some(100 + 10 * k.field as u64 + k.run as u64);
+        });
+        let v = View { campaign: &campaign, results: &results };
+        let xs: Vec<f64> = campaign.fields.iter().map(|f| 1.0 / psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp_2d)).collect();
+        let ys: Vec<f64> = (0..6).map(|f| 100.5 + 10.0 * f as f64).collect();
+        let (mx, my) = (xs.iter().sum::<f64>() / 6.0, ys.iter().sum::<f64>() / 6.0);
+        let w1 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum::<f64>() / xs.iter().map(|x| (x - mx).powi(2)).sum::<f64>();
+        let w0 = my - w1 * mx;
+        let error = |w: (f64, f64)| xs.iter().zip(&ys).map(|(x, y)| (y - w.0 - w.1 * x).abs()).sum::<f64>() / 6.0;
+        let r2 = |w: (f64, f64)| {
+            1.0 - xs.iter().zip(&ys).map(|(x, y)| (y - w.0 - w.1 * x).powi(2)).sum::<f64>()
+                / ys.iter().map(|y| (y - my).powi(2)).sum::<f64>()
+        };
+        let got = v.evaluate(&ClaimSpec::BenchmarkFit { stated: "(64, 42)", w: (64.0, 42.0) });
+        assert_eq!(got.len(), 2);
+        assert_eq!(got[0].ours, format!("({w0:.1}, {w1:.1}), R² = {:.3}", r2((w0, w1))));
+        assert_eq!(got[0].difference, format!("({:+.1}, {:+.1})", w0 - 64.0, w1 - 42.0));
+        assert_eq!(got[1].ours, format!("R² = {:.3}, mean error {:.1} steps", r2((64.0, 42.0)), error((64.0, 42.0))));
+        assert_eq!(got[1].difference, format!("fitted W: mean error {:.1} steps", error((w0, w1))));
+
+        let predicted = xs.iter().map(|x| 64.0 + 42.0 * x).sum::<f64>() / 6.0;
+        let got = v.evaluate(&ClaimSpec::Prediction { what: "", algorithm: Algorithm::Brw, measured: "BRW" });
+        assert_eq!(got[0].dissertation, format!("{predicted:.1} steps"));
+        assert_eq!(
+            (got[0].ours.clone(), got[0].difference.clone()),
+            pair("125.5 steps measured (BRW)", &format!("{:.2} × the prediction", 125.5 / predicted))
+        );
+    }
+
+    /// §4.3.2 on runs whose revisits are set by hand: on every field the first run is the
+    /// fastest, revisiting its most visited cell 2 times (even fields) or 3 (odd), so n = 3
+    /// (the second run's 8 revisits do not count); every run's 100 reachable cells are
+    /// visited 1 (40), 2 (30), 3 (20), 4 (5) and 6 (5) times, so P̄ = (30 + 20 + 5) / 100 =
+    /// 0.55 with n = 3 and 0.60 with n = 7.
+    #[test]
+    fn the_parameter_claims_re_derive_n_and_p_bar() {
+        let (campaign, results) = hand_made("Team(algorithm: Ant, agents: 1)", |k, o| {
+            o.first_discovery_step = Some([50, 90][k.run]);
+            o.max_visits = if k.run == 0 { 3 + (k.field as u32 % 2) } else { 9 };
+            o.visit_histogram = vec![0, 40, 30, 20, 5, 0, 5];
+            o.reachable_cells = 100;
+        });
+        let v = View { campaign: &campaign, results: &results };
+        let got: Vec<(String, String, String)> =
+            v.evaluate(&ClaimSpec::EstimateParams { n: 7, p_bar: 0.83 }).into_iter().map(|c| (c.what, c.ours, c.difference)).collect();
+        let row = |a: &str, b: &str, c: &str| (a.to_string(), b.to_string(), c.to_string());
+        assert_eq!(
+            got,
+            [
+                row("n, the revisit limit", "3", "-4"),
+                row("P-bar, the revisit probability", "0.550", "-0.280"),
+                row("P-bar with n = 7", "0.600", "-0.230"),
+            ]
+        );
+    }
 }
