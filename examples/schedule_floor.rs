@@ -39,8 +39,3 @@ fn measure(steps: u32, agents: usize) -> f64 {
     }
     t.elapsed().as_nanos() as f64 / steps as f64
 }
-
-#[test]
-fn the_floor_schedule_runs() {
-    assert!(measure(100, 3) > 0.0);
-}

@@ -20,6 +20,11 @@ fn main() {
 
 /// Prints the world's build and reset times; returns ns per agent-step over `steps` steps.
 fn measure(steps: u64, agents: usize, algorithm: Algorithm, map: Option<Arc<usar::field::FieldMap>>) -> f64 {
+    probe(steps, agents, algorithm, map).1
+}
+
+/// The probed run after its warm-up and `steps` timed steps, and ns per agent-step.
+fn probe(steps: u64, agents: usize, algorithm: Algorithm, map: Option<Arc<usar::field::FieldMap>>) -> (Sim, f64) {
     let params = GeneratorParams { victims: 7, generators: 3, ..GeneratorParams::new(100, 100) };
     let field = map.unwrap_or_else(|| Arc::new(generate(&params, 1).unwrap().field));
     let mut config = RunConfig::new(vec![algorithm; agents]);
@@ -41,11 +46,19 @@ fn measure(steps: u64, agents: usize, algorithm: Algorithm, map: Option<Arc<usar
     for _ in 0..steps {
         sim.step();
     }
-    t.elapsed().as_nanos() as f64 / (steps * agents as u64) as f64
+    let ns = t.elapsed().as_nanos() as f64 / (steps * agents as u64) as f64;
+    (sim, ns)
 }
 
+/// The probe times what it says: the warm-up and then `steps` steps of a run that never
+/// stops, every agent walking (no timing is asserted: that is the benchmarks' business).
 #[test]
-fn the_probe_measures_a_short_run() {
-    assert!(measure(50, 3, Algorithm::Brw, None) > 0.0);
-    assert!(measure(50, 3, Algorithm::Ant, None) > 0.0);
+fn the_probe_times_the_steps_it_was_asked_for() {
+    for algorithm in [Algorithm::Brw, Algorithm::Ant] {
+        let (mut sim, _) = probe(50, 3, algorithm, None);
+        assert_eq!(sim.steps(), 20 * 3 + 50, "{algorithm}: warm-up and timed steps");
+        assert_eq!(sim.stopped(), None, "{algorithm}: nothing stopped the run early");
+        let walked = sim.world_mut().query::<&usar::agent::StepsTaken>().iter(sim.world()).filter(|s| s.0 > 0).count();
+        assert_eq!(walked, 3, "{algorithm}: all three agents released and walking");
+    }
 }
