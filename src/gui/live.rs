@@ -237,11 +237,15 @@ pub fn advance(mut live: ResMut<Live>, time: Res<Time>) {
     }
 }
 
-/// Space plays or pauses, → steps once, R resets.
+/// Space plays or pauses, → steps once, R resets (unless a text field has the keyboard).
 pub fn keyboard(keys: Res<ButtonInput<KeyCode>>, mut live: ResMut<Live>, mut egui: bevy_egui::EguiContexts) {
     if egui.ctx_mut().is_ok_and(|ctx| ctx.egui_wants_keyboard_input()) {
         return;
     }
+    keys_pressed(&keys, &mut live);
+}
+
+fn keys_pressed(keys: &ButtonInput<KeyCode>, live: &mut Live) {
     if keys.just_pressed(KeyCode::Space) {
         live.playing = !live.playing;
     }
@@ -317,6 +321,72 @@ mod tests {
             opened += 1;
         }
         assert!(opened >= 20, "{opened} scenes");
+    }
+
+    /// BRW on a generated 20×20 field, stopped only by the step budget.
+    fn small_run() -> Live {
+        let mut settings = Settings { size: (20, 20), seed: 3, ..Settings::default() };
+        settings.spec.stop = StopRule::MaxSteps;
+        Live::new(settings).unwrap()
+    }
+
+    #[test]
+    fn space_plays_and_pauses_the_right_arrow_steps_once_and_r_resets() {
+        let mut live = small_run();
+        let mut keys = ButtonInput::<KeyCode>::default();
+        fn press(keys: &mut ButtonInput<KeyCode>, live: &mut Live, key: KeyCode) {
+            keys.press(key);
+            keys_pressed(keys, live);
+            keys.release(key);
+            keys.clear();
+        }
+        press(&mut keys, &mut live, KeyCode::Space);
+        assert!(live.playing);
+        press(&mut keys, &mut live, KeyCode::Space);
+        assert!(!live.playing);
+        press(&mut keys, &mut live, KeyCode::Space);
+        press(&mut keys, &mut live, KeyCode::ArrowRight);
+        assert!(!live.playing, "a step pauses the run");
+        press(&mut keys, &mut live, KeyCode::ArrowRight);
+        press(&mut keys, &mut live, KeyCode::ArrowRight);
+        assert_eq!(live.sim.steps(), 3);
+        // A key held down steps once, not once a frame.
+        keys.press(KeyCode::ArrowRight);
+        keys_pressed(&keys, &mut live);
+        keys.clear();
+        keys_pressed(&keys, &mut live);
+        assert_eq!(live.sim.steps(), 4);
+        keys.release(KeyCode::ArrowRight);
+        keys.clear();
+        press(&mut keys, &mut live, KeyCode::KeyR);
+        assert_eq!(live.sim.steps(), 0);
+        assert_eq!(live.trace.len(), 1, "the charts start again from step 0");
+        // Other keys do nothing.
+        press(&mut keys, &mut live, KeyCode::KeyQ);
+        assert_eq!((live.sim.steps(), live.playing), (0, false));
+    }
+
+    /// Playing steps the run at `speed` steps per second of frame time, a stalled frame
+    /// catching up at most one second's worth; paused, nothing moves.
+    #[test]
+    fn playing_steps_at_the_chosen_rate_of_frame_time() {
+        use bevy::ecs::system::RunSystemOnce;
+        let mut world = World::new();
+        let mut live = small_run();
+        live.speed = Some(10.0);
+        world.insert_resource(live);
+        let frame = |world: &mut World, ms: u64| {
+            world.resource_mut::<Time>().advance_by(Duration::from_millis(ms));
+            world.run_system_once(advance).unwrap();
+            world.resource::<Live>().sim.steps()
+        };
+        world.insert_resource(Time::<()>::default());
+        assert_eq!(frame(&mut world, 500), 0, "paused");
+        world.resource_mut::<Live>().playing = true;
+        assert_eq!(frame(&mut world, 500), 5, "half a second at 10 steps/s");
+        assert_eq!(frame(&mut world, 250), 7, "2.5 steps: 2, the half owed");
+        assert_eq!(frame(&mut world, 50), 8, "the owed half and this frame's");
+        assert_eq!(frame(&mut world, 10_000), 18, "a 10 s stall plays one second's steps");
     }
 
     #[test]

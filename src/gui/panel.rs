@@ -24,13 +24,17 @@ use crate::strategy::edaea::Edaea;
 pub const PANEL_WIDTH: f32 = 330.0;
 
 pub fn panel(mut contexts: EguiContexts, mut live: ResMut<Live>) -> Result {
-    let ctx = contexts.ctx_mut()?;
-    let mut root = Ui::new(ctx.clone(), "usar".into(), UiBuilder::new().layer_id(LayerId::background()).max_rect(ctx.viewport_rect()));
-    egui::Panel::bottom("status").exact_size(26.0).show(&mut root, |ui| status_bar(ui, &live));
-    egui::Panel::left("controls").exact_size(PANEL_WIDTH).resizable(false).show(&mut root, |ui| {
-        egui::ScrollArea::vertical().show(ui, |ui| controls(ui, &mut live));
-    });
+    draw(contexts.ctx_mut()?, &mut live);
     Ok(())
+}
+
+/// The status bar and the side panel over the whole window, one frame.
+fn draw(ctx: &egui::Context, live: &mut Live) {
+    let mut root = Ui::new(ctx.clone(), "usar".into(), UiBuilder::new().layer_id(LayerId::background()).max_rect(ctx.viewport_rect()));
+    egui::Panel::bottom("status").exact_size(26.0).show(&mut root, |ui| status_bar(ui, live));
+    egui::Panel::left("controls").exact_size(PANEL_WIDTH).resizable(false).show(&mut root, |ui| {
+        egui::ScrollArea::vertical().show(ui, |ui| controls(ui, live));
+    });
 }
 
 fn status_bar(ui: &mut Ui, live: &Live) {
@@ -344,4 +348,113 @@ fn charts(ui: &mut Ui, live: &Live) {
             p.line(Line::new("reward/step", r));
         });
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use bevy_egui::egui::{Event, Modifiers, PointerButton, Pos2, RawInput, Rect, Shape, vec2};
+
+    use super::*;
+    use crate::gui::live::Settings;
+
+    /// BRW on a generated 20×20 field with one victim, stopped only by the step budget.
+    fn small_run() -> Live {
+        let mut settings = Settings { size: (20, 20), seed: 3, ..Settings::default() };
+        settings.spec.stop = StopRule::MaxSteps;
+        Live::new(settings).unwrap()
+    }
+
+    /// One frame of the status bar and panel, headless, with `events`: the texts drawn and
+    /// their rectangles.
+    fn frame(ctx: &egui::Context, live: &mut Live, events: Vec<Event>) -> Vec<(String, Rect)> {
+        let input = RawInput { screen_rect: Some(Rect::from_min_size(Pos2::ZERO, vec2(1280.0, 2400.0))), events, ..default() };
+        // A pass egui asks to discard (a grid sizing itself) is run again, as the app does.
+        let mut output = ctx.run_ui(input, |ui| draw(ui.ctx(), live));
+        fn texts(shape: &Shape, out: &mut Vec<(String, Rect)>) {
+            match shape {
+                Shape::Vec(shapes) => shapes.iter().for_each(|s| texts(s, out)),
+                Shape::Text(t) => out.push((t.galley.text().to_string(), t.galley.rect.translate(t.pos.to_vec2()))),
+                _ => {}
+            }
+        }
+        let mut out = Vec::new();
+        for clipped in std::mem::take(&mut output.shapes) {
+            texts(&clipped.shape, &mut out);
+        }
+        // No renderer here to upload the font atlas to.
+        output.drop_without_applying_deltas();
+        out
+    }
+
+    fn shows(texts: &[(String, Rect)], text: &str) -> bool {
+        texts.iter().any(|(t, _)| t == text)
+    }
+
+    /// Clicks the widget labelled `label` (press, then release a frame later); the texts after.
+    fn click(ctx: &egui::Context, live: &mut Live, label: &str) -> Vec<(String, Rect)> {
+        let texts = frame(ctx, live, Vec::new());
+        let at = texts.iter().find(|(t, _)| t == label).unwrap_or_else(|| panic!("no '{label}' in {texts:?}")).1.center();
+        let button = |pressed| Event::PointerButton { pos: at, button: PointerButton::Primary, pressed, modifiers: Modifiers::NONE };
+        frame(ctx, live, vec![Event::PointerMoved(at), button(true)]);
+        frame(ctx, live, vec![button(false)]);
+        frame(ctx, live, Vec::new())
+    }
+
+    #[test]
+    fn the_panel_shows_every_section_and_the_status_of_the_run() {
+        let (ctx, mut live) = (egui::Context::default(), small_run());
+        frame(&ctx, &mut live, Vec::new());
+        let texts = frame(&ctx, &mut live, Vec::new());
+        for text in ["usar", "Scenario", "Field", "Team and errors", "Run", "Overlays", "Inspector", "Charts"] {
+            assert!(shows(&texts, text), "section '{text}' in {texts:?}");
+        }
+        for text in ["▶ Play", "Step", "Reset", "To the stop", "step 0", "0.00 h robot time", "victims found 0 of 1", "paused"] {
+            assert!(shows(&texts, text), "'{text}' in {texts:?}");
+        }
+        // What the team has covered at step 0, of the field's reachable cells.
+        let covered = live.sim.world().resource::<RunMetrics>().covered;
+        let coverage = format!("coverage {:.1} %", 100.0 * covered as f64 / live.map.reachable_cells() as f64);
+        assert!(covered > 0 && shows(&texts, &coverage), "'{coverage}' in {texts:?}");
+        assert!(shows(&texts, "click an agent on the field"), "the inspector before a selection");
+        assert!(shows(&texts, "brw"), "the team's strategy");
+    }
+
+    #[test]
+    fn the_run_buttons_step_play_pause_and_reset_the_run() {
+        let (ctx, mut live) = (egui::Context::default(), small_run());
+        click(&ctx, &mut live, "Step");
+        let texts = click(&ctx, &mut live, "Step");
+        assert_eq!(live.sim.steps(), 2);
+        assert!(shows(&texts, "step 2"), "the status bar follows: {texts:?}");
+        let texts = click(&ctx, &mut live, "▶ Play");
+        assert!(live.playing);
+        assert!(shows(&texts, "⏸ Pause") && shows(&texts, "playing"), "{texts:?}");
+        assert_eq!(live.sim.steps(), 2, "the panel only asks; frames play the run");
+        click(&ctx, &mut live, "⏸ Pause");
+        assert!(!live.playing);
+        let texts = click(&ctx, &mut live, "Reset");
+        assert_eq!(live.sim.steps(), 0);
+        assert!(shows(&texts, "step 0"));
+        click(&ctx, &mut live, "To the stop");
+        assert!(live.playing && live.speed.is_none(), "as fast as possible until the stop rule");
+    }
+
+    #[test]
+    fn the_inspector_shows_the_selected_agent() {
+        let (ctx, mut live) = (egui::Context::default(), small_run());
+        for _ in 0..6 {
+            live.step();
+        }
+        live.selected = Some(0);
+        frame(&ctx, &mut live, Vec::new());
+        let texts = frame(&ctx, &mut live, Vec::new());
+        let world = live.sim.world();
+        let e = world.resource::<Field>().agent_entity(0).unwrap();
+        let (pose, steps) = (world.get::<Pose>(e).unwrap().0, world.get::<StepsTaken>(e).unwrap().0);
+        for text in ["agent", "true pose", "believed pose", "U (eq 4.9)"] {
+            assert!(shows(&texts, text), "'{text}' in {texts:?}");
+        }
+        assert!(shows(&texts, &format!("({}, {})", pose.x, pose.y)), "agent 0 at {pose:?}: {texts:?}");
+        assert!(shows(&texts, &steps.to_string()));
+    }
 }
