@@ -62,6 +62,10 @@ enum Command {
         /// Start playing at once.
         #[arg(long)]
         play: bool,
+        /// Play this many steps before the first frame (with --screenshot: a picture of that
+        /// step, however fast the machine draws).
+        #[arg(long)]
+        steps: Option<u64>,
     },
     /// Import a map (MovingAI .map, ROS map_server .yaml, PNG) as a search field: crop, resample
     /// to robot-sized cells, choose the entrance and the victims.
@@ -270,10 +274,10 @@ fn dispatch(command: Option<Command>) -> Result<()> {
     match command {
         None => default_command(),
         #[cfg(feature = "gui")]
-        Some(Command::Gui { scenario, screenshot, frames, play }) => {
+        Some(Command::Gui { scenario, screenshot, frames, play, steps }) => {
             let file = quickstart_or(scenario.as_deref())?;
             check_display()?;
-            let options = usar::gui::GuiOptions { screenshot: screenshot.zip(frames), play };
+            let options = usar::gui::GuiOptions { screenshot: screenshot.zip(frames), play, steps: steps.unwrap_or(0) };
             usar::gui::run(usar::gui::Settings::from_scenario(&file), options)
         }
         Some(Command::Import(args)) => cli::maps::import(&args),

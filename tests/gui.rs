@@ -1,5 +1,5 @@
 //! The desktop app under Xvfb (Mesa's llvmpipe Vulkan): it opens on the quickstart scene with
-//! a fixed seed, plays, saves a screenshot and exits; the image shows the field, an agent
+//! a fixed seed, plays a fixed number of steps, saves a screenshot and exits; the image shows the field, an agent
 //! and the side panel. `scripts/test` installs Xvfb and Mesa on a fresh machine.
 #![cfg(feature = "gui")]
 
@@ -18,12 +18,16 @@ fn the_app_draws_the_field_an_agent_and_the_side_panel() {
     let out = Command::new("xvfb-run")
         .args(["-a", "-s", "-screen 0 1280x800x24"])
         .arg(env!("CARGO_BIN_EXE_usar"))
-        .args(["gui", "scenes/quickstart.ron", "--play", "--frames", "40", "--screenshot"])
+        .args(["gui", "scenes/quickstart.ron", "--steps", "60", "--frames", "40", "--screenshot"])
         .arg(&shot)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .expect("xvfb-run is installed (scripts/test installs it: Debian packages xvfb, mesa-vulkan-drivers)");
     assert!(out.status.success(), "the app failed under Xvfb:\n{}", String::from_utf8_lossy(&out.stderr));
+    // 60 steps played before the first frame and none after (not playing): the picture is
+    // of step 60 whatever the machine's speed.
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains(", step 60)"), "the frame report names step 60: {stdout}");
     let img = image::open(&shot).expect("a screenshot").to_rgb8();
     let (w, h) = img.dimensions();
     assert!(w >= 1000 && h >= 600, "screenshot {w}x{h}");

@@ -24,11 +24,16 @@ pub struct GuiOptions {
     pub screenshot: Option<(PathBuf, u32)>,
     /// Start playing at once.
     pub play: bool,
+    /// Steps played before the first frame.
+    pub steps: u64,
 }
 
 /// Opens the app on `settings`; returns when the window closes (or the screenshot is saved).
 pub fn run(settings: Settings, options: GuiOptions) -> Result<()> {
     let mut live = Live::new(settings)?;
+    for _ in 0..options.steps {
+        live.step();
+    }
     live.playing = options.play;
     let mut app = App::new();
     app.add_plugins(DefaultPlugins.set(WindowPlugin {
