@@ -106,3 +106,30 @@ fn decide(params: Res<StrategyParams>, field: Res<Field>, memories: Res<Memories
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::rng_from;
+    use crate::strategy::TieBreak;
+
+    /// eq 7.3–7.4 for an agent whose default angle is north (id 0), 20 steps into its run
+    /// with NP = 20: of four equally visited free segments, the one opposite its default
+    /// angle (south) weighs λ·NP/Ns = 0.7 and the others 0, so it goes any way but back —
+    /// east, the first of the lightest scanning from east. Visits still come first: with
+    /// only south unvisited, south is taken, though it weighs the most.
+    #[test]
+    fn the_segment_opposite_the_default_angle_weighs_np_more() {
+        let mut eant = Eant::new(0);
+        eant.np = 20;
+        let mut rng = rng_from(1);
+        let mut best = None;
+        let choice = eant.weigh([0, 2, 4, 6].into_iter(), |_| 0, 20, 0.7, |w| TieBreak::ScanOrder.offer(&mut best, w, &mut rng));
+        assert_eq!(eant.weights, [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.7, 0.0]);
+        assert_eq!(choice, Some(0));
+        let mut best = None;
+        let visits = |k: usize| (k != 6) as u32;
+        let choice = eant.weigh([0, 2, 4, 6].into_iter(), visits, 20, 0.7, |w| TieBreak::ScanOrder.offer(&mut best, w, &mut rng));
+        assert_eq!(choice, Some(6));
+    }
+}
