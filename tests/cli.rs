@@ -434,7 +434,7 @@ fn the_memory_map_is_the_mothers_map_of_the_run() {
     let pixels = &pgm[header.len()..];
     let reachable = map.reachable();
     let mut free = 0;
-    for i in 0..map.cell_count() {
+    for (i, &reachable) in reachable.iter().enumerate() {
         let p = map.pos(i);
         let pixel = pixels[(h - 1 - p.y as usize) * w + p.x as usize];
         let belief = match pixel {
@@ -444,7 +444,7 @@ fn the_memory_map_is_the_mothers_map_of_the_run() {
             other => panic!("pixel {other} at {p:?}"),
         };
         assert_eq!(belief, mother.belief(p), "{p:?}: the written map against the mother's");
-        assert!(!reachable[i] || belief == Some(true), "reachable {p:?} not free in the memory map");
+        assert!(!reachable || belief == Some(true), "reachable {p:?} not free in the memory map");
         assert!(belief.is_none_or(|f| f == (map.kind(p) == Some(CellKind::Free))), "{p:?} decided wrongly");
         free += (belief == Some(true)) as usize;
     }
