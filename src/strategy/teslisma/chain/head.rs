@@ -102,7 +102,7 @@ pub(super) fn head(t: &mut Teslisma, lead: &mut Lead, me: &Me, ctx: &Context) ->
                     t.waited += 1;
                     if t.waited > ctx.patience {
                         t.waited = 0;
-                        if ctx.member(id).is_none() {
+                        if ctx.home_bound.contains(&id) {
                             // A teammate walking home (or lost) has the right of way (§5.6:
                             // "priority to returning robots"): the Head walks round it as
                             // round a wall, and its chain follows it out of the way.

@@ -127,6 +127,8 @@ struct Context<'a> {
     /// The frames the team's Fillers have claimed, and the field's size.
     claimed: Vec<(Pos, Pos)>,
     size: (u32, u32),
+    /// Teammates on the grid that explore no more: walking home, or lost.
+    home_bound: Vec<u16>,
 }
 
 impl Context<'_> {
@@ -265,9 +267,12 @@ pub(super) fn act(
     )>,
 ) {
     let mut snap: Vec<Option<Member>> = Vec::new();
-    let mut claimed = Vec::new();
+    let (mut claimed, mut home_bound) = (Vec::new(), Vec::new());
     for (agent, pose, believed, window, state, _, _, _, t, lead, filler, _) in &agents {
         claimed.extend(filler.frame.filter(|_| filler.phase != filler::Phase::None));
+        if matches!(*state, AgentState::Returning | AgentState::Finished) {
+            home_bound.push(agent.id);
+        }
         if *state != AgentState::Active {
             continue;
         }
@@ -308,6 +313,7 @@ pub(super) fn act(
         exploring: snap.iter().flatten().any(|m| m.role != Role::Pebble) || mothers.iter().any(|m| !m.all_released()),
         claimed,
         size: (field.map().width(), field.map().height()),
+        home_bound,
     };
     for (agent, pose, believed, window, mut state, arrived, slot, mut intent, mut t, mut lead, mut filler, mut docking) in &mut agents {
         if *state != AgentState::Active || t.role == Role::Filler {
