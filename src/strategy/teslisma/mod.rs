@@ -228,7 +228,8 @@ pub struct TeslismaParams {
     /// gives up while one is in sight, so no corridor stays blocked.
     pub give_way: bool,
     /// A lost agent (no way home in its memory) re-localises at a Pebble or a teammate in
-    /// sight, as a kidnapped one does (§6.3.2).
+    /// sight, as a kidnapped one does (§6.3.2); with it, a walk home through memory longer
+    /// than 4·(W + H) steps also ends as a lost one (see `pebble::walk_lost`).
     pub relocalise_lost: bool,
     /// k of eq 6.2 (12, which gives eq 6.3's 6 = 12/2).
     pub k: f64,
