@@ -159,6 +159,15 @@ fn the_runs_that_stalled_at_the_cap_now_end() {
         // A Filler walking home shut in a dead-end pocket by a chain of two whose Heads took
         // turns to wait for it.
         ("scenes/fig6_16_kidnap.ron", 18, key(17, 14, 0), StopReason::TeamDone),
+        // A Filler exploring from its frame's edge in a one-cell corridor by the entrance,
+        // every cell to give way to beyond its virtual wall, and teammates walking home
+        // queued behind it.
+        ("scenes/fig7_1_multiagent.ron", 60, key(59, 8, 4), StopReason::FirstVictim),
+        ("scenes/fig7_1_multiagent.ron", 60, key(59, 34, 4), StopReason::FirstVictim),
+        // Four agents in a dead-end corridor, three lost by phantom rubble on the way home
+        // with their wall walks spent. No rule is aimed at it: it ends because a Filler
+        // earlier in the run now gives way out of its frame, and the run took another course.
+        ("scenes/fig7_1_multiagent.ron", 31, key(30, 46, 4), StopReason::FirstVictim),
     ];
     for (scene, fields, key, stop) in cases {
         let (reason, steps, _) = replay(scene, fields, key, |_| {});

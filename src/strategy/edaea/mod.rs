@@ -255,7 +255,12 @@ fn decide(
             }
         };
         if let Some(k) = k {
-            a.head(k, moves, params, inside);
+            // The virtual wall yields to a teammate's right of way (§6.2.3 read with §5.6's
+            // traffic rules): a Filler that must give way and has no open cell inside its
+            // frame to step to steps out of it, and backs off as far as any agent would.
+            let backing = a.waiting.backoff > 0;
+            let room_inside = moves.directions().any(|d| inside(d) && moves.can_move(a.window, d));
+            a.head(k, moves, params, |d| inside(d) || backing || !room_inside);
         }
     }
 }

@@ -467,3 +467,105 @@ fn a_lost_agent_that_walks_up_to_the_mother_is_taken_in() {
     }
     assert_eq!(*sim.world().get::<AgentState>(e).unwrap(), AgentState::Docked);
 }
+
+/// A Filler exploring from the edge of its frame stands in a one-cell corridor between the
+/// entrance and a room it is about to explore; four teammates walking home come down the
+/// corridor towards it. None can pass, the queue cannot back off far, and every cell the
+/// Filler could give way to lies beyond its frame's virtual wall: it steps out of its frame
+/// and backs off (Fig 7.1's field 59 runs 8 and 34, where seven teammates queued behind such
+/// a Filler until the step cap).
+#[test]
+fn a_filler_gives_way_out_of_its_frame_to_teammates_walking_home() {
+    use crate::memory::{Memories, MemorySlot};
+    // An entrance row, a corridor north from its west end, a room at the corridor's end.
+    let mut rows = vec!["........."; 4];
+    rows.extend([".@@@@@@@@"; 10]);
+    rows.push(".........");
+    let walking = 4;
+    let mut sim = sim(&rows, vec![Algorithm::Teslisma; walking + 1], |_| {});
+    while team(&mut sim).iter().any(|a| a.2 != AgentState::Active) {
+        sim.step();
+    }
+    let map = sim.world().resource::<Field>().map().clone();
+    let (filler, room) = (Pos::new(0, 4), 14);
+    let frame = (filler, filler + Pos::new(9, 11));
+    for id in 0..=walking as u16 {
+        // The lower ids walk home, nearest first; the highest fills.
+        let walking_home = (id as usize) < walking;
+        let at = if walking_home { filler + Pos::new(0, 2 + id as i32) } else { filler };
+        teleport(&mut sim, id, at);
+        let e = entity(&sim, id);
+        let slot = sim.world().get::<MemorySlot>(e).unwrap().0;
+        let memory = &mut sim.world_mut().resource_mut::<Memories>().0[slot];
+        // The walkers know the whole field (their frames done); the Filler knows the way to
+        // the room, not the room.
+        let truth = |p: Pos| if map.kind(p) == Some(crate::field::CellKind::Free) { crate::memory::FREE } else { crate::memory::OCCUPIED };
+        if walking_home {
+            memory.load(|p| (truth(p), true));
+        } else {
+            memory.load(|p| if p.y < room { (truth(p), false) } else { (crate::memory::UNKNOWN, false) });
+            memory.set_frame(Some(frame));
+        }
+        let mut world = sim.world_mut().entity_mut(e);
+        let mut t = world.get_mut::<Teslisma>().unwrap();
+        (t.role, t.ahead) = (Role::Filler, None);
+        *world.get_mut::<FillerState>().unwrap() = if walking_home {
+            *world.get_mut::<AgentState>().unwrap() = AgentState::Returning;
+            FillerState { phase: Phase::Done, ..default() }
+        } else {
+            FillerState { phase: Phase::Filling, merging_point: Some(at), frame: Some(frame), ..default() }
+        };
+    }
+    let home = |sim: &mut Sim| team(sim)[..walking].iter().all(|a| a.2 == AgentState::Docked);
+    // A straight walk home takes 15 steps; without the rule the queue shuffles on this seed
+    // for about a thousand before chance lets it through.
+    let mut stepped_out = false;
+    for _ in 0..100 {
+        sim.step();
+        stepped_out |= team(&mut sim)[walking].1.y < filler.y;
+        if home(&mut sim) {
+            break;
+        }
+    }
+    assert!(home(&mut sim), "the teammates got home: {:?}", team(&mut sim));
+    assert!(stepped_out, "the Filler stepped out of its frame to let them pass");
+}
+
+/// §6.2.3: odometry error leaves a Filler's memory with rubble where there is pathway. Here
+/// a lone Filler's memory of an open room is made to hold a ring of such phantom rubble
+/// round one unknown cell, and everything else as it is: its frame seems done, the unknown
+/// cell sealed. Following that wall first, it senses the ring free and explores the cell
+/// instead of filling it; without the check it fills a pathway as rubble.
+#[test]
+fn a_filler_confirms_a_false_sealed_area_by_its_wall_and_does_not_fill_it() {
+    use crate::memory::{Memories, MemorySlot};
+    let rows = [".........", ".........", ".........", ".........", ".........", ".........", "........."];
+    let centre = Pos::new(4, 3);
+    for confirm in [true, false] {
+        let mut sim = sim(&rows, vec![Algorithm::Teslisma], |p| p.confirm_sealed = confirm);
+        while team(&mut sim)[0].4.phase != Phase::Filling {
+            sim.step();
+        }
+        let e = entity(&sim, 0);
+        let slot = sim.world().get::<MemorySlot>(e).unwrap().0;
+        sim.world_mut().resource_mut::<Memories>().0[slot].load(|p| match (p - centre).abs().max_element() {
+            0 => (crate::memory::UNKNOWN, false),
+            1 => (crate::memory::OCCUPIED, false),
+            _ => (crate::memory::FREE, true),
+        });
+        let mut walked = false;
+        while sim.stopped().is_none() {
+            sim.step();
+            walked |= team(&mut sim)[0].4.phase == Phase::Confirming;
+        }
+        let filler = team(&mut sim)[0].4;
+        let mother = sim.world().resource::<GlobalMap>();
+        if confirm {
+            assert!(walked && filler.filled == (0, 0), "the wall walk finds the ring open; nothing is filled: {filler:?}");
+            assert_eq!(mother.belief(centre), Some(true), "the centre is explored as the pathway it is");
+        } else {
+            assert!(!walked && filler.filled.0 >= 1, "the centre is filled as rubble: {filler:?}");
+            assert_eq!(mother.belief(centre), Some(false), "the mother holds a pathway as rubble");
+        }
+    }
+}
