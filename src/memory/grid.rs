@@ -149,6 +149,20 @@ impl MemoryGrid {
         }
     }
 
+    /// Which of the eight cells around `p` are [accessible](Self::is_accessible): bit k for
+    /// direction k of [`NEIGHBOURS_8`]. One index and eight fixed offsets inside the frame,
+    /// for Brick & Mortar's marking rule on every agent-step.
+    #[inline]
+    pub fn accessible_around(&self, p: Pos) -> u8 {
+        let open = |i: usize| (self.occupancy[i] == FREE && !self.walls[i]) as u8;
+        if self.is_interior(p) {
+            let (base, w) = (p.y as isize * self.width as isize + p.x as isize, self.width as isize);
+            NEIGHBOURS_8.iter().enumerate().fold(0, |ring, (k, d)| ring | open((base + d.y as isize * w + d.x as isize) as usize) << k)
+        } else {
+            NEIGHBOURS_8.iter().enumerate().fold(0, |ring, (k, &d)| ring | (self.is_accessible(p + d) as u8) << k)
+        }
+    }
+
     /// A Brick & Mortar virtual wall (§5.3).
     #[inline]
     pub fn is_wall(&self, p: Pos) -> bool {

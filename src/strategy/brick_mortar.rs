@@ -22,6 +22,7 @@ use super::{Decider, Explorer};
 use crate::agent::Moves;
 use crate::field::{NEIGHBOURS_4, NEIGHBOURS_8, Pos};
 use crate::memory::{Marks, Memories, MemoryGrid, PathSearch};
+use crate::rng::SimRng;
 use crate::schedule::SimStep;
 
 pub(super) fn plugin(app: &mut App) {
@@ -43,14 +44,39 @@ const RETRY: u32 = 16;
 /// that touch it (its 4-neighbours) stay connected through the ring without it — i.e. at
 /// most one run of consecutive accessible ring cells contains a 4-neighbour.
 pub fn can_brick(memory: &MemoryGrid, at: Pos) -> bool {
-    let open: [bool; 8] = std::array::from_fn(|k| memory.is_accessible(at + NEIGHBOURS_8[k]));
-    let Some(start) = (0..8).find(|&k| !open[k]) else { return true };
-    let mut runs_touching = 0;
-    let mut in_run = false;
-    let mut touches = false;
-    for i in 1..=8 {
+    // Every agent-step asks this: the ring is read as one byte and the rule looked up.
+    BRICKABLE[memory.accessible_around(at) as usize]
+}
+
+/// [`can_brick`]'s answer for each ring: bit k set when the cell in direction k (an index
+/// into [`NEIGHBOURS_8`]) is accessible.
+const BRICKABLE: [bool; 256] = {
+    let mut table = [false; 256];
+    let mut ring = 0;
+    while ring < 256 {
+        table[ring] = brickable(ring as u8);
+        ring += 1;
+    }
+    table
+};
+
+/// The rule of [`can_brick`] for one ring (see [`BRICKABLE`]).
+const fn brickable(ring: u8) -> bool {
+    const fn open(ring: u8, k: usize) -> bool {
+        ring & (1 << k) != 0
+    }
+    let mut start = 0;
+    while start < 8 && open(ring, start) {
+        start += 1;
+    }
+    if start == 8 {
+        return true;
+    }
+    let (mut runs_touching, mut in_run, mut touches) = (0, false, false);
+    let mut i = 1;
+    while i <= 8 {
         let k = (start + i) % 8;
-        if open[k] {
+        if open(ring, k) {
             in_run = true;
             touches |= k % 2 == 0;
         } else if in_run {
@@ -58,6 +84,7 @@ pub fn can_brick(memory: &MemoryGrid, at: Pos) -> bool {
             in_run = false;
             touches = false;
         }
+        i += 1;
     }
     runs_touching <= 1
 }
@@ -99,18 +126,15 @@ fn decide(
             }
         }
         let explored = |p: Pos| memory.is_accessible(p) && memory.visits(p) > 0;
-        let unexplored = |p: Pos| memory.is_accessible(p) && memory.visits(p) == 0;
-        let rng = &mut a.rng.rng;
-        let mut walk =
-            |through: &dyn Fn(Pos) -> bool| search.nearest(memory, here, Moves::FOUR, through, unexplored, None, rng).map(|r| r.first);
+        let (search, rng) = (&mut *search, &mut a.rng.rng);
         // An agent that gave way onto one of its virtual walls may stand in a walled pocket:
         // it may then cross walls to get back to what is left. A trapped hybrid searches its
         // memory again only every `RETRY` steps (the search would find nothing most steps
         // and costs the whole explored area); an unexplored neighbour frees it at once.
         let search_now = !bm.trapped || a.steps.0.is_multiple_of(RETRY);
-        let route = pick.or_else(|| search_now.then(|| walk(&explored)).flatten()).or_else(|| {
+        let route = pick.or_else(|| search_now.then(|| walk(search, memory, here, explored, rng)).flatten()).or_else(|| {
             let on_wall = !memory.is_accessible(here);
-            (on_wall && search_now).then(|| walk(&|p| memory.is_free(p))).flatten()
+            (on_wall && search_now).then(|| walk(search, memory, here, |p| memory.is_free(p), rng)).flatten()
         });
         let (k, moves, trapped) = if let Some(k) = route {
             (k, Moves::FOUR, false)
@@ -135,6 +159,13 @@ fn decide(
         }
         a.head(k, moves, params, |_| true);
     }
+}
+
+/// The first move of a shortest path through the cells `through` allows to the nearest
+/// unexplored cell of `memory`.
+fn walk(search: &mut PathSearch, memory: &MemoryGrid, here: Pos, through: impl Fn(Pos) -> bool, rng: &mut SimRng) -> Option<usize> {
+    let unexplored = |p: Pos| memory.is_accessible(p) && memory.visits(p) == 0;
+    search.nearest(memory, here, Moves::FOUR, through, unexplored, None, rng).map(|r| r.first)
 }
 
 #[cfg(test)]
