@@ -10,7 +10,7 @@
 
 use crate::agent::{Window, terrain_free};
 use crate::field::{NEIGHBOURS_8, Pos};
-use crate::memory::{FREE, MemoryGrid, UNKNOWN};
+use crate::memory::{FREE, MemoryGrid, OCCUPIED, UNKNOWN};
 
 use super::transition::Transition;
 
@@ -21,6 +21,8 @@ pub struct Belief {
     centre: Pos,
     p: Vec<f64>,
     scratch: Vec<f64>,
+    /// What memory records of the window and the ring around it (see [`Self::read`]).
+    recorded: Vec<f32>,
 }
 
 impl Belief {
@@ -28,7 +30,7 @@ impl Belief {
     /// assumed to be known").
     pub fn certain(radius: i32, at: Pos) -> Self {
         let side = (2 * radius + 1) as usize;
-        let mut b = Self { radius, centre: at, p: vec![0.0; side * side], scratch: vec![0.0; side * side] };
+        let mut b = Self { radius, centre: at, p: vec![0.0; side * side], scratch: vec![0.0; side * side], recorded: Vec::new() };
         let c = b.slot(at).expect("the centre is in the window");
         b.p[c] = 1.0;
         b
@@ -70,7 +72,7 @@ impl Belief {
     /// a cell whose intended target memory knows closed could not have moved and keeps its
     /// belief. Belief carried out of the window is lost.
     pub fn predict(&mut self, k: usize, t: Transition, memory: &MemoryGrid) {
-        let open_at = |s: Pos| move |j: usize| memory.recorded_occupancy(s + NEIGHBOURS_8[j]) != crate::memory::OCCUPIED;
+        let offsets = self.read(memory);
         let moved = Self { centre: self.centre + NEIGHBOURS_8[k], ..Self::default() };
         let (radius, side) = (self.radius, self.side());
         self.scratch.fill(0.0);
@@ -80,7 +82,8 @@ impl Belief {
                 continue;
             }
             let s = self.cell(i);
-            let open = open_at(s);
+            let at = self.recorded_slot(i);
+            let open = |j: usize| self.recorded[at.wrapping_add_signed(offsets[j])] != OCCUPIED;
             let landings: [(Pos, f64); 3] =
                 if open(k) { t.outcomes(k, open).map(|(j, q)| (s + NEIGHBOURS_8[j], q)) } else { [(s, 1.0), (s, 0.0), (s, 0.0)] };
             for (to, q) in landings {
@@ -102,12 +105,14 @@ impl Belief {
     pub fn observe(&mut self, z: &Window, memory: &MemoryGrid, mismatch: f64) -> f64 {
         let sensed: [bool; 8] = std::array::from_fn(|j| terrain_free(z.0[j]));
         let centre = self.slot(self.centre).expect("centre");
+        let offsets = self.read(memory);
         let mut at_centre = 1.0;
         for i in 0..self.p.len() {
             if self.p[i] == 0.0 && i != centre {
                 continue;
             }
-            let o = explanation(self.cell(i), &sensed, memory, mismatch);
+            let at = self.recorded_slot(i);
+            let o = explanation(self.recorded[at], |j| self.recorded[at.wrapping_add_signed(offsets[j])], &sensed, mismatch);
             self.p[i] *= o;
             if i == centre {
                 at_centre = o;
@@ -120,7 +125,30 @@ impl Belief {
     /// O(s′, a, z) of one cell `s` (see [`Self::observe`]): 1 when memory around `s` agrees
     /// with the sensed window `z`.
     pub fn explains(&self, s: Pos, z: &Window, memory: &MemoryGrid, mismatch: f64) -> f64 {
-        explanation(s, &std::array::from_fn(|j| terrain_free(z.0[j])), memory, mismatch)
+        let around = |j: usize| memory.recorded_occupancy(s + NEIGHBOURS_8[j]);
+        explanation(memory.recorded_occupancy(s), around, &std::array::from_fn(|j| terrain_free(z.0[j])), mismatch)
+    }
+
+    /// Reads what memory records of the window and the ring of cells around it into
+    /// `recorded` (a square of side 2r + 3), and returns the offsets there of the eight
+    /// neighbours of a cell. Every cell of the window asks about itself and its eight
+    /// neighbours at each update: one read of the square saves eight of nine lookups, each
+    /// with its bounds checks (the filter was a third of an EDAEA step, measured with
+    /// callgrind).
+    fn read(&mut self, memory: &MemoryGrid) -> [isize; 8] {
+        let (r, stride) = (self.radius + 1, self.side() + 2);
+        self.recorded.clear();
+        for y in -r..=r {
+            self.recorded.extend((-r..=r).map(|x| memory.recorded_occupancy(self.centre + Pos::new(x, y))));
+        }
+        NEIGHBOURS_8.map(|d| (d.y * stride + d.x) as isize)
+    }
+
+    /// Where the window's cell `slot` is in `recorded`.
+    #[inline]
+    fn recorded_slot(&self, slot: usize) -> usize {
+        let (side, stride) = (self.side() as usize, self.side() as usize + 2);
+        (slot / side + 1) * stride + slot % side + 1
     }
 
     /// Normalises (α of eq 5.5); a belief that lost all its mass starts again, certain of
@@ -137,13 +165,14 @@ impl Belief {
     /// The most probable cell within `reach` of the centre; the centre keeps its place among
     /// equals.
     pub fn most_probable(&self, reach: i32) -> Pos {
+        let (r, side) = (self.radius, self.side());
+        let reach = reach.min(r);
         let mut best = (self.centre, self.at(self.centre));
         for y in -reach..=reach {
             for x in -reach..=reach {
-                let p = self.centre + Pos::new(x, y);
-                let b = self.at(p);
+                let b = self.p[((y + r) * side + x + r) as usize];
                 if b > best.1 {
-                    best = (p, b);
+                    best = (self.centre + Pos::new(x, y), b);
                 }
             }
         }
@@ -169,12 +198,13 @@ impl Belief {
     }
 }
 
-/// O(s, a, z): every known cell around `s` that disagrees with what is sensed multiplies by
-/// `mismatch`, a candidate memory knows closed by its square.
-fn explanation(s: Pos, sensed: &[bool; 8], memory: &MemoryGrid, mismatch: f64) -> f64 {
-    let mut o = if memory.recorded_occupancy(s) == crate::memory::OCCUPIED { mismatch * mismatch } else { 1.0 };
+/// O(s, a, z) of a cell `s` that memory records as `at`, with `around(j)` recorded for its
+/// neighbour in direction j: every known cell around `s` that disagrees with what is sensed
+/// multiplies by `mismatch`, a candidate memory knows closed by its square.
+fn explanation(at: f32, around: impl Fn(usize) -> f32, sensed: &[bool; 8], mismatch: f64) -> f64 {
+    let mut o = if at == OCCUPIED { mismatch * mismatch } else { 1.0 };
     for (j, &free) in sensed.iter().enumerate() {
-        let m = memory.recorded_occupancy(s + NEIGHBOURS_8[j]);
+        let m = around(j);
         if m != UNKNOWN && (m == FREE) != free {
             o *= mismatch;
         }

@@ -93,35 +93,35 @@ impl Situation<'_> {
     }
 
     /// The expected reward (eq 5.1) of landing by `outcomes` after `ns` steps over `nr`.
-    fn expected_reward(&self, from: Pos, outcomes: &Outcomes, ns: f64, nr: f64) -> f64 {
+    fn expected_reward(&self, near: &Near, from: Pos, outcomes: &Outcomes, ns: f64, nr: f64) -> f64 {
         outcomes
             .iter()
             .filter(|o| o.1 > 0.0)
             .map(|&(j, q)| {
-                let c = from + NEIGHBOURS_8[j];
-                q * self.effectiveness.reward_of_move(ns, nr, self.newness(c), self.visited(c) + 1.0)
+                let c = near.slot(from + NEIGHBOURS_8[j]);
+                q * self.effectiveness.reward_of_move(ns, nr, near.newness[c], near.visited[c] + 1.0)
             })
             .sum()
     }
 
     /// V of eq 5.9: the expected reward of the action plus γ times the best expected reward
-    /// of a move from where it lands (moves through cells memory knows free).
-    pub fn value(&self, k: usize) -> f64 {
+    /// of a move from where it lands (moves through cells memory knows free). `ahead` keeps
+    /// that best reward for each landing cell, which several actions share.
+    fn value(&self, near: &Near, k: usize, ahead: &mut [Option<f64>; 8]) -> f64 {
         let (ns, nr) = (self.steps, self.unique);
         let first = self.outcomes(k);
-        let mut v = self.expected_reward(self.here, &first, ns, nr);
+        let mut v = self.expected_reward(near, self.here, &first, ns, nr);
         for &(j, q) in first.iter().filter(|o| o.1 > 0.0) {
-            let at = self.here + NEIGHBOURS_8[j];
-            let nr_then = nr + self.newness(at);
-            let best = self
-                .moves
-                .directions()
-                .filter(|&m| self.memory.is_free(at + NEIGHBOURS_8[m]))
-                .map(|m| {
-                    let open = |i: usize| self.memory.is_free(at + NEIGHBOURS_8[i]);
-                    self.expected_reward(at, &self.transition.outcomes(m, open), ns + 1.0, nr_then)
-                })
-                .fold(f64::NEG_INFINITY, f64::max);
+            let best = *ahead[j].get_or_insert_with(|| {
+                let at = self.here + NEIGHBOURS_8[j];
+                let nr_then = nr + near.newness[near.slot(at)];
+                let free = |i: usize| near.free[near.slot(at + NEIGHBOURS_8[i])];
+                self.moves
+                    .directions()
+                    .filter(|&m| free(m))
+                    .map(|m| self.expected_reward(near, at, &self.transition.outcomes(m, free), ns + 1.0, nr_then))
+                    .fold(f64::NEG_INFINITY, f64::max)
+            });
             if best.is_finite() {
                 v += self.discount * q * best;
             }
@@ -146,10 +146,12 @@ impl Situation<'_> {
     pub fn choose(&self, rng: &mut SimRng) -> Choice {
         let mut best = None;
         let mut reward_choice = None;
+        let near = Near::read(self);
+        let mut ahead = [None; 8];
         for k in self.moves.directions().filter(|&k| self.moves.can_move(self.window, k)) {
             let (lambda, threshold) = self.evidence(k);
             let improves = self.is_new(self.here + NEIGHBOURS_8[k]);
-            if improves && lambda <= threshold && self.ties.offer(&mut best, -self.value(k), rng) {
+            if improves && lambda <= threshold && self.ties.offer(&mut best, -self.value(&near, k, &mut ahead), rng) {
                 reward_choice = Some(k);
             }
         }
@@ -206,6 +208,38 @@ impl Situation<'_> {
                 self.sequences(at + NEIGHBOURS_8[next], next, len + 1, h, report);
             }
         }
+    }
+}
+
+/// What the reward mode reads of the 5×5 cells around the agent, read once per decision:
+/// its two-step lookahead asks about each of them many times (a move's landings and the
+/// moves on from each), and the lookups with their bounds checks were a third of an EDAEA
+/// step (callgrind).
+struct Near {
+    here: Pos,
+    /// Known free by memory.
+    free: [bool; 25],
+    /// Cr, and how new the cell is (1 − Cr, at least 0).
+    visited: [f64; 25],
+    newness: [f64; 25],
+}
+
+impl Near {
+    fn read(s: &Situation) -> Self {
+        let cell = |i: usize| s.here + Pos::new(i as i32 % 5 - 2, i as i32 / 5 - 2);
+        Self {
+            here: s.here,
+            free: std::array::from_fn(|i| s.memory.is_free(cell(i))),
+            visited: std::array::from_fn(|i| s.visited(cell(i))),
+            newness: std::array::from_fn(|i| s.newness(cell(i))),
+        }
+    }
+
+    /// The index of a cell within two of the agent.
+    #[inline]
+    fn slot(&self, p: Pos) -> usize {
+        let d = p - self.here + Pos::splat(2);
+        (d.y * 5 + d.x) as usize
     }
 }
 
