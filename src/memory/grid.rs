@@ -204,6 +204,16 @@ impl MemoryGrid {
         })
     }
 
+    /// The occupancy recorded of the cells `xs` of row `y`, whatever the frame, if they are
+    /// all in the grid: EDAEA's filter reads the square around its window row by row.
+    pub fn recorded_row(&self, y: i32, xs: std::ops::Range<i32>) -> Option<&[f32]> {
+        let inside = y >= 0 && y < self.height && xs.start >= 0 && xs.end <= self.width;
+        inside.then(|| {
+            let row = y as usize * self.width as usize;
+            &self.occupancy[row + xs.start as usize..row + xs.end as usize]
+        })
+    }
+
     /// Occupancy as recorded, whatever the frame (closed beyond the grid): what the agent
     /// compares its window with to localise itself — a Filler's virtual walls are no
     /// evidence against the pathways it sees beyond them.

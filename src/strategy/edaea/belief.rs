@@ -22,7 +22,36 @@ pub struct Belief {
     p: Vec<f64>,
     scratch: Vec<f64>,
     /// What memory records of the window and the ring around it (see [`Self::read`]).
-    recorded: Vec<f32>,
+    recorded: Vec<Recorded>,
+}
+
+/// What memory records of a cell, as far as the filter tells records apart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Recorded {
+    Unknown,
+    Free,
+    /// Sensed closed, or beyond the grid.
+    Occupied,
+    /// A filled-in probability (a TeSLiSMA Filler's virtual wall, 0.75): known, not free,
+    /// yet no obstacle to a slip.
+    Filled,
+}
+
+impl Recorded {
+    fn of(occupancy: f32) -> Self {
+        match occupancy {
+            UNKNOWN => Self::Unknown,
+            FREE => Self::Free,
+            OCCUPIED => Self::Occupied,
+            _ => Self::Filled,
+        }
+    }
+
+    /// A known cell that disagrees with a window cell sensed `free`.
+    #[inline]
+    fn contradicts(self, free: bool) -> bool {
+        self != Self::Unknown && (self == Self::Free) != free
+    }
 }
 
 impl Belief {
@@ -83,7 +112,7 @@ impl Belief {
             }
             let s = self.cell(i);
             let at = self.recorded_slot(i);
-            let open = |j: usize| self.recorded[at.wrapping_add_signed(offsets[j])] != OCCUPIED;
+            let open = |j: usize| self.recorded[at.wrapping_add_signed(offsets[j])] != Recorded::Occupied;
             let landings: [(Pos, f64); 3] =
                 if open(k) { t.outcomes(k, open).map(|(j, q)| (s + NEIGHBOURS_8[j], q)) } else { [(s, 1.0), (s, 0.0), (s, 0.0)] };
             for (to, q) in landings {
@@ -125,8 +154,8 @@ impl Belief {
     /// O(s′, a, z) of one cell `s` (see [`Self::observe`]): 1 when memory around `s` agrees
     /// with the sensed window `z`.
     pub fn explains(&self, s: Pos, z: &Window, memory: &MemoryGrid, mismatch: f64) -> f64 {
-        let around = |j: usize| memory.recorded_occupancy(s + NEIGHBOURS_8[j]);
-        explanation(memory.recorded_occupancy(s), around, &std::array::from_fn(|j| terrain_free(z.0[j])), mismatch)
+        let around = |j: usize| Recorded::of(memory.recorded_occupancy(s + NEIGHBOURS_8[j]));
+        explanation(Recorded::of(memory.recorded_occupancy(s)), around, &std::array::from_fn(|j| terrain_free(z.0[j])), mismatch)
     }
 
     /// Reads what memory records of the window and the ring of cells around it into
@@ -139,7 +168,12 @@ impl Belief {
         let (r, stride) = (self.radius + 1, self.side() + 2);
         self.recorded.clear();
         for y in -r..=r {
-            self.recorded.extend((-r..=r).map(|x| memory.recorded_occupancy(self.centre + Pos::new(x, y))));
+            let y = self.centre.y + y;
+            let xs = self.centre.x - r..self.centre.x + r + 1;
+            match memory.recorded_row(y, xs.clone()) {
+                Some(row) => self.recorded.extend(row.iter().map(|&o| Recorded::of(o))),
+                None => self.recorded.extend(xs.map(|x| Recorded::of(memory.recorded_occupancy(Pos::new(x, y))))),
+            }
         }
         NEIGHBOURS_8.map(|d| (d.y * stride + d.x) as isize)
     }
@@ -201,13 +235,12 @@ impl Belief {
 /// O(s, a, z) of a cell `s` that memory records as `at`, with `around(j)` recorded for its
 /// neighbour in direction j: every known cell around `s` that disagrees with what is sensed
 /// multiplies by `mismatch`, a candidate memory knows closed by its square.
-fn explanation(at: f32, around: impl Fn(usize) -> f32, sensed: &[bool; 8], mismatch: f64) -> f64 {
-    let mut o = if at == OCCUPIED { mismatch * mismatch } else { 1.0 };
-    for (j, &free) in sensed.iter().enumerate() {
-        let m = around(j);
-        if m != UNKNOWN && (m == FREE) != free {
-            o *= mismatch;
-        }
+fn explanation(at: Recorded, around: impl Fn(usize) -> Recorded, sensed: &[bool; 8], mismatch: f64) -> f64 {
+    let mut o = if at == Recorded::Occupied { mismatch * mismatch } else { 1.0 };
+    // Counted first, multiplied after: the same products, without a branch per cell.
+    let disagree = sensed.iter().enumerate().filter(|&(j, &free)| around(j).contradicts(free)).count();
+    for _ in 0..disagree {
+        o *= mismatch;
     }
     o
 }
