@@ -171,12 +171,13 @@ impl Situation<'_> {
     pub fn least_entropy(&self, rng: &mut SimRng) -> Option<(usize, f64)> {
         let mut best = None;
         let mut choice = None;
+        let mut passed = Passed { here: self.here, cells: [None; 81] };
         for k in self.moves.directions().filter(|&k| self.moves.can_move(self.window, k)) {
             let mut reaches = false;
             let mut ee = 0.0;
             for (j, q) in self.outcomes(k).into_iter().filter(|o| o.1 > 0.0) {
                 let mut least = f64::INFINITY;
-                self.sequences(self.here + NEIGHBOURS_8[j], j, 1, 0.0, &mut |h| least = least.min(h));
+                self.sequences(&mut passed, self.here + NEIGHBOURS_8[j], j, 1, 0.0, &mut |h| least = least.min(h));
                 reaches |= j == k && least.is_finite();
                 ee += q * if least.is_finite() { least } else { UNREACHED };
             }
@@ -191,23 +192,41 @@ impl Situation<'_> {
     /// the entropy summed before `at`) and reports the entropy of each that reaches new
     /// ground: a sequence ends on the first new cell it reaches (its end point, §5.4.3), or
     /// unsuccessfully after `actions` moves or on a cell memory knows closed.
-    fn sequences(&self, at: Pos, k: usize, len: u32, h: f64, report: &mut impl FnMut(f64)) {
-        if self.memory.occupancy(at) == OCCUPIED {
-            return;
-        }
-        let h = h + entropy_term(self.point(at));
-        if self.is_new(at) {
-            report(h);
-            return;
-        }
+    fn sequences(&self, passed: &mut Passed, at: Pos, k: usize, len: u32, h: f64, report: &mut impl FnMut(f64)) {
+        let h = match passed.score(self, at) {
+            Passed::CLOSED => return,
+            (term, true) => return report(h + term),
+            (term, false) => h + term,
+        };
         if len == self.actions {
             return;
         }
         for next in [k, (k + 1) % 8, (k + 7) % 8] {
             if self.moves.has(next) {
-                self.sequences(at + NEIGHBOURS_8[next], next, len + 1, h, report);
+                self.sequences(passed, at + NEIGHBOURS_8[next], next, len + 1, h, report);
             }
         }
+    }
+}
+
+/// How the information mode scores the cells within four of the agent (its sequences' reach),
+/// each on first use: the sequences pass most of them many times, and each score takes three
+/// lookups and a logarithm.
+struct Passed {
+    here: Pos,
+    /// (entropy term of the belief point, new ground), or [`Passed::CLOSED`].
+    cells: [Option<(f64, bool)>; 81],
+}
+
+impl Passed {
+    /// A cell memory knows closed: it ends a sequence unsuccessfully.
+    const CLOSED: (f64, bool) = (f64::INFINITY, false);
+
+    fn score(&mut self, s: &Situation, at: Pos) -> (f64, bool) {
+        let d = at - self.here + Pos::splat(4);
+        *self.cells[(d.y * 9 + d.x) as usize].get_or_insert_with(|| {
+            if s.memory.occupancy(at) == OCCUPIED { Self::CLOSED } else { (entropy_term(s.point(at)), s.is_new(at)) }
+        })
     }
 }
 
