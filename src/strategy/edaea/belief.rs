@@ -102,28 +102,28 @@ impl Belief {
     /// belief. Belief carried out of the window is lost.
     pub fn predict(&mut self, k: usize, t: Transition, memory: &MemoryGrid) {
         let offsets = self.read(memory);
-        let moved = Self { centre: self.centre + NEIGHBOURS_8[k], ..Self::default() };
         let (radius, side) = (self.radius, self.side());
+        let shift = NEIGHBOURS_8[k];
         self.scratch.fill(0.0);
-        for i in 0..self.p.len() {
+        for (i, (x, y)) in self.grid().enumerate() {
             let mass = self.p[i];
             if mass == 0.0 {
                 continue;
             }
-            let s = self.cell(i);
-            let at = self.recorded_slot(i);
+            // The cell, relative to the window's new centre.
+            let s = Pos::new(x - radius, y - radius) - shift;
+            let at = self.recorded_slot(x, y);
             let open = |j: usize| self.recorded[at.wrapping_add_signed(offsets[j])] != Recorded::Occupied;
             let landings: [(Pos, f64); 3] =
                 if open(k) { t.outcomes(k, open).map(|(j, q)| (s + NEIGHBOURS_8[j], q)) } else { [(s, 1.0), (s, 0.0), (s, 0.0)] };
-            for (to, q) in landings {
-                let d = to - moved.centre;
+            for (d, q) in landings {
                 if q > 0.0 && d.x.abs() <= radius && d.y.abs() <= radius {
                     self.scratch[((d.y + radius) * side + d.x + radius) as usize] += mass * q;
                 }
             }
         }
         std::mem::swap(&mut self.p, &mut self.scratch);
-        self.centre = moved.centre;
+        self.centre += shift;
         self.normalise();
     }
 
@@ -136,11 +136,11 @@ impl Belief {
         let centre = self.slot(self.centre).expect("centre");
         let offsets = self.read(memory);
         let mut at_centre = 1.0;
-        for i in 0..self.p.len() {
+        for (i, (x, y)) in self.grid().enumerate() {
             if self.p[i] == 0.0 && i != centre {
                 continue;
             }
-            let at = self.recorded_slot(i);
+            let at = self.recorded_slot(x, y);
             let o = explanation(self.recorded[at], |j| self.recorded[at.wrapping_add_signed(offsets[j])], &sensed, mismatch);
             self.p[i] *= o;
             if i == centre {
@@ -178,11 +178,16 @@ impl Belief {
         NEIGHBOURS_8.map(|d| (d.y * stride + d.x) as isize)
     }
 
-    /// Where the window's cell `slot` is in `recorded`.
+    /// The window's cells as (column, row) from its south-west corner, in the order of `p`.
+    fn grid(&self) -> impl Iterator<Item = (i32, i32)> + use<> {
+        let side = self.side();
+        (0..side).flat_map(move |y| (0..side).map(move |x| (x, y)))
+    }
+
+    /// Where the window's cell (`x`, `y`) is in `recorded`.
     #[inline]
-    fn recorded_slot(&self, slot: usize) -> usize {
-        let (side, stride) = (self.side() as usize, self.side() as usize + 2);
-        (slot / side + 1) * stride + slot % side + 1
+    fn recorded_slot(&self, x: i32, y: i32) -> usize {
+        ((y + 1) * (self.side() + 2) + x + 1) as usize
     }
 
     /// Normalises (α of eq 5.5); a belief that lost all its mass starts again, certain of
