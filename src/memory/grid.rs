@@ -381,7 +381,14 @@ impl MemoryGrid {
     /// visited free cell is then resolved), so only that is tested. This runs for every cell
     /// a step senses anew, the hot path of an exploring agent.
     fn set_occupancy(&mut self, p: Pos, value: f32) {
-        let Some(i) = self.index(p) else { return };
+        if let Some(i) = self.index(p) {
+            self.set_occupancy_at(i, p, value);
+        }
+    }
+
+    /// [`Self::set_occupancy`] of the cell `p` of the frame, at index `i`.
+    #[inline]
+    fn set_occupancy_at(&mut self, i: usize, p: Pos, value: f32) {
         let old = self.occupancy[i];
         if old == value {
             return;
@@ -424,11 +431,16 @@ impl MemoryGrid {
         if self.is_interior(at) {
             let base = at.y as isize * self.width as isize + at.x as isize;
             let w = self.width as isize;
-            let same = self.occupancy[base as usize] == FREE
-                && NEIGHBOURS_8.iter().zip(&sensed).all(|(d, &v)| self.occupancy[(base + d.y as isize * w + d.x as isize) as usize] == v);
-            if same {
-                return;
+            let index = |d: Pos| (base + d.y as isize * w + d.x as isize) as usize;
+            let same =
+                self.occupancy[base as usize] == FREE && NEIGHBOURS_8.iter().zip(&sensed).all(|(&d, &v)| self.occupancy[index(d)] == v);
+            if !same {
+                self.set_occupancy_at(base as usize, at, FREE);
+                for (&d, &value) in NEIGHBOURS_8.iter().zip(&sensed) {
+                    self.set_occupancy_at(index(d), at + d, value);
+                }
             }
+            return;
         }
         self.set_occupancy(at, FREE);
         for (d, &value) in NEIGHBOURS_8.iter().zip(&sensed) {
