@@ -613,6 +613,23 @@ mod tests {
     }
 
     #[test]
+    fn the_ring_of_accessible_cells_reads_the_same_inside_the_frame_and_at_its_border() {
+        let mut m = MemoryGrid::new(4, 4);
+        let mut w = all_free();
+        w.0[3] = CellCode::OBSTACLE; // north-west
+        m.sense(Pos::new(1, 1), &w);
+        m.sense(Pos::new(2, 2), &all_free());
+        m.brick(Pos::new(2, 1));
+        for y in 0..4 {
+            for x in 0..4 {
+                let p = Pos::new(x, y);
+                let each = NEIGHBOURS_8.iter().enumerate().fold(0, |ring, (k, &d)| ring | (m.is_accessible(p + d) as u8) << k);
+                assert_eq!(m.accessible_around(p), each, "around {p}");
+            }
+        }
+    }
+
+    #[test]
     fn a_visited_cell_next_to_the_unknown_stays_unresolved() {
         let mut m = MemoryGrid::new(5, 1);
         let mut w = Window([CellCode::OUTSIDE; 8]);
