@@ -149,6 +149,20 @@ impl MemoryGrid {
         }
     }
 
+    /// Which of the eight cells around `p` are [accessible](Self::is_accessible): bit k for
+    /// direction k of [`NEIGHBOURS_8`]. One index and eight fixed offsets inside the frame,
+    /// for Brick & Mortar's marking rule on every agent-step.
+    #[inline]
+    pub fn accessible_around(&self, p: Pos) -> u8 {
+        let open = |i: usize| (self.occupancy[i] == FREE && !self.walls[i]) as u8;
+        if self.is_interior(p) {
+            let (base, w) = (p.y as isize * self.width as isize + p.x as isize, self.width as isize);
+            NEIGHBOURS_8.iter().enumerate().fold(0, |ring, (k, d)| ring | open((base + d.y as isize * w + d.x as isize) as usize) << k)
+        } else {
+            NEIGHBOURS_8.iter().enumerate().fold(0, |ring, (k, &d)| ring | (self.is_accessible(p + d) as u8) << k)
+        }
+    }
+
     /// A Brick & Mortar virtual wall (§5.3).
     #[inline]
     pub fn is_wall(&self, p: Pos) -> bool {
@@ -187,6 +201,16 @@ impl MemoryGrid {
         (p.x >= 0 && p.y >= 0 && p.x < self.width && p.y < self.height).then(|| {
             let i = p.y as usize * self.width as usize + p.x as usize;
             (self.occupancy[i], self.visits[i])
+        })
+    }
+
+    /// The occupancy recorded of the cells `xs` of row `y`, whatever the frame, if they are
+    /// all in the grid: EDAEA's filter reads the square around its window row by row.
+    pub fn recorded_row(&self, y: i32, xs: std::ops::Range<i32>) -> Option<&[f32]> {
+        let inside = y >= 0 && y < self.height && xs.start >= 0 && xs.end <= self.width;
+        inside.then(|| {
+            let row = y as usize * self.width as usize;
+            &self.occupancy[row + xs.start as usize..row + xs.end as usize]
         })
     }
 
@@ -357,7 +381,14 @@ impl MemoryGrid {
     /// visited free cell is then resolved), so only that is tested. This runs for every cell
     /// a step senses anew, the hot path of an exploring agent.
     fn set_occupancy(&mut self, p: Pos, value: f32) {
-        let Some(i) = self.index(p) else { return };
+        if let Some(i) = self.index(p) {
+            self.set_occupancy_at(i, p, value);
+        }
+    }
+
+    /// [`Self::set_occupancy`] of the cell `p` of the frame, at index `i`.
+    #[inline]
+    fn set_occupancy_at(&mut self, i: usize, p: Pos, value: f32) {
         let old = self.occupancy[i];
         if old == value {
             return;
@@ -400,11 +431,16 @@ impl MemoryGrid {
         if self.is_interior(at) {
             let base = at.y as isize * self.width as isize + at.x as isize;
             let w = self.width as isize;
-            let same = self.occupancy[base as usize] == FREE
-                && NEIGHBOURS_8.iter().zip(&sensed).all(|(d, &v)| self.occupancy[(base + d.y as isize * w + d.x as isize) as usize] == v);
-            if same {
-                return;
+            let index = |d: Pos| (base + d.y as isize * w + d.x as isize) as usize;
+            let same =
+                self.occupancy[base as usize] == FREE && NEIGHBOURS_8.iter().zip(&sensed).all(|(&d, &v)| self.occupancy[index(d)] == v);
+            if !same {
+                self.set_occupancy_at(base as usize, at, FREE);
+                for (&d, &value) in NEIGHBOURS_8.iter().zip(&sensed) {
+                    self.set_occupancy_at(index(d), at + d, value);
+                }
             }
+            return;
         }
         self.set_occupancy(at, FREE);
         for (d, &value) in NEIGHBOURS_8.iter().zip(&sensed) {
@@ -574,6 +610,23 @@ mod tests {
         assert_eq!(m.count_unresolved(), 0);
         m.unvisit(Pos::new(0, 0));
         assert_eq!(m.unresolved(), 1);
+    }
+
+    #[test]
+    fn the_ring_of_accessible_cells_reads_the_same_inside_the_frame_and_at_its_border() {
+        let mut m = MemoryGrid::new(4, 4);
+        let mut w = all_free();
+        w.0[3] = CellCode::OBSTACLE; // north-west
+        m.sense(Pos::new(1, 1), &w);
+        m.sense(Pos::new(2, 2), &all_free());
+        m.brick(Pos::new(2, 1));
+        for y in 0..4 {
+            for x in 0..4 {
+                let p = Pos::new(x, y);
+                let each = NEIGHBOURS_8.iter().enumerate().fold(0, |ring, (k, &d)| ring | (m.is_accessible(p + d) as u8) << k);
+                assert_eq!(m.accessible_around(p), each, "around {p}");
+            }
+        }
     }
 
     #[test]

@@ -10,7 +10,7 @@
 
 use crate::agent::{Window, terrain_free};
 use crate::field::{NEIGHBOURS_8, Pos};
-use crate::memory::{FREE, MemoryGrid, UNKNOWN};
+use crate::memory::{FREE, MemoryGrid, OCCUPIED, UNKNOWN};
 
 use super::transition::Transition;
 
@@ -21,6 +21,37 @@ pub struct Belief {
     centre: Pos,
     p: Vec<f64>,
     scratch: Vec<f64>,
+    /// What memory records of the window and the ring around it (see [`Self::read`]).
+    recorded: Vec<Recorded>,
+}
+
+/// What memory records of a cell, as far as the filter tells records apart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Recorded {
+    Unknown,
+    Free,
+    /// Sensed closed, or beyond the grid.
+    Occupied,
+    /// A filled-in probability (a TeSLiSMA Filler's virtual wall, 0.75): known, not free,
+    /// yet no obstacle to a slip.
+    Filled,
+}
+
+impl Recorded {
+    fn of(occupancy: f32) -> Self {
+        match occupancy {
+            UNKNOWN => Self::Unknown,
+            FREE => Self::Free,
+            OCCUPIED => Self::Occupied,
+            _ => Self::Filled,
+        }
+    }
+
+    /// A known cell that disagrees with a window cell sensed `free`.
+    #[inline]
+    fn contradicts(self, free: bool) -> bool {
+        self != Self::Unknown && (self == Self::Free) != free
+    }
 }
 
 impl Belief {
@@ -28,7 +59,7 @@ impl Belief {
     /// assumed to be known").
     pub fn certain(radius: i32, at: Pos) -> Self {
         let side = (2 * radius + 1) as usize;
-        let mut b = Self { radius, centre: at, p: vec![0.0; side * side], scratch: vec![0.0; side * side] };
+        let mut b = Self { radius, centre: at, p: vec![0.0; side * side], scratch: vec![0.0; side * side], recorded: Vec::new() };
         let c = b.slot(at).expect("the centre is in the window");
         b.p[c] = 1.0;
         b
@@ -70,28 +101,29 @@ impl Belief {
     /// a cell whose intended target memory knows closed could not have moved and keeps its
     /// belief. Belief carried out of the window is lost.
     pub fn predict(&mut self, k: usize, t: Transition, memory: &MemoryGrid) {
-        let open_at = |s: Pos| move |j: usize| memory.recorded_occupancy(s + NEIGHBOURS_8[j]) != crate::memory::OCCUPIED;
-        let moved = Self { centre: self.centre + NEIGHBOURS_8[k], ..Self::default() };
+        let offsets = self.read(memory);
         let (radius, side) = (self.radius, self.side());
+        let shift = NEIGHBOURS_8[k];
         self.scratch.fill(0.0);
-        for i in 0..self.p.len() {
+        for (i, (x, y)) in self.grid().enumerate() {
             let mass = self.p[i];
             if mass == 0.0 {
                 continue;
             }
-            let s = self.cell(i);
-            let open = open_at(s);
+            // The cell, relative to the window's new centre.
+            let s = Pos::new(x - radius, y - radius) - shift;
+            let at = self.recorded_slot(x, y);
+            let open = |j: usize| self.recorded[at.wrapping_add_signed(offsets[j])] != Recorded::Occupied;
             let landings: [(Pos, f64); 3] =
                 if open(k) { t.outcomes(k, open).map(|(j, q)| (s + NEIGHBOURS_8[j], q)) } else { [(s, 1.0), (s, 0.0), (s, 0.0)] };
-            for (to, q) in landings {
-                let d = to - moved.centre;
+            for (d, q) in landings {
                 if q > 0.0 && d.x.abs() <= radius && d.y.abs() <= radius {
                     self.scratch[((d.y + radius) * side + d.x + radius) as usize] += mass * q;
                 }
             }
         }
         std::mem::swap(&mut self.p, &mut self.scratch);
-        self.centre = moved.centre;
+        self.centre += shift;
         self.normalise();
     }
 
@@ -102,12 +134,14 @@ impl Belief {
     pub fn observe(&mut self, z: &Window, memory: &MemoryGrid, mismatch: f64) -> f64 {
         let sensed: [bool; 8] = std::array::from_fn(|j| terrain_free(z.0[j]));
         let centre = self.slot(self.centre).expect("centre");
+        let offsets = self.read(memory);
         let mut at_centre = 1.0;
-        for i in 0..self.p.len() {
+        for (i, (x, y)) in self.grid().enumerate() {
             if self.p[i] == 0.0 && i != centre {
                 continue;
             }
-            let o = explanation(self.cell(i), &sensed, memory, mismatch);
+            let at = self.recorded_slot(x, y);
+            let o = explanation(self.recorded[at], |j| self.recorded[at.wrapping_add_signed(offsets[j])], &sensed, mismatch);
             self.p[i] *= o;
             if i == centre {
                 at_centre = o;
@@ -120,7 +154,40 @@ impl Belief {
     /// O(s′, a, z) of one cell `s` (see [`Self::observe`]): 1 when memory around `s` agrees
     /// with the sensed window `z`.
     pub fn explains(&self, s: Pos, z: &Window, memory: &MemoryGrid, mismatch: f64) -> f64 {
-        explanation(s, &std::array::from_fn(|j| terrain_free(z.0[j])), memory, mismatch)
+        let around = |j: usize| Recorded::of(memory.recorded_occupancy(s + NEIGHBOURS_8[j]));
+        explanation(Recorded::of(memory.recorded_occupancy(s)), around, &std::array::from_fn(|j| terrain_free(z.0[j])), mismatch)
+    }
+
+    /// Reads what memory records of the window and the ring of cells around it into
+    /// `recorded` (a square of side 2r + 3), and returns the offsets there of the eight
+    /// neighbours of a cell. Every cell of the window asks about itself and its eight
+    /// neighbours at each update: one read of the square saves eight of nine lookups, each
+    /// with its bounds checks (the filter was a third of an EDAEA step, measured with
+    /// callgrind).
+    fn read(&mut self, memory: &MemoryGrid) -> [isize; 8] {
+        let (r, stride) = (self.radius + 1, self.side() + 2);
+        self.recorded.clear();
+        for y in -r..=r {
+            let y = self.centre.y + y;
+            let xs = self.centre.x - r..self.centre.x + r + 1;
+            match memory.recorded_row(y, xs.clone()) {
+                Some(row) => self.recorded.extend(row.iter().map(|&o| Recorded::of(o))),
+                None => self.recorded.extend(xs.map(|x| Recorded::of(memory.recorded_occupancy(Pos::new(x, y))))),
+            }
+        }
+        NEIGHBOURS_8.map(|d| (d.y * stride + d.x) as isize)
+    }
+
+    /// The window's cells as (column, row) from its south-west corner, in the order of `p`.
+    fn grid(&self) -> impl Iterator<Item = (i32, i32)> + use<> {
+        let side = self.side();
+        (0..side).flat_map(move |y| (0..side).map(move |x| (x, y)))
+    }
+
+    /// Where the window's cell (`x`, `y`) is in `recorded`.
+    #[inline]
+    fn recorded_slot(&self, x: i32, y: i32) -> usize {
+        ((y + 1) * (self.side() + 2) + x + 1) as usize
     }
 
     /// Normalises (α of eq 5.5); a belief that lost all its mass starts again, certain of
@@ -137,13 +204,14 @@ impl Belief {
     /// The most probable cell within `reach` of the centre; the centre keeps its place among
     /// equals.
     pub fn most_probable(&self, reach: i32) -> Pos {
+        let (r, side) = (self.radius, self.side());
+        let reach = reach.min(r);
         let mut best = (self.centre, self.at(self.centre));
         for y in -reach..=reach {
             for x in -reach..=reach {
-                let p = self.centre + Pos::new(x, y);
-                let b = self.at(p);
+                let b = self.p[((y + r) * side + x + r) as usize];
                 if b > best.1 {
-                    best = (p, b);
+                    best = (self.centre + Pos::new(x, y), b);
                 }
             }
         }
@@ -169,15 +237,15 @@ impl Belief {
     }
 }
 
-/// O(s, a, z): every known cell around `s` that disagrees with what is sensed multiplies by
-/// `mismatch`, a candidate memory knows closed by its square.
-fn explanation(s: Pos, sensed: &[bool; 8], memory: &MemoryGrid, mismatch: f64) -> f64 {
-    let mut o = if memory.recorded_occupancy(s) == crate::memory::OCCUPIED { mismatch * mismatch } else { 1.0 };
-    for (j, &free) in sensed.iter().enumerate() {
-        let m = memory.recorded_occupancy(s + NEIGHBOURS_8[j]);
-        if m != UNKNOWN && (m == FREE) != free {
-            o *= mismatch;
-        }
+/// O(s, a, z) of a cell `s` that memory records as `at`, with `around(j)` recorded for its
+/// neighbour in direction j: every known cell around `s` that disagrees with what is sensed
+/// multiplies by `mismatch`, a candidate memory knows closed by its square.
+fn explanation(at: Recorded, around: impl Fn(usize) -> Recorded, sensed: &[bool; 8], mismatch: f64) -> f64 {
+    let mut o = if at == Recorded::Occupied { mismatch * mismatch } else { 1.0 };
+    // Counted first, multiplied after: the same products, without a branch per cell.
+    let disagree = sensed.iter().enumerate().filter(|&(j, &free)| around(j).contradicts(free)).count();
+    for _ in 0..disagree {
+        o *= mismatch;
     }
     o
 }
