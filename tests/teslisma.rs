@@ -104,12 +104,13 @@ fn replay(scene: &str, fields: u32, key: usar::campaign::RunKey, tune: impl FnOn
 }
 
 /// Fig 7.1's field 4, run 45 (6.6 % odometry error): under the former rules two Fillers,
-/// lost by beliefs the error drifted, give up in a one-cell corridor and seal the way home
-/// of two teammates behind them — the run reached the 20 000-step cap (at 4000 steps one
-/// of them has given up for good). A lost agent that
-/// gives way to the teammates it sees clears the corridor.
+/// lost by beliefs the error drifted, gave up in a one-cell corridor and sealed the way home
+/// of two teammates behind them — the run reached the 20 000-step cap. A lost agent that
+/// gives way to the teammates it sees (`give_way`) cleared it. Since a Filler's virtual wall
+/// also yields to a teammate's right of way, the run takes another course and ends either
+/// way: with the former rules, giving way on or off, the victim is found.
 #[test]
-fn a_corridor_blocked_by_lost_fillers_clears_when_they_give_way() {
+fn a_corridor_once_blocked_by_lost_fillers_clears() {
     use usar::campaign::RunKey;
     use usar::strategy::teslisma::{TeslismaParams, WallMoves};
     let key = RunKey { field: 4, goal: 0, run: 45, team: 4 };
@@ -123,17 +124,13 @@ fn a_corridor_blocked_by_lost_fillers_clears_when_they_give_way() {
         relocalise_lost: false,
         ..TeslismaParams::default()
     };
-    let outcome = |give_way: bool| {
-        replay("scenes/fig7_1_multiagent.ron", 5, key, |config| {
+    for give_way in [false, true] {
+        let (stop, steps, lost) = replay("scenes/fig7_1_multiagent.ron", 5, key, |config| {
             config.params.teslisma = TeslismaParams { give_way, ..former };
             config.max_steps = 4000;
-        })
-    };
-    let (blocked, steps, lost) = outcome(false);
-    assert_eq!((blocked, steps), (Some(StopReason::MaxSteps), 4000), "{lost} lost");
-    assert!(lost >= 1, "a lost Filler stays in the corridor: {lost}");
-    let (cleared, steps, _) = outcome(true);
-    assert_eq!(cleared, Some(StopReason::FirstVictim), "the victim is found after {steps} steps");
+        });
+        assert_eq!(stop, Some(StopReason::FirstVictim), "give_way {give_way}: {steps} steps, {lost} lost");
+    }
 }
 
 /// Runs of the thesis scenes that reached their step cap before the stall fixes of issue 19
