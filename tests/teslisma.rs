@@ -165,6 +165,15 @@ fn the_runs_that_stalled_at_the_cap_now_end() {
         // with their wall walks spent. No rule is aimed at it: it ends because a Filler
         // earlier in the run now gives way out of its frame, and the run took another course.
         ("scenes/fig7_1_multiagent.ron", 31, key(30, 46, 4), StopReason::FirstVictim),
+        // A Filler beyond its frame, steered to and fro outside its edge by a way through
+        // memory that starts inside it.
+        ("scenes/fig6_16_kidnap.ron", 12, key(11, 28, 0), StopReason::TeamDone),
+        // A Filler believed two cells beyond its grown frame, no move left inside it.
+        ("scenes/fig7_1_multiagent.ron", 39, key(38, 3, 4), StopReason::FirstVictim),
+        // A lost agent stepping between the two cells of a pocket, each step into the cell a
+        // Filler beside it aimed at. It ends either way now: a Filler beyond its frame
+        // earlier in the run walks back in, and the run takes another course.
+        ("scenes/fig6_15_tech1_100.ron", 72, key(71, 1, 0), StopReason::Coverage),
     ];
     for (scene, fields, key, stop) in cases {
         let (reason, steps, _) = replay(scene, fields, key, |_| {});

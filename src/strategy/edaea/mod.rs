@@ -30,7 +30,7 @@ pub use transition::Transition;
 
 use super::daea::to_frontier;
 use super::{Decider, Explorer};
-use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Slip, Window, direction_of};
+use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Slip, Window, direction_of, terrain_free};
 use crate::field::{CellCode, Field, NEIGHBOURS_8, Pos};
 use crate::memory::{Memories, MemoryGrid, MemorySlot, OCCUPIED, PathSearch};
 use crate::performance::FrameValues;
@@ -189,9 +189,13 @@ fn decide(
         let Some(memory) = a.begin(&memories, params) else { continue };
         // A local frame's border is a virtual wall (a TeSLiSMA Filler's, §6.2.3): the cells
         // beyond it are no moves. (A memory of the whole field leaves the window as sensed.)
+        // The wall keeps a Filler in, never out: one that believes itself beyond it — it
+        // backed off out of its frame to give way, or its filter moved its belief there —
+        // may take the steps that bring it nearer its frame, or it would stand there for good.
         let here = a.believed.0;
         let framed = memory.frame() != memory.whole();
-        let inside = |k: usize| !framed || memory.contains(here + NEIGHBOURS_8[k]);
+        let gap = |p: Pos| (p - memory.clamp(p)).abs().max_element();
+        let inside = |k: usize| !framed || gap(here + NEIGHBOURS_8[k]) < gap(here).max(1);
         let window = Window(std::array::from_fn(|k| if inside(k) { a.window.0[k] } else { CellCode::OBSTACLE }));
         let situation = Situation {
             here,
@@ -208,6 +212,22 @@ fn decide(
             actions: params.edaea_actions,
             ties: params.ties,
         };
+        // Beyond its frame, with no teammate in sight, it first walks back in by the step
+        // that takes it nearest (its memory's ways start from the frame's cell nearest to
+        // it, and their first step taken from where it stands turns with every step).
+        // Rubble between it and its frame ends its task: it walks home, as a Filler with its
+        // frame done. Among teammates the traffic rules below lead it: heading straight
+        // back in, it would meet head-on the teammates walking home it stepped out for.
+        let backing = a.waiting.backoff > 0;
+        let crowded = a.window.0.iter().any(|c| c.agent_id().is_some());
+        if gap(here) > 0 && !crowded {
+            let terrain = |d: usize| terrain_free(window.0[d]) && moves.corner_ok(d, |j| terrain_free(window.0[j]));
+            match moves.directions().filter(|&d| terrain(d)).min_by_key(|&d| gap(here + NEIGHBOURS_8[d])) {
+                Some(k) => _ = a.head(k, moves, params, |d| inside(d) || backing),
+                None => a.done(params),
+            }
+            continue;
+        }
         // An information episode that has not reached new ground within the frontier
         // timeout gives way to the frontier mode until it does.
         let choice = match situation.choose(&mut a.rng.rng) {
@@ -258,7 +278,6 @@ fn decide(
             // The virtual wall yields to a teammate's right of way (§6.2.3 read with §5.6's
             // traffic rules): a Filler that must give way and has no open cell inside its
             // frame to step to steps out of it, and backs off as far as any agent would.
-            let backing = a.waiting.backoff > 0;
             let room_inside = moves.directions().any(|d| inside(d) && moves.can_move(a.window, d));
             a.head(k, moves, params, |d| inside(d) || backing || !room_inside);
         }

@@ -569,3 +569,117 @@ fn a_filler_confirms_a_false_sealed_area_by_its_wall_and_does_not_fill_it() {
         }
     }
 }
+
+/// §6.2.3's virtual wall keeps a Filler in its frame, never out of it. A Filler that finds
+/// itself beyond its frame — it backed off out of it to give way, or its filter moved its
+/// belief there — walks back in and finishes its frame. Here it stands two cells east of
+/// its frame with two cells by the frame's east edge left to stand on. It walks straight
+/// back in. Without the rule its memory's way to them, which starts from the frame's cell
+/// nearest to it, turns round with every step it takes outside: here it wanders up and down
+/// the edge for nine steps before it drifts in; in Fig 6.16 field 11 run 28, along a row
+/// outside the frame's south edge, for 18 000 steps until the cap.
+#[test]
+fn a_filler_beyond_its_frame_walks_back_in_and_finishes_it() {
+    use crate::memory::{FREE, Memories, MemorySlot};
+    let rows = ["............"; 7];
+    let frame = (Pos::ZERO, Pos::new(6, 7));
+    let left = [Pos::new(5, 3), Pos::new(5, 5)];
+    let mut sim = sim(&rows, vec![Algorithm::Teslisma], |_| {});
+    while team(&mut sim)[0].4.phase != Phase::Filling {
+        sim.step();
+    }
+    teleport(&mut sim, 0, Pos::new(8, 3));
+    let e = entity(&sim, 0);
+    let slot = sim.world().get::<MemorySlot>(e).unwrap().0;
+    let memory = &mut sim.world_mut().resource_mut::<Memories>().0[slot];
+    memory.load(|p| (FREE, !left.contains(&p)));
+    memory.set_frame(Some(frame));
+    sim.world_mut().get_mut::<FillerState>(e).unwrap().frame = Some(frame);
+    let mut back_in = None;
+    for step in 1..=50 {
+        sim.step();
+        if team(&mut sim)[0].1.x < frame.1.x {
+            back_in = Some(step);
+            break;
+        }
+    }
+    assert_eq!(back_in, Some(3), "three steps west take it straight back into its frame: {:?}", team(&mut sim)[0]);
+    let outcome = sim.run();
+    assert_eq!(outcome.stop_reason, Some(crate::schedule::StopReason::TeamDone), "it finishes its frame and walks home");
+    let memory = &sim.world().resource::<Memories>().0[slot];
+    assert!(left.iter().all(|&p| memory.visits(p) > 0), "it stood on both cells left");
+}
+
+/// A Filler beyond its frame with rubble between it and its frame has no step back in: its
+/// task ends there, and it walks home round the rubble as a Filler with its frame done.
+#[test]
+fn a_filler_cut_off_from_its_frame_by_rubble_walks_home() {
+    use crate::memory::{FREE, Memories, MemorySlot, OCCUPIED};
+    // A rubble column at x = 7, open only on the north row.
+    let mut rows = vec!["............"];
+    rows.extend([".......@...."; 6]);
+    let frame = (Pos::ZERO, Pos::new(6, 7));
+    let mut sim = sim(&rows, vec![Algorithm::Teslisma], |_| {});
+    while team(&mut sim)[0].4.phase != Phase::Filling {
+        sim.step();
+    }
+    teleport(&mut sim, 0, Pos::new(9, 0));
+    let e = entity(&sim, 0);
+    let slot = sim.world().get::<MemorySlot>(e).unwrap().0;
+    let memory = &mut sim.world_mut().resource_mut::<Memories>().0[slot];
+    memory.load(|p| if p.x == 7 && p.y < 6 { (OCCUPIED, false) } else { (FREE, p != Pos::new(5, 3)) });
+    memory.set_frame(Some(frame));
+    sim.world_mut().get_mut::<FillerState>(e).unwrap().frame = Some(frame);
+    let outcome = sim.run();
+    assert_eq!(outcome.stop_reason, Some(crate::schedule::StopReason::TeamDone), "it walks home: {:?}", team(&mut sim)[0]);
+    assert!(outcome.steps < 200, "round the rubble, not at the cap: {} steps", outcome.steps);
+    assert_eq!(team(&mut sim)[0].2, AgentState::Docked);
+}
+
+/// A lost agent that has given up rests in a pocket of two cells; beside it a Filler has
+/// only those two cells left to stand on. Giving way, the lost agent steps aside into the
+/// cell the Filler aims at, and wins it (the lower id); were it free to step back, it would
+/// step between the two cells for good and the Filler never stand on either (Fig 6.15 field
+/// 71 run 1 did so until the cap). It steps on instead, and the Filler finishes.
+#[test]
+fn a_lost_agent_giving_way_in_a_pocket_does_not_step_back_and_forth() {
+    use crate::memory::{Memories, MemorySlot};
+    // The pocket is (4, 3)–(5, 3), the Filler's cell (5, 2) below its east end.
+    let rows = ["@@@@..", "@@@...", "@@@.@@", "......"];
+    let (lost, filler, pocket) = (Pos::new(4, 3), Pos::new(5, 2), [Pos::new(4, 3), Pos::new(5, 3)]);
+    let mut sim = sim(&rows, vec![Algorithm::Teslisma; 2], |_| {});
+    while team(&mut sim).iter().any(|a| a.2 != AgentState::Active) {
+        sim.step();
+    }
+    let map = sim.world().resource::<Field>().map().clone();
+    let truth = |p: Pos| if map.kind(p) == Some(crate::field::CellKind::Free) { crate::memory::FREE } else { crate::memory::OCCUPIED };
+    teleport(&mut sim, 0, lost);
+    teleport(&mut sim, 1, filler);
+    for id in 0..2u16 {
+        let e = entity(&sim, id);
+        let slot = sim.world().get::<MemorySlot>(e).unwrap().0;
+        let memory = &mut sim.world_mut().resource_mut::<Memories>().0[slot];
+        if id == 0 {
+            // Lost: no way home in its memory, its wall walk over.
+            memory.load(|_| (crate::memory::UNKNOWN, false));
+        } else {
+            memory.load(|p| (truth(p), truth(p) == crate::memory::FREE && !pocket.contains(&p)));
+        }
+        let mut world = sim.world_mut().entity_mut(e);
+        let mut t = world.get_mut::<Teslisma>().unwrap();
+        (t.role, t.ahead, t.lost_steps) = (Role::Filler, None, if id == 0 { u32::MAX } else { 0 });
+        *world.get_mut::<FillerState>().unwrap() = if id == 0 {
+            *world.get_mut::<AgentState>().unwrap() = AgentState::Finished;
+            FillerState { phase: Phase::Done, ..default() }
+        } else {
+            FillerState { phase: Phase::Filling, merging_point: Some(filler), frame: None, ..default() }
+        };
+    }
+    let outcome = sim.run();
+    let e = entity(&sim, 1);
+    let slot = sim.world().get::<MemorySlot>(e).unwrap().0;
+    let memory = &sim.world().resource::<Memories>().0[slot];
+    assert!(pocket.iter().all(|&p| memory.visits(p) > 0), "the Filler stood on both pocket cells");
+    assert_eq!(outcome.stop_reason, Some(crate::schedule::StopReason::TeamDone), "the run ends: {:?}", team(&mut sim));
+    assert!(outcome.steps < 500, "long before the cap: {} steps", outcome.steps);
+}

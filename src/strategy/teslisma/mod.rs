@@ -138,6 +138,8 @@ pub struct Teslisma {
     pub lost_steps: u32,
     /// Steps it has walked home through its memory since it set out (or re-localised).
     pub homing: u32,
+    /// The cell a lost agent stood on before it last stepped aside (see `pebble::walk_lost`).
+    pub aside_from: Option<Pos>,
     /// Times it left its frame in a Link chain (§6.3.1).
     pub links: u32,
 }

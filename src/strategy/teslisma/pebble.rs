@@ -141,25 +141,35 @@ pub(super) fn walk_lost(
             }
         }
         if t.lost_steps >= cap && !blocking {
+            t.aside_from = None;
             continue;
         }
         t.lost_steps = t.lost_steps.saturating_add(1);
         *state = AgentState::Returning;
-        intent.0 = if blocking { step_aside(pose.0, &window) } else { wall_step(&mut t.wall, pose.0, &window, pebble) };
+        intent.0 = if blocking {
+            let back = t.aside_from.filter(|&p| p != pose.0);
+            t.aside_from = Some(pose.0);
+            step_aside(pose.0, &window, back)
+        } else {
+            t.aside_from = None;
+            wall_step(&mut t.wall, pose.0, &window, pebble)
+        };
     }
 }
 
 /// The open cell of the window farthest from the teammates in it (the first such, counter-
 /// clockwise from east), if it takes the agent no nearer to them than it is: at a corridor's
-/// mouth a step to the side clears the cell a teammate comes out by.
-fn step_aside(at: Pos, window: &Window) -> Option<Pos> {
+/// mouth a step to the side clears the cell a teammate comes out by. Never `back` to the
+/// cell it stepped aside from: in a pocket of two cells beside a teammate that wants them
+/// both, stepping between them for good would keep the teammate from either.
+fn step_aside(at: Pos, window: &Window, back: Option<Pos>) -> Option<Pos> {
     let mates: Vec<Pos> = (0..8).filter(|&k| window.0[k].agent_id().is_some()).map(|k| at + NEIGHBOURS_8[k]).collect();
     let distance = |p: Pos| mates.iter().map(|&m| (m - p).abs().max_element()).sum::<i32>();
     let moves = crate::agent::Moves { eight: true, corner_cutting: false };
     (0..8)
         .filter(|&k| moves.can_move(window, k))
         .map(|k| at + NEIGHBOURS_8[k])
-        .filter(|&p| distance(p) >= distance(at))
+        .filter(|&p| distance(p) >= distance(at) && Some(p) != back)
         .max_by_key(|&p| (distance(p), std::cmp::Reverse(NEIGHBOURS_8.iter().position(|&d| d == p - at))))
 }
 
@@ -188,16 +198,16 @@ mod tests {
         // In a one-cell corridor (E, W open) with a teammate to the east: back west.
         let mut w = ring([true, false, false, false, true, false, false, false]);
         w.0[0] = CellCode::agent(3);
-        assert_eq!(step_aside(Pos::ZERO, &w), Some(Pos::new(-1, 0)));
+        assert_eq!(step_aside(Pos::ZERO, &w, None), Some(Pos::new(-1, 0)));
         // At a corridor's mouth (the teammate comes up from the south, the room's row E–W
         // open, north closed): no cell is farther from it, a step to the side clears its way.
         let mut w = ring([true, false, false, false, true, false, true, false]);
         w.0[6] = CellCode::agent(3);
-        assert_eq!(step_aside(Pos::ZERO, &w), Some(Pos::new(1, 0)));
+        assert_eq!(step_aside(Pos::ZERO, &w, None), Some(Pos::new(1, 0)));
         // Boxed in with it: nowhere to go.
         let mut w = ring([false, false, false, false, false, false, true, false]);
         w.0[6] = CellCode::agent(3);
-        assert_eq!(step_aside(Pos::ZERO, &w), None);
+        assert_eq!(step_aside(Pos::ZERO, &w, None), None);
     }
 
     #[test]
