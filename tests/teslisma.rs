@@ -174,6 +174,9 @@ fn the_runs_that_stalled_at_the_cap_now_end() {
         // Filler beside it aimed at. It ends either way now: a Filler beyond its frame
         // earlier in the run walks back in, and the run takes another course.
         ("scenes/fig6_15_tech1_100.ron", 72, key(71, 1, 0), StopReason::Coverage),
+        // A Filler sent in again, travelling for 40 000 steps round a few cells by the east
+        // border: its drifted belief turned its way round at every step.
+        ("scenes/fig6_15_tech1_100.ron", 1, key(0, 3, 1), StopReason::TeamDone),
     ];
     for (scene, fields, key, stop) in cases {
         let (reason, steps, _) = replay(scene, fields, key, |_| {});

@@ -52,6 +52,8 @@ pub struct FillerState {
     /// Cells of that walk left when it last got one nearer its end, and steps since.
     pub walk_left: usize,
     pub walk_stalled: u32,
+    /// Steps it has travelled towards the target the mother sent it to.
+    pub travelled: u32,
 }
 
 /// The cells a Filler still has to stand on to follow the walls of the areas its memory
@@ -100,8 +102,13 @@ pub(super) fn act(
                 let route = (here != goal)
                     .then(|| search.nearest(memory, here, params.moves(), |p| memory.is_free(p), |p| p == goal, None, &mut a.rng.rng))
                     .flatten();
+                // A walk in longer than any way in — a drifted belief turning the way round
+                // as it goes — is no way on: it starts where it is (as the walk home ends,
+                // `pebble::walk_lost`).
+                filler.travelled += 1;
+                let lost = filler.travelled > 4 * (memory.width() + memory.height());
                 match route {
-                    Some(route) if route.length > 1 => {
+                    Some(route) if route.length > 1 && !lost => {
                         // Blocked on its way in by teammates (walking home head-on in a
                         // one-cell corridor, none can give way), or giving way to them step
                         // after step: it turns back home too.
