@@ -683,3 +683,54 @@ fn a_lost_agent_giving_way_in_a_pocket_does_not_step_back_and_forth() {
     assert_eq!(outcome.stop_reason, Some(crate::schedule::StopReason::TeamDone), "the run ends: {:?}", team(&mut sim));
     assert!(outcome.steps < 500, "long before the cap: {} steps", outcome.steps);
 }
+
+/// A lost Filler — no way home in its memory, its wall walk spent — rests in the one-cell
+/// corridor by the entrance; three teammates walking home come down the corridor behind it.
+/// Giving way (`give_way`), it steps on ahead of them, out of the corridor, and they pass;
+/// with the former reading it rests where it is for good and seals their way home.
+#[test]
+fn a_corridor_blocked_by_a_lost_filler_clears() {
+    use crate::memory::{Memories, MemorySlot};
+    // An entrance row, a corridor north from its west end, a room at the corridor's end.
+    let mut rows = vec!["........."; 3];
+    rows.extend([".@@@@@@@@"; 10]);
+    rows.push(".........");
+    for give_way in [true, false] {
+        let mut sim = sim(&rows, vec![Algorithm::Teslisma; 4], |p| p.give_way = give_way);
+        while team(&mut sim).iter().any(|a| a.2 != AgentState::Active) {
+            sim.step();
+        }
+        let map = sim.world().resource::<Field>().map().clone();
+        let truth = |p: Pos| if map.kind(p) == Some(crate::field::CellKind::Free) { crate::memory::FREE } else { crate::memory::OCCUPIED };
+        let lost = 3u16;
+        for id in 0..=lost {
+            teleport(&mut sim, id, Pos::new(0, if id == lost { 4 } else { 6 + id as i32 }));
+            let e = entity(&sim, id);
+            let slot = sim.world().get::<MemorySlot>(e).unwrap().0;
+            let memory = &mut sim.world_mut().resource_mut::<Memories>().0[slot];
+            if id == lost {
+                memory.load(|_| (crate::memory::UNKNOWN, false));
+            } else {
+                memory.load(|p| (truth(p), true));
+            }
+            let mut world = sim.world_mut().entity_mut(e);
+            let mut t = world.get_mut::<Teslisma>().unwrap();
+            (t.role, t.ahead, t.lost_steps) = (Role::Filler, None, if id == lost { u32::MAX } else { 0 });
+            *world.get_mut::<FillerState>().unwrap() = FillerState { phase: Phase::Done, ..default() };
+            *world.get_mut::<AgentState>().unwrap() = if id == lost { AgentState::Finished } else { AgentState::Returning };
+        }
+        let home = |sim: &mut Sim| team(sim)[..lost as usize].iter().all(|a| a.2 == AgentState::Docked);
+        for _ in 0..200 {
+            sim.step();
+            if home(&mut sim) {
+                break;
+            }
+        }
+        assert_eq!(
+            home(&mut sim),
+            give_way,
+            "give_way {give_way}: {:?}",
+            team(&mut sim).iter().map(|a| (a.0, a.1, a.2)).collect::<Vec<_>>()
+        );
+    }
+}
