@@ -570,6 +570,24 @@ fn a_filler_confirms_a_false_sealed_area_by_its_wall_and_does_not_fill_it() {
     }
 }
 
+/// A lone Filler on `rows`, once it is filling, put at `at` beyond its frame `frame` with the
+/// memory `load` gives (occupancy and whether stood on, per cell); and its memory's slot.
+fn beyond_its_frame(rows: &[&str], frame: (Pos, Pos), at: Pos, load: impl Fn(Pos) -> (f32, bool)) -> (Sim, usize) {
+    use crate::memory::{Memories, MemorySlot};
+    let mut sim = sim(rows, vec![Algorithm::Teslisma], |_| {});
+    while team(&mut sim)[0].4.phase != Phase::Filling {
+        sim.step();
+    }
+    teleport(&mut sim, 0, at);
+    let e = entity(&sim, 0);
+    let slot = sim.world().get::<MemorySlot>(e).unwrap().0;
+    let memory = &mut sim.world_mut().resource_mut::<Memories>().0[slot];
+    memory.load(load);
+    memory.set_frame(Some(frame));
+    sim.world_mut().get_mut::<FillerState>(e).unwrap().frame = Some(frame);
+    (sim, slot)
+}
+
 /// §6.2.3's virtual wall keeps a Filler in its frame, never out of it. A Filler that finds
 /// itself beyond its frame — it backed off out of it to give way, or its filter moved its
 /// belief there — walks back in and finishes its frame. Here it stands two cells east of
@@ -580,21 +598,11 @@ fn a_filler_confirms_a_false_sealed_area_by_its_wall_and_does_not_fill_it() {
 /// outside the frame's south edge, for 18 000 steps until the cap.
 #[test]
 fn a_filler_beyond_its_frame_walks_back_in_and_finishes_it() {
-    use crate::memory::{FREE, Memories, MemorySlot};
+    use crate::memory::{FREE, Memories};
     let rows = ["............"; 7];
     let frame = (Pos::ZERO, Pos::new(6, 7));
     let left = [Pos::new(5, 3), Pos::new(5, 5)];
-    let mut sim = sim(&rows, vec![Algorithm::Teslisma], |_| {});
-    while team(&mut sim)[0].4.phase != Phase::Filling {
-        sim.step();
-    }
-    teleport(&mut sim, 0, Pos::new(8, 3));
-    let e = entity(&sim, 0);
-    let slot = sim.world().get::<MemorySlot>(e).unwrap().0;
-    let memory = &mut sim.world_mut().resource_mut::<Memories>().0[slot];
-    memory.load(|p| (FREE, !left.contains(&p)));
-    memory.set_frame(Some(frame));
-    sim.world_mut().get_mut::<FillerState>(e).unwrap().frame = Some(frame);
+    let (mut sim, slot) = beyond_its_frame(&rows, frame, Pos::new(8, 3), |p| (FREE, !left.contains(&p)));
     let mut back_in = None;
     for step in 1..=50 {
         sim.step();
@@ -614,22 +622,20 @@ fn a_filler_beyond_its_frame_walks_back_in_and_finishes_it() {
 /// task ends there, and it walks home round the rubble as a Filler with its frame done.
 #[test]
 fn a_filler_cut_off_from_its_frame_by_rubble_walks_home() {
-    use crate::memory::{FREE, Memories, MemorySlot, OCCUPIED};
+    use crate::memory::{FREE, OCCUPIED};
     // A rubble column at x = 7, open only on the north row.
     let mut rows = vec!["............"];
     rows.extend([".......@...."; 6]);
     let frame = (Pos::ZERO, Pos::new(6, 7));
-    let mut sim = sim(&rows, vec![Algorithm::Teslisma], |_| {});
-    while team(&mut sim)[0].4.phase != Phase::Filling {
-        sim.step();
-    }
-    teleport(&mut sim, 0, Pos::new(9, 0));
-    let e = entity(&sim, 0);
-    let slot = sim.world().get::<MemorySlot>(e).unwrap().0;
-    let memory = &mut sim.world_mut().resource_mut::<Memories>().0[slot];
-    memory.load(|p| if p.x == 7 && p.y < 6 { (OCCUPIED, false) } else { (FREE, p != Pos::new(5, 3)) });
-    memory.set_frame(Some(frame));
-    sim.world_mut().get_mut::<FillerState>(e).unwrap().frame = Some(frame);
+    let (mut sim, _) =
+        beyond_its_frame(
+            &rows,
+            frame,
+            Pos::new(9, 0),
+            |p| {
+                if p.x == 7 && p.y < 6 { (OCCUPIED, false) } else { (FREE, p != Pos::new(5, 3)) }
+            },
+        );
     let outcome = sim.run();
     assert_eq!(outcome.stop_reason, Some(crate::schedule::StopReason::TeamDone), "it walks home: {:?}", team(&mut sim)[0]);
     assert!(outcome.steps < 200, "round the rubble, not at the cap: {} steps", outcome.steps);
