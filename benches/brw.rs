@@ -5,7 +5,7 @@ use std::hint::black_box;
 use std::sync::Arc;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use usar::brownian::{BoxMuller, Segment};
+use usar::brownian::{BoxMuller, Segment, Walk};
 use usar::field::{CellKind, FieldMap, GeneratorParams, NEIGHBOURS_4, NEIGHBOURS_8, generate};
 use usar::rng::{SimRng, rng_from};
 use usar::strategy::Algorithm;
@@ -95,7 +95,7 @@ impl RawWalk {
                     free[i] && !occupied[i]
                 }
             };
-            if let Some(d) = segment.next(open, normal, rng, cap) {
+            if let Some(d) = segment.next(open, normal, rng, Walk::standard(cap)) {
                 self.occupied[(*y * w + *x) as usize] = false;
                 *x += NEIGHBOURS_4[d as usize].x;
                 *y += NEIGHBOURS_4[d as usize].y;

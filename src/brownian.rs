@@ -6,6 +6,10 @@ use rand::RngExt;
 
 use crate::rng::SimRng;
 
+/// Δt of eq 3.1, the duration of one time step: "Δt = 36 seconds- corresponding to that of
+/// Millibot" (§3.1.3).
+pub const DELTA_T: f64 = 36.0;
+
 /// A Box–Muller source of standard normal numbers: each pair of uniforms gives two normals,
 /// the second kept for the next draw (§3.1.3 "a pair of Gaussian random numbers").
 #[derive(Debug, Clone, Default)]
@@ -28,14 +32,35 @@ impl BoxMuller {
     }
 }
 
-/// eq 3.1: the number of steps of one straight segment, ω = max(1, round(|1/Z|)) capped at
-/// `cap` (the larger side of the field, SPEC §3): with Δt = 36 s the seconds cancel, and a
-/// segment always makes at least one step.
-pub fn segment_length(normal: &mut BoxMuller, rng: &mut SimRng, cap: u32) -> u32 {
-    let z = normal.sample(rng);
-    let omega = (1.0 / z).abs().round();
-    // |1/Z| is huge when Z is near 0; the cap keeps it finite before the cast.
-    (omega.min(cap as f64) as u32).clamp(1, cap.max(1))
+/// How a walk draws its segments: the cap on ω and the two readings of Alg 4 (the
+/// strategies' `BrwTurn` and `BrwSegment`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Walk {
+    /// The larger side of the field (SPEC §3).
+    pub cap: u32,
+    /// A new segment may head straight back the way the last one came (Alg 4 line 9, "select
+    /// a free cell randomly"); without, only out of a dead end.
+    pub reverse: bool,
+    /// ω = |scale / Z| steps (eq 3.1, ω = |1/GRN × Δt| seconds): 1 when ω's seconds are
+    /// converted to steps (Δt cancels), [`DELTA_T`] when Alg 4's "ω − −" counts them down
+    /// one a step.
+    pub scale: f64,
+}
+
+impl Walk {
+    /// SPEC §3's walk, the field generator's (Alg 1): any open heading, ω in steps.
+    pub fn standard(cap: u32) -> Self {
+        Self { cap, reverse: true, scale: 1.0 }
+    }
+
+    /// eq 3.1: the number of steps of one straight segment, max(1, round(|scale/Z|)) capped
+    /// at `cap`: a segment always makes at least one step.
+    pub fn segment_length(&self, normal: &mut BoxMuller, rng: &mut SimRng) -> u32 {
+        let z = normal.sample(rng);
+        let omega = (self.scale / z).abs().round();
+        // |1/Z| is huge when Z is near 0; the cap keeps it finite before the cast.
+        (omega.min(self.cap as f64) as u32).clamp(1, self.cap.max(1))
+    }
 }
 
 /// One straight segment of a Brownian walk (Alg 4's θ and ω): the heading, a 4-neighbour
@@ -49,9 +74,10 @@ pub struct Segment {
 impl Segment {
     /// Alg 4 lines 5–11, shared by the field generator and the BRW explorer: keep the heading
     /// while the segment lasts and the cell ahead is open; otherwise draw a new ω (eq 3.1)
-    /// and a random open direction. A segment of ω makes ω moves. `None`: no direction is
-    /// open, and the next call draws afresh.
-    pub fn next(&mut self, open: impl Fn(u8) -> bool, normal: &mut BoxMuller, rng: &mut SimRng, cap: u32) -> Option<u8> {
+    /// and a random open direction — unless `walk.reverse`, not the way back but out of a
+    /// dead end. A segment of ω makes ω moves. `None`: no direction is open, and the
+    /// next call draws afresh (with no heading to reverse).
+    pub fn next(&mut self, open: impl Fn(u8) -> bool, normal: &mut BoxMuller, rng: &mut SimRng, walk: Walk) -> Option<u8> {
         if let Some(h) = self.heading
             && self.remaining > 0
             && open(h)
@@ -59,13 +85,21 @@ impl Segment {
             self.remaining -= 1;
             return Some(h);
         }
-        let omega = segment_length(normal, rng, cap);
+        let omega = walk.segment_length(normal, rng);
+        let back = self.heading.map(|h| (h + 2) % 4);
+        let allowed = |d: u8| walk.reverse || Some(d) != back;
         let (mut options, mut n) = ([0u8; 4], 0);
         for d in 0..4 {
-            if open(d) {
+            if open(d) && allowed(d) {
                 options[n] = d;
                 n += 1;
             }
+        }
+        if let Some(b) = back
+            && n == 0
+            && open(b)
+        {
+            (options[0], n) = (b, 1);
         }
         if n == 0 {
             *self = Self::default();
@@ -130,7 +164,7 @@ mod tests {
         let (mut run, mut last) = (0u32, None);
         for _ in 0..100_000 {
             let was_fresh = segment.remaining == 0;
-            let h = segment.next(|_| true, &mut bm, &mut rng, 1000).unwrap();
+            let h = segment.next(|_| true, &mut bm, &mut rng, Walk::standard(1000)).unwrap();
             assert!(was_fresh || Some(h) == last, "heading changed inside a segment");
             if was_fresh {
                 if run > 0 {
@@ -147,8 +181,8 @@ mod tests {
         assert!((ones - 0.505).abs() < 0.02, "{ones}");
         // A closed cell ahead ends the segment at once; nothing open means wait.
         let mut segment = Segment { heading: Some(0), remaining: 50 };
-        assert_eq!(segment.next(|d| d == 2, &mut bm, &mut rng, 1000), Some(2));
-        assert_eq!(segment.next(|_| false, &mut bm, &mut rng, 1000), None);
+        assert_eq!(segment.next(|d| d == 2, &mut bm, &mut rng, Walk::standard(1000)), Some(2));
+        assert_eq!(segment.next(|_| false, &mut bm, &mut rng, Walk::standard(1000)), None);
         assert_eq!(segment, Segment::default());
     }
 
@@ -157,10 +191,56 @@ mod tests {
         let mut rng = rng_from(11);
         let mut bm = BoxMuller::default();
         let n = 100_000;
-        let lens: Vec<u32> = (0..n).map(|_| segment_length(&mut bm, &mut rng, 33)).collect();
+        let lens: Vec<u32> = (0..n).map(|_| Walk::standard(33).segment_length(&mut bm, &mut rng)).collect();
         assert!(lens.iter().all(|&l| (1..=33).contains(&l)));
         // ω = 1 exactly when |1/Z| < 1.5, i.e. |Z| > 2/3: P = 2·(1 − Φ(2/3)) ≈ 0.505.
         let ones = lens.iter().filter(|&&l| l == 1).count() as f64 / n as f64;
         assert!((ones - 0.505).abs() < 0.01, "P(ω=1) = {ones}");
+    }
+
+    /// Alg 4 line 9 without reversal: in open ground a new heading is never the way back
+    /// (with, it is one new segment in four); in a dead end it is, the only way out.
+    #[test]
+    fn without_reversal_a_new_segment_never_turns_back_unless_it_must() {
+        let reversals = |reverse: bool| {
+            let (mut rng, mut bm) = (rng_from(13), BoxMuller::default());
+            let walk = Walk { reverse, ..Walk::standard(1000) };
+            let mut segment = Segment::default();
+            let mut last = None;
+            let mut count = 0;
+            for _ in 0..20_000 {
+                let h = segment.next(|_| true, &mut bm, &mut rng, walk).unwrap();
+                count += last.is_some_and(|l: u8| h == (l + 2) % 4) as u32;
+                last = Some(h);
+            }
+            count
+        };
+        assert_eq!(reversals(false), 0);
+        assert!(reversals(true) > 400, "{}", reversals(true));
+        let (mut rng, mut bm) = (rng_from(1), BoxMuller::default());
+        let walk = Walk { reverse: false, ..Walk::standard(1000) };
+        let mut dead_end = Segment { heading: Some(0), remaining: 9 };
+        assert_eq!(dead_end.next(|d| d == 2, &mut bm, &mut rng, walk), Some(2));
+    }
+
+    /// eq 3.1 with Alg 4 counting seconds: the same normal Z gives max(1, round(36/|Z|))
+    /// steps, capped, where the steps' reading gives max(1, round(1/|Z|)).
+    #[test]
+    fn seconds_count_delta_t_over_z_steps() {
+        let cap = 1000;
+        let seconds = Walk { scale: DELTA_T, ..Walk::standard(cap) };
+        let (mut rng, mut bm) = (rng_from(21), BoxMuller::default());
+        let (mut replay, mut normals) = (rng_from(21), BoxMuller::default());
+        let mut longer = 0;
+        for _ in 0..10_000 {
+            let z = normals.sample(&mut replay);
+            let len = seconds.segment_length(&mut bm, &mut rng);
+            let expected = ((36.0 / z).abs().round().min(cap as f64) as u32).max(1);
+            assert_eq!(len, expected, "Z = {z}");
+            longer += (len > ((1.0 / z).abs().round() as u32).clamp(1, cap)) as u32;
+        }
+        // 36/|Z| ≥ 1.5 unless |Z| > 24: every segment is longer than its `Steps` twin but
+        // those with 1/|Z| rounding past the cap.
+        assert!(longer > 9_900, "{longer}");
     }
 }

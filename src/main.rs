@@ -66,6 +66,8 @@ enum Command {
         /// step, however fast the machine draws).
         #[arg(long)]
         steps: Option<u64>,
+        #[command(flatten)]
+        readings: cli::readings::ReadingArgs,
     },
     /// Import a map (MovingAI .map, ROS map_server .yaml, PNG) as a search field: crop, resample
     /// to robot-sized cells, choose the entrance and the victims.
@@ -142,6 +144,8 @@ enum Command {
         /// After the run, write the team's memories, merged, as a ROS map_server map (.yaml + .pgm).
         #[arg(long, value_name = "YAML")]
         memory_map: Option<PathBuf>,
+        #[command(flatten)]
+        readings: cli::readings::ReadingArgs,
         #[arg(long)]
         json: bool,
     },
@@ -156,11 +160,17 @@ enum Command {
     /// Re-estimate W of the BRW benchmark (Alg 5, eq 4.13, y = w0 + w1 / PSD) from a campaign's
     /// BRW runs by least squares (ridge with --lambda).
     FitBenchmark(cli::campaign::FitArgs),
+    /// Run a scene under its default readings and under each alternative of each reading that
+    /// can move its claims (one at a time, same seeds), and write ablation.md.
+    Ablate(cli::ablate::AblateArgs),
     /// Run every experiment of the dissertation (scenes/thesis.ron) and write one report.
     Thesis(cli::campaign::ThesisArgs),
     /// Re-derive n and P of eq 4.9 / 5.1 from a campaign's runs as §4.3.2 does (e.g.
     /// scenes/sec4_3_2_estimate_params.ron: ANT on 70 fields 50x50).
     EstimateParams(cli::campaign::EstimateArgs),
+    /// List the readings of the dissertation usar can switch (SPEC §8a): each one's default,
+    /// alternatives, the sections it rests on and the scenes it can move.
+    Readings(cli::readings::ListArgs),
     /// Check a scenario file (or a thesis list of them) and print what it expands to.
     Validate { scenario: PathBuf },
     /// Time one strategy on one field: agent-steps/s of the stepping, and the set-up's share
@@ -274,8 +284,8 @@ fn dispatch(command: Option<Command>) -> Result<()> {
     match command {
         None => default_command(),
         #[cfg(feature = "gui")]
-        Some(Command::Gui { scenario, screenshot, frames, play, steps }) => {
-            let file = quickstart_or(scenario.as_deref())?;
+        Some(Command::Gui { scenario, screenshot, frames, play, steps, readings }) => {
+            let file = quickstart_or(scenario.as_deref())?.picking(&readings.choices())?;
             check_display()?;
             let options = usar::gui::GuiOptions { screenshot: screenshot.zip(frames), play, steps: steps.unwrap_or(0) };
             usar::gui::run(usar::gui::Settings::from_scenario(&file), options)
@@ -335,6 +345,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             trace_every,
             memory,
             memory_map,
+            readings,
             json,
         }) => {
             if field.is_some() && (victims.is_some() || generators.is_some()) {
@@ -351,12 +362,13 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             };
             let mut spec = RunSpec { stop, max_steps, battery, trace_every, ..RunSpec::default() };
             memory.apply(&mut spec);
+            readings.choices().apply("sim", &mut spec);
             spec.validate()?;
             let team = Team { algorithm, agents, name: None };
             usar::limits::at_most("--agents", agents as u64, usar::limits::MAX_AGENTS)?;
             usar::limits::product("--agents x cells:", &[agents as u64, map.kinds().len() as u64], usar::limits::MAX_AGENT_CELLS)?;
             let config = spec.run_config(&team);
-            let complexity = Complexity::of(&map);
+            let complexity = Complexity::of_with(&map, spec.readings.edge_boxes);
             let map = Arc::new(map);
             if let Some(path) = &memory_map
                 && files::FieldFormat::of_path(path)? != files::FieldFormat::Ros
@@ -370,7 +382,9 @@ fn dispatch(command: Option<Command>) -> Result<()> {
                 usar::mother::team_map(sim.world()).ok_or_else(|| Error::input("this team keeps no memory"))?.write_ros(path)?;
             }
             if json {
-                println!("{}", sim_json(&map, complexity, algorithm, agents, seed, &outcome));
+                let mut out = sim_json(&map, complexity, algorithm, agents, seed, &outcome);
+                out["readings"] = json!(usar::scenario::readings::record("sim", &spec));
+                println!("{out}");
             } else {
                 print_outcome(&map, complexity, algorithm, agents, seed, &outcome);
             }
@@ -381,7 +395,9 @@ fn dispatch(command: Option<Command>) -> Result<()> {
         Some(Command::Report(args)) => cli::campaign::report(&args),
         Some(Command::FitBenchmark(args)) => cli::campaign::fit_benchmark(&args),
         Some(Command::Thesis(args)) => cli::campaign::thesis(&args),
+        Some(Command::Ablate(args)) => cli::ablate::ablate(&args),
         Some(Command::EstimateParams(args)) => cli::campaign::estimate(&args),
+        Some(Command::Readings(args)) => cli::readings::list(&args),
         Some(Command::Validate { scenario }) => cli::campaign::validate(&scenario),
         Some(Command::Bench(args)) => cli::bench::bench(&args),
     }

@@ -58,6 +58,24 @@ pub fn pearson(xs: &[f64], ys: &[f64]) -> Option<(f64, f64)> {
     Some((r, p))
 }
 
+/// A p-value as the reports print it: two significant digits in scientific notation, and
+/// "< 1e-300" for one that underflows (never "0.00e0").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PValue(pub f64);
+
+impl PValue {
+    /// "p = 1.23e-4", or "p < 1e-300" for one that underflows.
+    pub fn stated(self) -> String {
+        if self.0 < 1e-300 { format!("p {self}") } else { format!("p = {self}") }
+    }
+}
+
+impl std::fmt::Display for PValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.0 < 1e-300 { f.write_str("< 1e-300") } else { write!(f, "{:.2e}", self.0) }
+    }
+}
+
 /// Welch's t-test of equal means of two independent samples with unequal variances: t,
 /// the Welch–Satterthwaite degrees of freedom and the two-sided p-value. `None` below 2 values
 /// in either sample or without spread in both.
@@ -79,6 +97,15 @@ pub fn welch(xs: &[f64], ys: &[f64]) -> Option<(f64, f64, f64)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_p_value_that_underflows_prints_as_below_1e_300_never_as_zero() {
+        assert_eq!((PValue(0.0).to_string(), PValue(0.0).stated()), ("< 1e-300".into(), "p < 1e-300".into()));
+        assert_eq!((PValue(1.234e-4).to_string(), PValue(0.5).stated()), ("1.23e-4".into(), "p = 5.00e-1".into()));
+        let far: Vec<f64> = (0..50).map(|i| 1000.0 + (i % 3) as f64).collect();
+        let near: Vec<f64> = (0..50).map(|i| (i % 3) as f64).collect();
+        assert_eq!(PValue(welch(&far, &near).unwrap().2).stated(), "p < 1e-300");
+    }
 
     #[test]
     fn summary_matches_hand_values() {

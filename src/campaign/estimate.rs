@@ -113,7 +113,7 @@ pub fn benchmark_fit(campaign: &Campaign, results: &Results, team: Option<&str>,
             .filter_map(|r| r.outcome.first_discovery_step.map(|s| s as f64))
             .collect();
         if !found.is_empty() {
-            xs.push(1.0 / benchmark::psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp_2d));
+            xs.push(1.0 / f.psd(campaign.file.scenario.spec.readings.benchmark_h));
             ys.push(found.iter().sum::<f64>() / found.len() as f64);
         }
     }

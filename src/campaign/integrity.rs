@@ -33,7 +33,14 @@ const OUTPUTS: [&str; 17] = [
 impl Campaign {
     /// The journal header of this campaign's `shard`.
     pub fn header(&self, shard: Shard) -> JournalHeader {
-        JournalHeader { scenario_file: self.file.path.clone(), scenario_hash: self.file.hash.clone(), shard, inputs: self.inputs.clone() }
+        JournalHeader {
+            scenario_file: self.file.path.clone(),
+            scenario_hash: self.file.hash.clone(),
+            shard,
+            inputs: self.inputs.clone(),
+            readings: Some(crate::scenario::readings::run_stage(&self.file.readings())),
+            picked: !self.file.picked.is_empty(),
+        }
     }
 
     /// A run's ordinal in key order (field, goal, run, team), if the key is of this campaign.

@@ -7,6 +7,7 @@
 //! resuming truncates the file to them. Reading streams line by line with a cap on a line's
 //! length, so a hostile file cannot claim unbounded memory.
 
+use std::collections::BTreeMap;
 use std::fs::{File, OpenOptions};
 use std::io::{BufRead, BufReader, Read, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
@@ -17,6 +18,7 @@ use serde::{Deserialize, Serialize};
 use super::{FailedRun, RunRecord, Shard};
 use crate::error::{Error, Result};
 use crate::limits::MAX_JOURNAL_LINE;
+
 use crate::scenario::InputFile;
 
 /// The journal's file name inside a campaign directory.
@@ -31,6 +33,14 @@ pub struct JournalHeader {
     /// The field files the scenario reads, with their hashes (none for generated fields).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub inputs: Vec<InputFile>,
+    /// The readings that act on the runs (SPEC §8a), by name; `None` in a journal written
+    /// before readings were recorded, whose runs ran under the scenario file's own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub readings: Option<BTreeMap<String, String>>,
+    /// Whether readings beyond the file's were picked (`--reading`): runs of a journal that
+    /// records none cannot be joined with these. Not written: it only describes `now`.
+    #[serde(skip)]
+    pub picked: bool,
 }
 
 impl JournalHeader {
@@ -61,7 +71,26 @@ impl JournalHeader {
         if let Some(f) = self.inputs.iter().find(|f| !now.inputs.iter().any(|n| n.file == f.file)) {
             return Some(format!("field file {} of these runs is no longer read by the scenario", f.file));
         }
-        None
+        self.readings_differ(now)
+    }
+
+    /// Why runs under `self`'s readings cannot be joined with runs under `now`'s, naming
+    /// the first reading they differ in.
+    fn readings_differ(&self, now: &Self) -> Option<String> {
+        match (&self.readings, &now.readings) {
+            (Some(was), Some(is)) => {
+                let names = was.keys().chain(is.keys()).collect::<std::collections::BTreeSet<_>>();
+                let none = || "unrecorded".to_string();
+                names.into_iter().find(|n| was.get(*n) != is.get(*n)).map(|n| {
+                    let (a, b) = (was.get(n).cloned().unwrap_or_else(none), is.get(n).cloned().unwrap_or_else(none));
+                    format!("holds runs under reading {n}={a}; these would run under {n}={b}: the runs would mix two readings")
+                })
+            }
+            (None, _) if now.picked => {
+                Some("holds runs recorded before readings were, under the scenario file's own; these pick others with --reading".into())
+            }
+            _ => None,
+        }
     }
 }
 
@@ -162,7 +191,14 @@ mod tests {
     #[test]
     fn a_line_cut_short_by_a_kill_is_dropped_and_truncated_on_resume() {
         let dir = std::env::temp_dir().join(format!("usar-journal-{}", std::process::id()));
-        let header = JournalHeader { scenario_file: "s.ron".into(), scenario_hash: "abc".into(), shard: Shard::WHOLE, inputs: Vec::new() };
+        let header = JournalHeader {
+            scenario_file: "s.ron".into(),
+            scenario_hash: "abc".into(),
+            shard: Shard::WHOLE,
+            inputs: Vec::new(),
+            readings: None,
+            picked: false,
+        };
         let journal = Journal::create(&dir, &header).unwrap();
         let failed = |run| Entry::Failed(FailedRun { key: RunKey { field: 0, goal: 0, run, team: 0 }, seed: 7, message: "boom".into() });
         journal.append(&failed(0)).unwrap();

@@ -26,7 +26,7 @@ pub use output::{Comparison, Results, write_results};
 pub use progress::Progress;
 
 use crate::error::{Error, Result};
-use crate::field::{Complexity, FieldMap, generate, relocate_victims};
+use crate::field::{Complexity, FieldMap, GeneratorParams, generate, relocate_victims};
 use crate::metrics::RunOutcome;
 use crate::rng::{derive_seed, stream};
 use crate::run::Sim;
@@ -46,6 +46,13 @@ pub struct CampaignField {
     pub complexity: Complexity,
     /// Generator attempts it took (1 for files).
     pub attempts: u32,
+}
+
+impl CampaignField {
+    /// P(f) of Alg 5's benchmark (eq 4.11) for this field, with H read by `h`.
+    pub fn psd(&self, h: crate::scenario::readings::BenchmarkH) -> f64 {
+        crate::metrics::benchmark::psd(self.map.free_cells(), self.map.cell_count(), h.dimension(&self.complexity))
+    }
 }
 
 /// A run's place in the campaign.
@@ -275,7 +282,8 @@ fn make_field(file: &ScenarioFile, index: usize, group: usize, k: u32, source: &
     let place = || format!("{}: fields[{group}]", file.path.display());
     match source {
         FieldSource::Generate { .. } => {
-            let params = source.generator_params().expect("a generator source");
+            let edge_boxes = file.scenario.spec.readings.edge_boxes;
+            let params = GeneratorParams { edge_boxes, ..source.generator_params().expect("a generator source") };
             let seed = derive_seed(file.scenario.seed, &[stream::FIELD, group as u64, k as u64]);
             let generated = generate(&params, seed).map_err(|e| e.context(place()))?;
             let map = Arc::new(generated.field);
@@ -291,7 +299,7 @@ fn make_field(file: &ScenarioFile, index: usize, group: usize, k: u32, source: &
         }
         FieldSource::File(_) | FieldSource::Import { .. } => {
             let map = file.load_field(source).map_err(|e| e.context(place()))?.expect("a file source");
-            let complexity = Complexity::of(&map);
+            let complexity = Complexity::of_with(&map, file.scenario.spec.readings.edge_boxes);
             let map = Arc::new(map);
             let source = ScenarioFile::source_name(source);
             Ok(CampaignField { index, group, source, goals: vec![map.clone()], map, complexity, attempts: 1 })

@@ -409,6 +409,7 @@ impl Campaign {
             "scenario": s.name,
             "scenario_file": self.file.path.display().to_string(),
             "scenario_hash": self.file.hash,
+            "readings": self.file.readings(),
             "seed": s.seed,
             "fields": self.fields.len(),
             "runs_per_field": s.runs,
@@ -485,14 +486,14 @@ impl Campaign {
             for c in pairs {
                 let _ = writeln!(
                     out,
-                    "  {}{:<21} vs {:<21} mean ratio {:.3}, t = {:+.2} (df {:.0}), p = {:.2e}",
+                    "  {}{:<21} vs {:<21} mean ratio {:.3}, t = {:+.2} (df {:.0}), {}",
                     c.group.map_or(String::new(), |g| format!("fields[{g}]: ")),
                     s.teams[c.a].label(),
                     s.teams[c.b].label(),
                     c.mean_a / c.mean_b,
                     c.t,
                     c.df,
-                    c.p
+                    crate::stats::PValue(c.p).stated()
                 );
             }
         }
@@ -502,11 +503,11 @@ impl Campaign {
             for c in corr {
                 let _ = writeln!(
                     out,
-                    "  {:<21} vs {}: pearson r = {:+.3} (p = {:.2e}, {} fields)",
+                    "  {:<21} vs {}: pearson r = {:+.3} ({}, {} fields)",
                     s.teams[c.team].label(),
                     c.against.to_uppercase(),
                     c.r,
-                    c.p,
+                    crate::stats::PValue(c.p).stated(),
                     c.fields
                 );
             }

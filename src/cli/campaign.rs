@@ -10,6 +10,9 @@ use usar::campaign::{
 };
 use usar::error::{Error, Result, write_atomically};
 use usar::scenario::ScenarioFile;
+use usar::scenario::readings::Choices;
+
+use super::readings::ReadingArgs;
 
 /// Options of `usar run`.
 #[derive(clap::Args, Debug)]
@@ -26,6 +29,8 @@ pub struct RunArgs {
     /// Go on with the campaign in DIR: skip the runs its journal (runs.jsonl) already holds.
     #[arg(long, conflicts_with = "force")]
     pub resume: bool,
+    #[command(flatten)]
+    pub readings: ReadingArgs,
     #[command(flatten)]
     pub exec: Execution,
 }
@@ -75,6 +80,8 @@ pub struct EstimateArgs {
     #[arg(long)]
     pub json: bool,
     #[command(flatten)]
+    pub readings: ReadingArgs,
+    #[command(flatten)]
     pub exec: Execution,
 }
 
@@ -103,7 +110,7 @@ fn refuse_results(out: &Path, force: bool) -> Result<()> {
     Ok(())
 }
 
-fn thread_count(threads: Option<usize>) -> Result<usize> {
+pub(super) fn thread_count(threads: Option<usize>) -> Result<usize> {
     let threads = threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     if threads == 0 {
         return Err(Error::input("--threads must be at least 1"));
@@ -120,7 +127,14 @@ fn execute(campaign: &Campaign, exec: Execution, plan: &RunPlan) -> Result<Resul
 
 /// Runs (or resumes) a campaign into `args.out` and writes its outputs.
 fn run_into(args: &RunArgs) -> Result<(Campaign, Results)> {
-    let campaign = Campaign::prepare(ScenarioFile::load(&args.scenario)?)?;
+    let file = ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices())?;
+    run_file(file, args)
+}
+
+/// Runs (or resumes) the campaign of `file` (already loaded; `args.scenario` unused) into
+/// `args.out` and writes its outputs.
+pub(super) fn run_file(file: ScenarioFile, args: &RunArgs) -> Result<(Campaign, Results)> {
+    let campaign = Campaign::prepare(file)?;
     let shard = args.shard.unwrap_or(Shard::WHOLE);
     let header = campaign.header(shard);
     let _lock = DirLock::acquire(&args.out)?;
@@ -182,6 +196,15 @@ pub struct ThesisArgs {
     /// Skip scenes already complete in DIR and resume a scene cut short.
     #[arg(long, conflicts_with = "force")]
     pub resume: bool,
+    /// Also run every scene's ablation (`usar ablate`, at --ablate-scale) into DIR/SCENE/ablation/
+    /// and link each from the report.
+    #[arg(long)]
+    pub ablate: bool,
+    /// The share of fields (and of runs per field) the ablations keep.
+    #[arg(long, default_value_t = 0.25, requires = "ablate")]
+    pub ablate_scale: f64,
+    #[command(flatten)]
+    pub readings: ReadingArgs,
     #[command(flatten)]
     pub exec: Execution,
 }
@@ -231,6 +254,24 @@ pub fn validate(path: &Path) -> Result<()> {
     Ok(())
 }
 
+/// Whether some reading can move the claims of the scene of `file`.
+fn ablated(file: &ScenarioFile) -> bool {
+    usar::scenario::readings::READINGS.iter().any(|r| r.scenes.contains(&file.scenario.name.as_str()))
+}
+
+/// The top report's line on the readings: the defaults, or the ones picked.
+fn readings_summary(picks: &Choices) -> String {
+    if picks.is_empty() {
+        "Every scene runs under the default readings (`usar readings`); each scene's report lists them.".into()
+    } else {
+        let picked: Vec<String> = picks.0.iter().map(ToString::to_string).collect();
+        format!(
+            "Readings picked beside the defaults (`usar readings`): **{}**; each scene's report lists those that act in it.",
+            picked.join(", ")
+        )
+    }
+}
+
 /// `usar thesis`: every scene of the list run (or resumed), each with its report, and one
 /// report.md over them with every scene's wall time and its claims beside the dissertation's.
 pub fn thesis(args: &ThesisArgs) -> Result<()> {
@@ -246,6 +287,8 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
 ", list.name);
     let mut timings = String::from("scene,runs,wall_seconds\n");
     let mut claims = String::new();
+    let mut ablations = Vec::new();
+    let _ = writeln!(index, "{}\n", readings_summary(&args.readings.choices()));
     let _ = writeln!(index, "| scene | runs | wall time (s) | report |\n| --- | --- | --- | --- |");
     let started = std::time::Instant::now();
     let mut total = 0.0;
@@ -257,24 +300,42 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
             crate::note!("{stem}: running");
         }
         let t = std::time::Instant::now();
-        let run = RunArgs { scenario: path.clone(), out: out.clone(), shard: None, resume: args.resume, exec: args.exec };
+        let run = RunArgs {
+            scenario: path.clone(),
+            out: out.clone(),
+            shard: None,
+            resume: args.resume,
+            readings: args.readings.clone(),
+            exec: args.exec,
+        };
         let done_before = args.resume && out.join("runs.csv").exists();
+        // A scene finished by an earlier call keeps the wall time and threads its manifest
+        // recorded; its outputs are written again from its journal.
+        let recorded = || -> Option<(f64, usize)> {
+            let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).ok()?).ok()?;
+            Some((m["wall_seconds"].as_f64()?, m["threads"].as_u64()? as usize))
+        };
         let (campaign, results) = if done_before {
             let _lock = DirLock::acquire(&out)?;
-            let (c, r, _) = load_runs(std::slice::from_ref(&out), Some(&path))?;
+            let (c, mut r, shards) = load_runs(std::slice::from_ref(&out), Some(&path), &args.readings.choices())?;
+            (r.wall_seconds, r.threads) = recorded().unwrap_or((f64::NAN, 0));
+            write_results(&c, &r, &out, &shards)?;
             (c, r)
         } else {
-            run_into(&run)?
+            // Each scene runs under the picks that act in it.
+            let mut file = ScenarioFile::load(&path)?;
+            file.pick(&args.readings.choices());
+            run_file(file, &run)?
         };
         let _lock = DirLock::acquire(&out)?;
-        // A scene finished by an earlier call keeps the wall time its manifest recorded.
-        let recorded = || -> Option<f64> {
-            let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).ok()?).ok()?;
-            m["wall_seconds"].as_f64()
-        };
-        let seconds = if done_before { recorded().unwrap_or(f64::NAN) } else { t.elapsed().as_secs_f64() };
+        let seconds = if done_before { results.wall_seconds } else { t.elapsed().as_secs_f64() };
         total += seconds;
         usar::report::write_report(&campaign, &results, &out)?;
+        if args.ablate && ablated(&campaign.file) {
+            drop(_lock);
+            let md = super::ablate::ablate_file(&campaign.file, &out.join("ablation"), args.ablate_scale, args.resume, args.exec)?;
+            ablations.push(format!("- [{stem}]({stem}/ablation/{})", md.file_name().map_or("ablation.md".into(), |n| n.to_string_lossy())));
+        }
         let _ = writeln!(index, "| `{}` | {} | {:.1} | [{stem}]({stem}/report.md) |", scene.display(), results.runs.len(), seconds);
         let _ = writeln!(timings, "{stem},{},{seconds:.1}", results.runs.len());
         for c in usar::report::claims(&campaign, &results) {
@@ -293,6 +354,14 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
             "## Beside the dissertation\n\n| scene | claim | dissertation | usar | difference |\n| --- | --- | --- | --- | --- |\n{claims}"
         );
     }
+    if !ablations.is_empty() {
+        let _ = writeln!(
+            index,
+            "## Readings: what each does to the claims\n\nEach scene under its defaults and under each alternative of every reading that can move its claims (`usar ablate --scale {}`):\n\n{}\n",
+            args.ablate_scale,
+            ablations.join("\n")
+        );
+    }
     write_atomically(&args.out.join("timings.csv"), timings.as_bytes())?;
     write_atomically(&args.out.join("report.md"), index.as_bytes())?;
     println!("wrote {}", args.out.join("report.md").display());
@@ -302,7 +371,7 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
 /// Reads the journals of `dirs` (one campaign, or shards of it) and the scenario they ran:
 /// the campaign, its runs and the shards they came from. Refuses mixed scenarios, a scenario
 /// changed since, and runs present twice.
-fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>) -> Result<(Campaign, Results, Vec<Shard>)> {
+fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>, report_picks: &Choices) -> Result<(Campaign, Results, Vec<Shard>)> {
     let mut parts = Vec::new();
     for dir in dirs {
         let journal = dir.join(JOURNAL);
@@ -325,7 +394,7 @@ fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>) -> Result<(Campaign, Res
         }
     }
     let path = scenario.map_or_else(|| first.scenario_file.clone(), Path::to_path_buf);
-    let file = ScenarioFile::load(&path)?;
+    let mut file = ScenarioFile::load(&path)?;
     if file.hash != first.scenario_hash {
         return Err(Error::input(format!(
             "{}: hash {} differs from the runs' {}: the scenario changed since they ran (--scenario gives its old copy)",
@@ -334,6 +403,12 @@ fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>) -> Result<(Campaign, Res
             first.scenario_hash
         )));
     }
+    // The runs' readings, where --reading picked others than the file's when they ran.
+    if let Some(recorded) = &first.readings {
+        let picks = Choices::reaching(&file.scenario.spec, recorded).map_err(|e| e.context(parts[0].0.join(JOURNAL).display()))?;
+        file.pick(&picks);
+    }
+    file.pick(report_picks);
     let campaign = Campaign::prepare(file)?;
     for (dir, h, entries) in &parts {
         let journal = dir.join(JOURNAL);
@@ -358,7 +433,7 @@ fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>) -> Result<(Campaign, Res
 pub fn merge(args: &MergeArgs) -> Result<()> {
     refuse_results(&args.out, args.force)?;
     let _locks = DirLock::acquire_all(args.dirs.iter().map(PathBuf::as_path).chain([args.out.as_path()]))?;
-    let (campaign, results, shards) = load_runs(&args.dirs, args.scenario.as_deref())?;
+    let (campaign, results, shards) = load_runs(&args.dirs, args.scenario.as_deref(), &Choices::default())?;
     let missing = campaign.run_count().saturating_sub(results.runs.len() + results.failed.len());
     if missing > 0 {
         let listed: Vec<String> = shards.iter().map(Shard::to_string).collect();
@@ -390,12 +465,15 @@ pub struct ReportArgs {
     /// The scenario file, if not at the path the runs recorded (its hash must match).
     #[arg(long)]
     pub scenario: Option<PathBuf>,
+    /// Report-stage readings (e.g. q-ee-units) to read the runs under.
+    #[command(flatten)]
+    pub readings: ReadingArgs,
 }
 
 /// `usar report`: report.md and plots/ in the campaign's directory.
 pub fn report(args: &ReportArgs) -> Result<()> {
     let _lock = DirLock::acquire(&args.dir)?;
-    let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref())?;
+    let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref(), &args.readings.choices())?;
     let path = usar::report::write_report(&campaign, &results, &args.dir)?;
     println!("wrote {} ({} runs)", path.display(), results.runs.len());
     Ok(())
@@ -417,6 +495,8 @@ pub struct FitArgs {
     pub scenario: Option<PathBuf>,
     #[arg(long)]
     pub json: bool,
+    #[command(flatten)]
+    pub readings: ReadingArgs,
 }
 
 /// `usar fit-benchmark`: W of eq 4.13 re-estimated from the campaign's BRW runs, against the
@@ -424,7 +504,7 @@ pub struct FitArgs {
 pub fn fit_benchmark(args: &FitArgs) -> Result<()> {
     use usar::metrics::benchmark;
     let _lock = DirLock::acquire(&args.dir)?;
-    let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref())?;
+    let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref(), &args.readings.choices())?;
     let fit = benchmark_fit(&campaign, &results, args.team.as_deref(), args.lambda)?;
     let text = serde_json::to_string_pretty(&fit).map_err(|e| Error::internal(format!("JSON: {e}")))? + "\n";
     write_atomically(&args.dir.join("benchmark.json"), text.as_bytes())?;
@@ -454,7 +534,7 @@ pub fn estimate(args: &EstimateArgs) -> Result<()> {
     if let Some(out) = &args.out {
         refuse_results(out, args.exec.force)?;
     }
-    let campaign = Campaign::prepare(ScenarioFile::load(&args.scenario)?)?;
+    let campaign = Campaign::prepare(ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices())?)?;
     let _lock = args.out.as_deref().map(DirLock::acquire).transpose()?;
     if let Some(out) = &args.out {
         check_out_dir(out, args.exec.force)?;

@@ -1,5 +1,7 @@
 //! Subcommands of the `usar` binary that live in their own files.
 
+pub mod ablate;
 pub mod bench;
 pub mod campaign;
 pub mod maps;
+pub mod readings;

@@ -1,9 +1,23 @@
 //! The discriminative complexity index of §2.2.2 and §3.2.2: box-counting dimensions of the
 //! pathways (FDP) and of the obstacles (FDO), SPEC §4.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::grid::{CellKind, FieldMap};
+
+/// How a box that reaches past the foreground's bounding box counts (§3.2.2: the box
+/// counting of FracLac, "the number of boxes … that contain pixels" at each size; the
+/// dissertation does not say how boxes at the image's edge count).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum EdgeBoxes {
+    /// By the share of its side inside the bounding box, on its more clipped axis: a square
+    /// comes out at 2 and a line at 1 (see [`box_counting_dimension`]).
+    #[default]
+    Share,
+    /// As a whole box, as FracLac counts a box that holds any foreground pixel: squares of
+    /// side 33, 50 and 100 come out at 1.92, 1.84 and 1.87, a diagonal line at 0.95.
+    Whole,
+}
 
 /// A field's complexity in both conventions of SPEC §4: `*_2d` is the box-counting dimension
 /// of the binary image (in [1, 2] for a plane figure); the FracLac convention the
@@ -20,11 +34,16 @@ impl Complexity {
     /// FDP from the free cells (pathways); FDO from the occupied cells, obstacles and victim
     /// parts alike (§3.2.2 counts two cell types, occupied and free).
     pub fn of(field: &FieldMap) -> Self {
+        Self::of_with(field, EdgeBoxes::Share)
+    }
+
+    /// As [`Complexity::of`], with edge boxes counted by `edges`.
+    pub fn of_with(field: &FieldMap, edges: EdgeBoxes) -> Self {
         let (w, h) = (field.width() as usize, field.height() as usize);
         let path: Vec<bool> = field.kinds().iter().map(|&k| k == CellKind::Free).collect();
         let occupied: Vec<bool> = path.iter().map(|&p| !p).collect();
-        let fdp_2d = box_counting_dimension(&path, w, h);
-        let fdo_2d = box_counting_dimension(&occupied, w, h);
+        let fdp_2d = box_counting_dimension_with(&path, w, h, edges);
+        let fdo_2d = box_counting_dimension_with(&occupied, w, h, edges);
         Self { fdp: 1.0 + fdp_2d, fdo: 1.0 + fdo_2d, fdp_2d, fdo_2d }
     }
 }
@@ -48,6 +67,11 @@ impl Complexity {
 ///
 /// Returns 0 for an empty image and for a single cell.
 pub fn box_counting_dimension(image: &[bool], width: usize, height: usize) -> f64 {
+    box_counting_dimension_with(image, width, height, EdgeBoxes::Share)
+}
+
+/// As [`box_counting_dimension`], with edge boxes counted by `edges`.
+pub fn box_counting_dimension_with(image: &[bool], width: usize, height: usize, edges: EdgeBoxes) -> f64 {
     assert_eq!(image.len(), width * height, "image size");
     let Some(bbox) = bounding_box(image, width, height) else { return 0.0 };
     let (x0, y0, x1, y1) = bbox;
@@ -60,7 +84,7 @@ pub fn box_counting_dimension(image: &[bool], width: usize, height: usize) -> f6
     let points: Vec<(f64, f64)> = sizes
         .iter()
         .map(|&s| {
-            let n = smallest_cover(image, width, bbox, s, span_x, span_y);
+            let n = smallest_cover(image, width, bbox, s, (span_x, span_y), edges);
             ((1.0 / s as f64).ln(), n.ln())
         })
         .collect();
@@ -87,14 +111,14 @@ fn size_series(largest: usize) -> Vec<usize> {
     sizes
 }
 
-/// The smallest edge-corrected box count of size `s` over the grid offsets.
+/// The smallest box count of size `s` over the grid offsets, edge boxes counted by `edges`.
 fn smallest_cover(
     image: &[bool],
     width: usize,
     (x0, y0, x1, y1): (usize, usize, usize, usize),
     s: usize,
-    span_x: usize,
-    span_y: usize,
+    (span_x, span_y): (usize, usize),
+    edges: EdgeBoxes,
 ) -> f64 {
     let mut offsets: Vec<usize> = (0..4).map(|q| q * s / 4).collect();
     offsets.dedup();
@@ -116,6 +140,9 @@ fn smallest_cover(
                 }
             }
             let share = |i: usize, offset: usize, span: usize| {
+                if edges == EdgeBoxes::Whole {
+                    return 1.0;
+                }
                 let lo = (i * s).max(offset);
                 let hi = ((i + 1) * s).min(offset + span);
                 (hi - lo) as f64 / s.min(span) as f64
@@ -187,6 +214,22 @@ mod tests {
             let d = box_counting_dimension(&image(side, side, in_carpet), side, side);
             assert!((d - expected).abs() < 0.08, "carpet {side}: {d} vs {expected}");
         }
+    }
+
+    /// FracLac's whole edge boxes bias a filled square low — ⌈L/s⌉² boxes for (L/s)², most
+    /// where s divides L worst — and a diagonal line too; the shares do not.
+    #[test]
+    fn whole_edge_boxes_bias_squares_and_lines_low() {
+        for side in [33, 50, 100] {
+            let square = image(side, side, |_, _| true);
+            let share = box_counting_dimension_with(&square, side, side, EdgeBoxes::Share);
+            let whole = box_counting_dimension_with(&square, side, side, EdgeBoxes::Whole);
+            assert_eq!(share, box_counting_dimension(&square, side, side));
+            assert!(share > 1.99 && whole < 1.93, "{side}×{side}: share {share}, whole {whole}");
+        }
+        let diagonal = image(81, 81, |x, y| x == y);
+        let whole = box_counting_dimension_with(&diagonal, 81, 81, EdgeBoxes::Whole);
+        assert!(whole < 0.96, "diagonal: {whole}");
     }
 
     #[test]

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::complexity::Complexity;
 use super::grid::{CellKind, FieldMap, NEIGHBOURS_4, NEIGHBOURS_8, Pos, victim_cells};
-use crate::brownian::{BoxMuller, Segment};
+use crate::brownian::{BoxMuller, Segment, Walk};
 use crate::error::{Error, Result};
 use crate::rng::{SimRng, derive_seed, rng_from, stream};
 
@@ -33,11 +33,23 @@ pub struct GeneratorParams {
     pub fdp_band: Option<(f64, f64)>,
     /// How many fields to try for the band before giving up.
     pub max_attempts: u32,
+    /// How the band's box counting counts edge boxes (the reading `fd-edge-boxes`).
+    #[serde(default)]
+    pub edge_boxes: super::complexity::EdgeBoxes,
 }
 
 impl GeneratorParams {
     pub fn new(width: u32, height: u32) -> Self {
-        Self { width, height, victims: 1, generators: 1, stop: GeneratorStop::AllVictims, fdp_band: None, max_attempts: 2000 }
+        Self {
+            width,
+            height,
+            victims: 1,
+            generators: 1,
+            stop: GeneratorStop::AllVictims,
+            fdp_band: None,
+            max_attempts: 2000,
+            edge_boxes: Default::default(),
+        }
     }
 
     /// Rejects what Alg 1 cannot generate, before any work is done.
@@ -102,7 +114,7 @@ pub fn generate(params: &GeneratorParams, seed: u64) -> Result<Generated> {
     params.validate()?;
     for attempt in 0..params.max_attempts {
         let field = generate_once(params, derive_seed(seed, &[stream::FDP_ATTEMPT, attempt as u64]))?;
-        let complexity = Complexity::of(&field);
+        let complexity = Complexity::of_with(&field, params.edge_boxes);
         let inside = params.fdp_band.is_none_or(|(lo, hi)| (lo..=hi).contains(&complexity.fdp));
         if inside {
             return Ok(Generated { field, complexity, attempts: attempt + 1 });
@@ -226,7 +238,7 @@ fn dig_pathways(field: &mut FieldMap, params: &GeneratorParams, rng: &mut SimRng
     for _ in 0..budget {
         for (pos, segment, normal) in walkers.iter_mut() {
             let open = |d: u8| field.kind(*pos + NEIGHBOURS_4[d as usize]).is_some_and(|k| k != CellKind::Victim);
-            let Some(heading) = segment.next(open, normal, rng, cap) else { continue };
+            let Some(heading) = segment.next(open, normal, rng, Walk::standard(cap)) else { continue };
             *pos += NEIGHBOURS_4[heading as usize];
             field.set_kind(*pos, CellKind::Free);
             for n in NEIGHBOURS_8 {

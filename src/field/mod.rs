@@ -12,7 +12,7 @@ pub mod stage;
 
 use bevy::prelude::*;
 
-pub use complexity::Complexity;
+pub use complexity::{Complexity, EdgeBoxes};
 pub use generator::{GeneratorParams, GeneratorStop, generate, max_victims, place_on_rubble, relocate_victims};
 pub use grid::{CellKind, FieldMap, NEIGHBOURS_4, NEIGHBOURS_8, Pos, victim_cells};
 pub use index::{CellCode, Field, MAX_AGENTS, MAX_VICTIMS_PER_FIELD, Seen, spawn_field};

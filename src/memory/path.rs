@@ -32,6 +32,8 @@ pub struct PathSearch {
     came_by: Vec<u8>,
     generation: u32,
     frontier: VecDeque<(Pos, u32)>,
+    /// The goals `random` reached, and their distances.
+    goals: Vec<(Pos, u32)>,
 }
 
 impl PathSearch {
@@ -49,23 +51,9 @@ impl PathSearch {
         prefer: Option<Pos>,
         rng: &mut SimRng,
     ) -> Option<Route> {
+        let from = self.start(memory, from);
         let width = memory.width() as usize;
-        let cells = width * memory.height() as usize;
-        if self.stamp.len() != cells {
-            self.stamp = vec![0; cells];
-            self.came_by = vec![0; cells];
-            self.generation = 0;
-        }
-        self.generation = self.generation.wrapping_add(1);
-        if self.generation == 0 {
-            self.stamp.fill(0);
-            self.generation = 1;
-        }
         let index = |p: Pos| p.y as usize * width + p.x as usize;
-        let from = memory.clamp(from);
-        self.stamp[index(from)] = self.generation;
-        self.frontier.clear();
-        self.frontier.push_back((from, 0));
         let mut found: Option<(Pos, u32)> = None;
         let mut ties = 0u32;
         while let Some((p, d)) = self.frontier.pop_front() {
@@ -103,12 +91,90 @@ impl PathSearch {
             }
         }
         let (target, length) = found?;
+        Some(self.route(memory, from, target, length))
+    }
+
+    /// A cell satisfying `goal` drawn uniformly from all those reachable from `from` as
+    /// [`Self::nearest`] reaches them (a goal that is also `passable` leads on to others),
+    /// or `prefer` if it is one of them; the route is a shortest path to it. Draws one
+    /// number from `rng` when it draws.
+    pub fn random(
+        &mut self,
+        memory: &MemoryGrid,
+        from: Pos,
+        moves: Moves,
+        passable: impl Fn(Pos) -> bool,
+        goal: impl Fn(Pos) -> bool,
+        prefer: Option<Pos>,
+        rng: &mut SimRng,
+    ) -> Option<Route> {
+        let from = self.start(memory, from);
+        let width = memory.width() as usize;
+        let index = |p: Pos| p.y as usize * width + p.x as usize;
+        self.goals.clear();
+        while let Some((p, d)) = self.frontier.pop_front() {
+            for k in moves.directions() {
+                let q = p + NEIGHBOURS_8[k];
+                if !memory.contains(q) || self.stamp[index(q)] == self.generation {
+                    continue;
+                }
+                if !moves.corner_ok(k, |j| memory.is_free(p + NEIGHBOURS_8[j])) {
+                    continue;
+                }
+                let (is_goal, through) = (goal(q), passable(q));
+                if !is_goal && !through {
+                    continue;
+                }
+                self.stamp[index(q)] = self.generation;
+                self.came_by[index(q)] = k as u8;
+                if is_goal {
+                    self.goals.push((q, d + 1));
+                }
+                if through {
+                    self.frontier.push_back((q, d + 1));
+                }
+            }
+        }
+        let kept = self.goals.iter().find(|g| Some(g.0) == prefer);
+        let &(target, length) = match kept {
+            Some(g) => g,
+            None if self.goals.is_empty() => return None,
+            None => &self.goals[rng.random_range(0..self.goals.len())],
+        };
+        Some(self.route(memory, from, target, length))
+    }
+
+    /// Readies the scratch for a search of `memory` from `from` (clamped into it), queued.
+    fn start(&mut self, memory: &MemoryGrid, from: Pos) -> Pos {
+        let width = memory.width() as usize;
+        let cells = width * memory.height() as usize;
+        if self.stamp.len() != cells {
+            self.stamp = vec![0; cells];
+            self.came_by = vec![0; cells];
+            self.generation = 0;
+        }
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            self.stamp.fill(0);
+            self.generation = 1;
+        }
+        let from = memory.clamp(from);
+        self.stamp[from.y as usize * width + from.x as usize] = self.generation;
+        self.frontier.clear();
+        self.frontier.push_back((from, 0));
+        from
+    }
+
+    /// The route of the search just made from `from` to `target`, `length` moves away.
+    fn route(&self, memory: &MemoryGrid, from: Pos, target: Pos, length: u32) -> Route {
+        let width = memory.width() as usize;
+        let index = |p: Pos| p.y as usize * width + p.x as usize;
         let mut at = target;
         let mut first = self.came_by[index(at)] as usize;
         while at - NEIGHBOURS_8[first] != from {
             at -= NEIGHBOURS_8[first];
             first = self.came_by[index(at)] as usize;
         }
-        Some(Route { first, target, length })
+        Route { first, target, length }
     }
 }

@@ -19,8 +19,8 @@ use crate::schedule::{ClearSet, RecordSet, RunClock, SimReset, SimStep, StepSet,
 
 pub use rules::{RunRules, StopRule};
 
-/// Seconds of robot time per step (§3.1.3, Millibot).
-pub const STEP_SECONDS: f64 = 36.0;
+/// Seconds of robot time per step (§3.1.3, Millibot): eq 3.1's Δt.
+pub const STEP_SECONDS: f64 = crate::brownian::DELTA_T;
 /// Floor area of one cell in m² (0.1 m × 0.1 m, §3.2).
 pub const CELL_AREA_M2: f64 = 0.01;
 

@@ -4,6 +4,7 @@
 //! beside them the dissertation's own numbers for the experiment (SPEC §9) with the
 //! difference.
 
+pub mod ablation;
 mod claims;
 mod figures;
 
@@ -95,6 +96,17 @@ fn pmf(campaign: &Campaign, results: &Results) -> Vec<Series> {
     })
 }
 
+/// The report header's account of the readings (SPEC §8a) the runs and the report are under.
+pub fn readings_line(record: &std::collections::BTreeMap<String, String>) -> String {
+    let departures = crate::scenario::readings::departures(record);
+    let all: Vec<String> = record.iter().map(|(n, v)| format!("{n}={v}")).collect();
+    if departures.is_empty() {
+        format!("Readings (`usar readings`): every default — {}.", all.join(", "))
+    } else {
+        format!("Readings (`usar readings`): **{}** beside the defaults — {}.", departures.join(", "), all.join(", "))
+    }
+}
+
 /// Writes `report.md` and `plots/` into `dir`; returns the report's path.
 pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Result<std::path::PathBuf> {
     let s = &campaign.file.scenario;
@@ -117,6 +129,7 @@ pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Resul
         results.runs.len(),
         if results.failed.is_empty() { String::new() } else { format!(", {} failed", results.failed.len()) }
     );
+    let _ = writeln!(md, "{}\n", readings_line(&campaign.file.readings()));
     let claims = claims(campaign, results);
     if !claims.is_empty() {
         let _ = writeln!(md, "## Beside the dissertation\n\n| claim | dissertation | usar | difference |\n| --- | --- | --- | --- |");
@@ -152,14 +165,9 @@ pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Resul
         let mut series = discovery_by_fdp(campaign, results);
         // Beside a BRW team, the benchmark's prediction for each field (Alg 5, Fig 4.4).
         if s.teams.iter().any(|t| t.algorithm == crate::strategy::Algorithm::Brw) {
-            use crate::metrics::benchmark::{DISSERTATION_W, predicted, psd};
-            let points = campaign
-                .fields
-                .iter()
-                .map(|f| {
-                    (f.complexity.fdp, predicted(DISSERTATION_W, psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp_2d)), 0.0)
-                })
-                .collect();
+            use crate::metrics::benchmark::{DISSERTATION_W, predicted};
+            let h = s.spec.readings.benchmark_h;
+            let points = campaign.fields.iter().map(|f| (f.complexity.fdp, predicted(DISSERTATION_W, f.psd(h)), 0.0)).collect();
             series.push(Series { name: "BRW benchmark, W = (64, 42)".into(), points });
         }
         draw(
@@ -215,15 +223,22 @@ pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Resul
             "## Mean first discovery per field against complexity\n\n| team | index | Pearson r | p | fields |\n| --- | --- | --- | --- | --- |"
         );
         for c in corr {
-            let _ =
-                writeln!(md, "| {} | {} | {:+.3} | {:.2e} | {} |", s.teams[c.team].label(), c.against.to_uppercase(), c.r, c.p, c.fields);
+            let _ = writeln!(
+                md,
+                "| {} | {} | {:+.3} | {} | {} |",
+                s.teams[c.team].label(),
+                c.against.to_uppercase(),
+                c.r,
+                crate::stats::PValue(c.p),
+                c.fields
+            );
         }
         md.push('\n');
     }
     let (all, within): (Vec<_>, Vec<_>) = campaign.comparisons(results).into_iter().partition(|c| c.group.is_none());
     let row = |c: &crate::campaign::Comparison| {
         format!(
-            "| {} | {} | {:.1} | {:.1} | {:.3} | {:+.2} | {:.0} | {:.2e} |",
+            "| {} | {} | {:.1} | {:.1} | {:.3} | {:+.2} | {:.0} | {} |",
             s.teams[c.a].label(),
             s.teams[c.b].label(),
             c.mean_a,
@@ -231,7 +246,7 @@ pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Resul
             c.mean_a / c.mean_b,
             c.t,
             c.df,
-            c.p
+            crate::stats::PValue(c.p)
         )
     };
     if !all.is_empty() {

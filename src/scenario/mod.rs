@@ -15,6 +15,7 @@ use crate::metrics::StopRule;
 use crate::run::RunConfig;
 use crate::strategy::{Algorithm, StrategyParams};
 
+pub mod readings;
 mod spec;
 pub use spec::RunSpec;
 
@@ -74,6 +75,9 @@ struct ScenarioRon {
     kidnap: Option<Kidnap>,
     #[serde(default = "spec_default::params")]
     params: StrategyParams,
+    /// Readings picked by name (SPEC §8a), set after every other key.
+    #[serde(default, skip_serializing_if = "readings::Choices::is_empty")]
+    readings: readings::Choices,
 }
 
 // Both ways name every key, so a key added to one side and not the other does not compile.
@@ -97,8 +101,22 @@ impl From<ScenarioRon> for Scenario {
             slip,
             kidnap,
             params,
+            readings,
         } = file;
-        let spec = RunSpec { stop, max_steps, battery, pmf_slot, trace_every, memory, odometry, slip, kidnap, params };
+        let mut spec = RunSpec {
+            stop,
+            max_steps,
+            battery,
+            pmf_slot,
+            trace_every,
+            memory,
+            odometry,
+            slip,
+            kidnap,
+            params,
+            readings: Default::default(),
+        };
+        readings.apply(&name, &mut spec);
         Self { name, description, seed, fields, goals, runs, teams, spec }
     }
 }
@@ -106,7 +124,8 @@ impl From<ScenarioRon> for Scenario {
 impl From<Scenario> for ScenarioRon {
     fn from(scenario: Scenario) -> Self {
         let Scenario { name, description, seed, fields, goals, runs, teams, spec } = scenario;
-        let RunSpec { stop, max_steps, battery, pmf_slot, trace_every, memory, odometry, slip, kidnap, params } = spec;
+        let readings = readings::Choices::departures_of(&name, &spec);
+        let RunSpec { stop, max_steps, battery, pmf_slot, trace_every, memory, odometry, slip, kidnap, params, readings: _ } = spec;
         Self {
             name,
             description,
@@ -125,6 +144,7 @@ impl From<Scenario> for ScenarioRon {
             slip,
             kidnap,
             params,
+            readings,
         }
     }
 }
@@ -215,15 +235,22 @@ impl FieldSource {
 
     /// One field made by the generator with `params` (the inverse of [`Self::generator_params`]).
     pub fn generate(params: &GeneratorParams) -> Self {
-        let GeneratorParams { width, height, victims, generators, stop, fdp_band, max_attempts } = *params;
+        let GeneratorParams { width, height, victims, generators, stop, fdp_band, max_attempts, edge_boxes: _ } = *params;
         Self::Generate { size: (width, height), count: 1, victims, generators, stop, fdp_band, max_attempts }
     }
 
     pub fn generator_params(&self) -> Option<GeneratorParams> {
         match *self {
-            Self::Generate { size, victims, generators, stop, fdp_band, max_attempts, .. } => {
-                Some(GeneratorParams { width: size.0, height: size.1, victims, generators, stop, fdp_band, max_attempts })
-            }
+            Self::Generate { size, victims, generators, stop, fdp_band, max_attempts, .. } => Some(GeneratorParams {
+                width: size.0,
+                height: size.1,
+                victims,
+                generators,
+                stop,
+                fdp_band,
+                max_attempts,
+                edge_boxes: Default::default(),
+            }),
             Self::File(_) | Self::Import { .. } => None,
         }
     }
@@ -261,6 +288,8 @@ pub struct ScenarioFile {
     pub path: PathBuf,
     /// FNV-1a of the file's bytes, hex: names the exact scenario in manifests.
     pub hash: String,
+    /// Readings picked beyond the file's own (`--reading`), already set in its spec.
+    pub picked: readings::Choices,
 }
 
 impl ScenarioFile {
@@ -274,7 +303,52 @@ impl ScenarioFile {
         let options = ron::Options::default().with_default_extension(Extensions::IMPLICIT_SOME);
         let scenario: Scenario = options.from_str(text).map_err(|e| Error::from(e).in_file(path))?;
         scenario.validate().map_err(|e| e.in_file(path))?;
-        Ok(Self { scenario, path: path.to_path_buf(), hash: fnv1a(bytes) })
+        Ok(Self { scenario, path: path.to_path_buf(), hash: fnv1a(bytes), picked: readings::Choices::default() })
+    }
+
+    /// Sets `picks` beyond the file's readings (`--reading`): in every run of the scenario,
+    /// and in what its outputs record.
+    pub fn pick(&mut self, picks: &readings::Choices) {
+        picks.apply(&self.scenario.name, &mut self.scenario.spec);
+        self.picked.0.extend(picks.0.iter().filter(|c| c.reading.acts_in(&self.scenario.name)));
+    }
+
+    /// The scenario cut down for a quick look (`usar ablate --scale`): `share` of each
+    /// generated group's fields, of the goal placements and of the runs, at least one of each: the first
+    /// fields of each group (the same fields as in the whole scenario), the runs seeded by
+    /// their place in the reduced campaign. Its hash names the scale, so its runs never join
+    /// the whole scenario's.
+    pub fn scaled(&self, share: f64) -> Result<Self> {
+        if !(share > 0.0 && share <= 1.0) {
+            return Err(Error::input(format!("--scale {share}: must be in (0, 1]")));
+        }
+        let mut scaled = self.clone();
+        if share == 1.0 {
+            return Ok(scaled);
+        }
+        let keep = |n: u32| ((n as f64 * share).ceil() as u32).clamp(1, n.max(1));
+        for source in &mut scaled.scenario.fields {
+            if let FieldSource::Generate { count, .. } = source {
+                *count = keep(*count);
+            }
+        }
+        scaled.scenario.goals = keep(scaled.scenario.goals);
+        scaled.scenario.runs = keep(scaled.scenario.runs);
+        scaled.hash = format!("{}-scale-{share}", self.hash);
+        Ok(scaled)
+    }
+
+    /// The file with `picks` set ([`Self::pick`]); a pick of a reading that does not act in
+    /// this scene is refused, naming the scenes it acts in.
+    pub fn picking(mut self, picks: &readings::Choices) -> Result<Self> {
+        picks.check(&self.scenario.name)?;
+        self.pick(picks);
+        Ok(self)
+    }
+
+    /// The readings the scenario's runs and report are under, by name.
+    pub fn readings(&self) -> std::collections::BTreeMap<String, String> {
+        readings::record(&self.scenario.name, &self.scenario.spec)
     }
 
     /// Loads the field of a file or import source.

@@ -8,6 +8,7 @@ use crate::run::RunConfig;
 use crate::strategy::{Algorithm, StrategyParams};
 
 use super::Team;
+use super::readings::{OdometryEffect, SpecReadings};
 
 /// Every per-run key of a scenario; [`Default`] gives the defaults of a scenario file that
 /// states none of them (`docs/scenarios.md`).
@@ -31,6 +32,8 @@ pub struct RunSpec {
     pub kidnap: Option<Kidnap>,
     /// Strategy parameters; see `docs/scenarios.md`.
     pub params: StrategyParams,
+    /// The readings with no key of their own above (SPEC §8a; `usar readings`).
+    pub readings: SpecReadings,
 }
 
 impl Default for RunSpec {
@@ -46,6 +49,7 @@ impl Default for RunSpec {
             slip: None,
             kidnap: None,
             params: StrategyParams::default(),
+            readings: SpecReadings::default(),
         }
     }
 }
@@ -53,12 +57,23 @@ impl Default for RunSpec {
 impl RunSpec {
     /// The configuration of a run of `team` under these rules.
     pub fn run_config(&self, team: &Team) -> RunConfig {
-        self.config(vec![team.algorithm; team.agents as usize])
+        let mut config = self.config(vec![team.algorithm; team.agents as usize]);
+        config.memory = self.readings.team_memory.memory(team.algorithm, self.memory);
+        config
     }
 
     /// Rejects rules that cannot hold on any field, whatever the team.
     pub fn validate(&self) -> Result<()> {
         self.config(Vec::new()).validate_rules()
+    }
+
+    /// The run's slip: its own, or under `odometry-effect=false-visits-and-slip` §5.4's 0.15
+    /// wherever the odometry error acts.
+    fn slip(&self) -> Option<f64> {
+        match self.readings.odometry_effect {
+            OdometryEffect::FalseVisitsAndSlip if self.odometry.is_some() => self.slip.or(Some(OdometryEffect::SLIP)),
+            _ => self.slip,
+        }
     }
 
     fn config(&self, team: Vec<Algorithm>) -> RunConfig {
@@ -70,7 +85,7 @@ impl RunSpec {
             pmf_slot: self.pmf_slot,
             trace_every: self.trace_every,
             memory: self.memory,
-            errors: ErrorModels { odometry: self.odometry, slip: self.slip, kidnap: self.kidnap },
+            errors: ErrorModels { odometry: self.odometry, slip: self.slip(), kidnap: self.kidnap },
             params: self.params,
         }
     }

@@ -3,7 +3,7 @@
 
 use bevy::prelude::*;
 
-use super::Decider;
+use super::{Decider, StrategyParams};
 use crate::agent::{AgentRng, AgentState, Intent, Pose, Window};
 use crate::brownian::Segment;
 use crate::field::{Field, NEIGHBOURS_4};
@@ -19,14 +19,18 @@ pub struct BrownianWalk(pub Segment);
 
 /// Alg 4: a memoryless walk over the four directions open in the agent's window. With no
 /// open neighbour the agent waits and draws again next step.
-fn walk(field: Res<Field>, mut agents: Query<(&Pose, &Window, &AgentState, &mut BrownianWalk, &mut AgentRng, &mut Intent)>) {
-    let cap = field.map().width().max(field.map().height());
+fn walk(
+    field: Res<Field>,
+    params: Res<StrategyParams>,
+    mut agents: Query<(&Pose, &Window, &AgentState, &mut BrownianWalk, &mut AgentRng, &mut Intent)>,
+) {
+    let rules = params.walk(field.map().width().max(field.map().height()));
     for (pose, window, state, mut walk, mut rng, mut intent) in &mut agents {
         if *state != AgentState::Active {
             continue;
         }
         let AgentRng { rng, normal } = &mut *rng;
-        let heading = walk.0.next(|d| window.orthogonal(d as usize).is_open(), normal, rng, cap);
+        let heading = walk.0.next(|d| window.orthogonal(d as usize).is_open(), normal, rng, rules);
         intent.0 = heading.map(|h| pose.0 + NEIGHBOURS_4[h as usize]);
     }
 }

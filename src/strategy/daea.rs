@@ -10,14 +10,15 @@
 //!   it still has to resolve — known free and unvisited or next to the unknown (the boundary
 //!   between explored and unexplored space, §5.2's Basic Frontier-based mode), one at random
 //!   among equals, given up after a timeout as Frontier does. It returns to reward mode as
-//!   soon as an unvisited neighbour appears.
+//!   soon as an unvisited neighbour appears. (`DaeaSecondMode` has the other triggers §5.2
+//!   and eq 5.2 can be read as: every neighbour at −1, or the agent's own latest reward −1.)
 //!
 //! It is done when its memory is complete or nothing is left to resolve that it has not
 //! given up.
 
 use bevy::prelude::*;
 
-use crate::strategy::StrategyParams;
+use crate::strategy::{DaeaSecondMode, StrategyParams};
 
 use super::{Decider, Explorer};
 use crate::agent::terrain_free;
@@ -25,7 +26,7 @@ use crate::field::{NEIGHBOURS_8, Pos};
 use crate::memory::{Memories, MemoryGrid, PathSearch};
 use crate::performance::Performance;
 use crate::schedule::SimStep;
-use crate::strategy::frontier::Frontier;
+use crate::strategy::frontier::{Frontier, route_to_goal};
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, decide.in_set(Decider::Daea));
@@ -49,7 +50,10 @@ pub struct Daea {
 }
 
 /// The reward mode's choice: the direction with the highest reward of eq 5.1 among the moves
-/// the window allows, if any neighbour is unvisited and that reward is not −1.
+/// the window allows, unless `params.daea_second_mode` calls for the frontier mode: by
+/// default when no neighbour is unvisited or that reward is −1; under `Penalised` only when
+/// it is −1 (every neighbour penalised); under `OwnReward` when the reward the agent earned
+/// for its latest step, on the cell it stands on, was −1.
 fn reward_mode(
     a: &mut super::ExplorerItem<'_, '_>,
     perf: &Performance,
@@ -77,7 +81,19 @@ fn reward_mode(
         }
     }
     let all_penalised = best.is_none_or(|(score, _)| -score == -1.0);
-    (improves && !all_penalised).then_some(choice).flatten()
+    let own = e.reward(perf.coverage, perf.visits(a.believed.0) as f64);
+    if to_second_mode(params.daea_second_mode, improves, all_penalised, own) { None } else { choice }
+}
+
+/// Whether DAEA's frontier mode takes over (eq 5.2): `improves`, some neighbour is
+/// unvisited; `all_penalised`, every neighbour's reward is −1 (or none is open); `own`, the
+/// reward of the agent's latest step.
+fn to_second_mode(trigger: DaeaSecondMode, improves: bool, all_penalised: bool, own: f64) -> bool {
+    match trigger {
+        DaeaSecondMode::NoGain => !improves || all_penalised,
+        DaeaSecondMode::Penalised => all_penalised,
+        DaeaSecondMode::OwnReward => own == -1.0,
+    }
 }
 
 /// The frontier mode's move (§5.2's Basic Frontier-based mode): a shortest path through
@@ -95,7 +111,7 @@ pub(crate) fn to_frontier(
 ) -> Option<Option<usize>> {
     let abandoned = &frontier.abandoned;
     let goal = |p: Pos| memory.is_unresolved(p) && !abandoned.contains(&p);
-    let route = search.nearest(memory, a.believed.0, params.moves(), |p| memory.is_free(p), goal, frontier.target, &mut a.rng.rng)?;
+    let route = route_to_goal(search, memory, a.believed.0, params, goal, frontier.target, &mut a.rng.rng)?;
     let taken = a.window.0[route.first].agent_id().is_some();
     Some(frontier.pursue(&route, taken, params.frontier_timeout))
 }
@@ -123,5 +139,53 @@ fn decide(
             Some(None) => {}
             None => a.done(params),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use super::*;
+    use crate::field::{GeneratorParams, generate};
+    use crate::metrics::StopRule;
+    use crate::strategy::Algorithm;
+    use crate::{RunConfig, Sim};
+
+    /// The three triggers of eq 5.2 on the situations that tell them apart.
+    #[test]
+    fn each_trigger_reads_its_own_condition() {
+        use DaeaSecondMode::*;
+        // Only visited neighbours, none penalised, the last step rewarded.
+        assert_eq!([NoGain, Penalised, OwnReward].map(|t| to_second_mode(t, false, false, 0.5)), [true, false, false]);
+        // Every neighbour at −1 but the last step rewarded.
+        assert_eq!([NoGain, Penalised, OwnReward].map(|t| to_second_mode(t, false, true, 0.5)), [true, true, false]);
+        // A new neighbour, yet the last step earned −1.
+        assert_eq!([NoGain, Penalised, OwnReward].map(|t| to_second_mode(t, true, false, -1.0)), [false, false, true]);
+    }
+
+    /// The steps a lone DAEA agent spends in frontier mode in its first 300 on a 20×20 field.
+    fn frontier_steps(trigger: DaeaSecondMode) -> usize {
+        let field = Arc::new(generate(&GeneratorParams::new(20, 20), 4).unwrap().field);
+        let params = StrategyParams { daea_second_mode: trigger, ..Default::default() };
+        let config = RunConfig { stop: StopRule::MaxSteps, max_steps: 300, params, ..RunConfig::new(vec![Algorithm::Daea]) };
+        let mut sim = Sim::new(field, config, 1).unwrap();
+        let mut steps = 0;
+        for _ in 0..300 {
+            sim.step();
+            let world = sim.world_mut();
+            steps += world.query::<&Daea>().iter(world).filter(|d| d.mode == DaeaMode::Frontier).count();
+        }
+        steps
+    }
+
+    /// Out of new neighbours, the default walks to the nearest cell left to resolve; read at
+    /// its word, §5.2 keeps maximising the reward over visited cells until every one earns
+    /// −1 (U ≥ 1 with more than n visits), which 300 steps do not reach.
+    #[test]
+    fn penalised_and_own_reward_triggers_keep_reward_mode_where_the_default_leaves_it() {
+        assert!(frontier_steps(DaeaSecondMode::NoGain) > 0);
+        assert_eq!(frontier_steps(DaeaSecondMode::Penalised), 0);
+        assert_eq!(frontier_steps(DaeaSecondMode::OwnReward), 0);
     }
 }

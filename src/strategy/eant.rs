@@ -78,7 +78,7 @@ impl Eant {
 fn decide(params: Res<StrategyParams>, field: Res<Field>, memories: Res<Memories>, mut agents: Query<(Explorer, &mut Eant)>) {
     let params = &*params;
     let eight = Moves { eight: true, corner_cutting: params.corner_cutting };
-    let cap = field.map().width().max(field.map().height());
+    let rules = params.walk(field.map().width().max(field.map().height()));
     for (mut a, mut eant) in &mut agents {
         let Some(memory) = a.begin(&memories, params) else { continue };
         let window = a.window;
@@ -89,7 +89,7 @@ fn decide(params: Res<StrategyParams>, field: Res<Field>, memories: Res<Memories
             let k = if eight.can_move(window, k) {
                 Some(k)
             } else {
-                eant.walk.next(|h| window.orthogonal(h as usize).is_open(), normal, rng, cap).map(|h| 2 * h as usize)
+                eant.walk.next(|h| window.orthogonal(h as usize).is_open(), normal, rng, rules).map(|h| 2 * h as usize)
             };
             a.intent.0 = k.map(|k| a.pose.0 + NEIGHBOURS_8[k]);
             continue;

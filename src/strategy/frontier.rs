@@ -1,16 +1,17 @@
 //! Frontier-based exploration (§5.2, Yamauchi 1997): a frontier is a cell the agent's memory
 //! knows free next to one it has never sensed. The agent takes the shortest path through
 //! known-free memory to the nearest frontier (of several at the same distance, one at
-//! random), and gives a frontier up when it has not got closer to it for a while — "its
+//! random; or, under `FrontierGoal::Random`, to one of all it can reach), and gives a frontier up when it has not got closer to it for a while — "its
 //! location will be assigned to 0 probability". With no frontier left it is done.
 
 use bevy::prelude::*;
 
-use crate::strategy::StrategyParams;
+use crate::strategy::{FrontierGoal, StrategyParams};
 
 use super::{Decider, Explorer};
 use crate::field::Pos;
-use crate::memory::{Memories, PathSearch, Route};
+use crate::memory::{Memories, MemoryGrid, PathSearch, Route};
+use crate::rng::SimRng;
 use crate::schedule::SimStep;
 
 pub(super) fn plugin(app: &mut App) {
@@ -50,6 +51,25 @@ impl Frontier {
     }
 }
 
+/// The route through known-free memory to the goal cell `params.frontier_goal` picks (§5.2:
+/// "Among multi goal cells one will be selected randomly"): the nearest, or one drawn from
+/// all that are reachable; the current `target` is kept while it is still a goal.
+pub(crate) fn route_to_goal(
+    search: &mut PathSearch,
+    memory: &MemoryGrid,
+    from: Pos,
+    params: &StrategyParams,
+    goal: impl Fn(Pos) -> bool,
+    target: Option<Pos>,
+    rng: &mut SimRng,
+) -> Option<Route> {
+    let passable = |p| memory.is_free(p);
+    match params.frontier_goal {
+        FrontierGoal::Nearest => search.nearest(memory, from, params.moves(), passable, goal, target, rng),
+        FrontierGoal::Random => search.random(memory, from, params.moves(), passable, goal, target, rng),
+    }
+}
+
 fn decide(
     params: Res<StrategyParams>,
     memories: Res<Memories>,
@@ -65,15 +85,8 @@ fn decide(
         a.intent.0 = None;
         let memory = &memories.0[a.slot.0];
         let abandoned = &frontier.abandoned;
-        let route = search.nearest(
-            memory,
-            a.believed.0,
-            moves,
-            |p| memory.is_free(p),
-            |p| memory.is_frontier(p) && !abandoned.contains(&p),
-            frontier.target,
-            &mut a.rng.rng,
-        );
+        let goal = |p| memory.is_frontier(p) && !abandoned.contains(&p);
+        let route = route_to_goal(&mut search, memory, a.believed.0, params, goal, frontier.target, &mut a.rng.rng);
         let Some(route) = route else {
             a.done(params);
             continue;
@@ -82,5 +95,50 @@ fn decide(
         if let Some(k) = frontier.pursue(&route, taken, params.frontier_timeout) {
             a.head(k, moves, params, |_| true);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::agent::Window;
+    use crate::field::CellCode;
+    use crate::rng::rng_from;
+
+    /// A one-cell corridor along y = 1 of a 12×3 memory, sensed from x = 3 to 6: its two
+    /// frontiers are (2, 1), next to the agent at (3, 1), and (7, 1), four moves east.
+    fn corridor() -> MemoryGrid {
+        let mut m = MemoryGrid::new(12, 3);
+        let window = Window(std::array::from_fn(|k| if k % 4 == 0 { CellCode::FREE } else { CellCode::OBSTACLE }));
+        for x in 3..=6 {
+            m.sense(Pos::new(x, 1), &window);
+        }
+        m
+    }
+
+    /// §5.2's "one will be selected randomly" read over all goal cells: the far frontier is
+    /// taken about half the time (never under `Nearest`), by a shortest path, and a target
+    /// still a frontier is kept.
+    #[test]
+    fn a_random_frontier_goal_is_any_reachable_frontier() {
+        let memory = corridor();
+        let (near, far) = (Pos::new(2, 1), Pos::new(7, 1));
+        let mut search = PathSearch::default();
+        let goal = |p| memory.is_frontier(p);
+        let targets = |params: &StrategyParams, search: &mut PathSearch| {
+            (0..200)
+                .map(|seed| route_to_goal(search, &memory, Pos::new(3, 1), params, goal, None, &mut rng_from(seed)).unwrap())
+                .collect::<Vec<_>>()
+        };
+        let nearest = targets(&StrategyParams::default(), &mut search);
+        assert!(nearest.iter().all(|r| r.target == near && r.length == 1));
+        let random = StrategyParams { frontier_goal: FrontierGoal::Random, ..Default::default() };
+        let routes = targets(&random, &mut search);
+        let to_far: Vec<_> = routes.iter().filter(|r| r.target == far).collect();
+        assert!((60..=140).contains(&to_far.len()), "{} of 200 to the far frontier", to_far.len());
+        assert!(routes.iter().all(|r| r.target == near || r.target == far));
+        assert!(to_far.iter().all(|r| r.length == 4 && r.first == 0), "east, four moves");
+        let kept = route_to_goal(&mut search, &memory, Pos::new(3, 1), &random, goal, Some(far), &mut rng_from(0)).unwrap();
+        assert_eq!(kept.target, far);
     }
 }

@@ -18,7 +18,7 @@ pub mod tree;
 
 use bevy::prelude::*;
 
-pub use params::{StrategyParams, TieBreak};
+pub use params::{BrwSegment, BrwTurn, DaeaSecondMode, EdaeaFallback, FrontierGoal, StrategyParams, TieBreak};
 pub use registry::{Algorithm, Strategy, add_once, register};
 
 use rand::RngExt;

@@ -5,6 +5,7 @@ use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
 use crate::agent::Moves;
+use crate::brownian::{DELTA_T, Walk};
 use crate::error::{Error, Result};
 use crate::rng::SimRng;
 
@@ -35,6 +36,76 @@ impl TieBreak {
             }
         }
     }
+}
+
+/// How a Brownian walk picks the heading of a new segment (§3.1.3, Alg 4 line 9: "select a
+/// free cell randomly, direction α"; §3.1.3: "Agent selects one of the sensor directions
+/// randomly if it reads empty space").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum BrwTurn {
+    /// Any open direction of the four, the way it came included: the text names no exception.
+    #[default]
+    Any,
+    /// Any open direction but straight back the way it came, unless that is the only open
+    /// one (a dead end): a walk that may not reverse would stand there for ever.
+    NoReversal,
+}
+
+/// The unit of eq 3.1's segment length ω = |1/GRN × Δt| seconds (§3.1.3, Δt = 36 s), which
+/// Alg 4 counts down by one each time step (line 6, "ω − −").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum BrwSegment {
+    /// ω seconds make ω / Δt steps: Δt cancels, max(1, round(|1/Z|)) steps (SPEC §3).
+    #[default]
+    Steps,
+    /// Alg 4's count taken at its word: the number ω = |Δt/Z| (in seconds) is decremented
+    /// once per step, so a segment makes max(1, round(36 / |Z|)) steps, still capped at the
+    /// field's larger side. (Converting the seconds back to steps is `Steps`.)
+    Seconds,
+}
+
+/// Which frontier a frontier explorer heads for (§5.2, Basic Frontier-based: "frontiers are
+/// detected … It marks them as its goal cells, and attempt to find them as fast as possible
+/// … the shortest obstacle-free path to the cell containing the goal location. Among multi
+/// goal cells one will be selected randomly").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum FrontierGoal {
+    /// The nearest by a shortest path, one at random among equals (Yamauchi 1997).
+    #[default]
+    Nearest,
+    /// One of all the goal cells its memory can reach, uniformly at random, kept until it is
+    /// resolved or given up ("among multi goal cells one will be selected randomly").
+    Random,
+}
+
+/// When DAEA leaves its reward mode for its frontier mode (§5.2, eq 5.2, Alg 6 lines 7–13).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum DaeaSecondMode {
+    /// SPEC §6: when no neighbour would improve U (none is unvisited) or every neighbour's
+    /// reward is −1; back to reward mode as soon as an unvisited neighbour appears.
+    #[default]
+    NoGain,
+    /// §5.2 at its word: only "when all eligible cells around the agent have R = −1"
+    /// (Alg 6 line 7, "if R ≠ −1 … else"); otherwise the best reward, a visited cell too.
+    Penalised,
+    /// eq 5.2's scalar condition, "a* = max E[R(s)] if R ≠ −1; a* = max Nr otherwise", with R
+    /// the reward the agent earned for its latest step (§5.1: "reward after each time step";
+    /// §5.2: "follows frontier-based algorithm till R ≠ −1").
+    OwnReward,
+}
+
+/// What EDAEA does when no short action sequence reaches new ground (§5.4.4: "ANT algorithm
+/// can help this technique to deal with its positional uncertainty and complete its
+/// exploration").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum EdaeaFallback {
+    /// DAEA's own second mode: the shortest way to a cell left to resolve (§5.2; which one,
+    /// by `FrontierGoal`), given up after `frontier_timeout`; nothing left: done.
+    #[default]
+    Frontier,
+    /// ANT's rule: the least-visited free neighbour of its memory (§3.3, Alg 2). It has no
+    /// end of its own (§7.1): the agent is done only when its memory is complete.
+    Ant,
 }
 
 /// Strategy parameters of a run.
@@ -81,6 +152,16 @@ pub struct StrategyParams {
     /// (§5.4: Cr and Nr are weighted by the probability of standing there; see
     /// `strategy::edaea`'s confirmed visits). 1 confirms only a certain belief.
     pub edaea_confirm: f64,
+    /// The Brownian walk's new heading (BRW, EANT's scatter phase).
+    pub brw_turn: BrwTurn,
+    /// The unit of eq 3.1's ω (BRW, EANT's scatter phase).
+    pub brw_segment: BrwSegment,
+    /// Frontier's goal, and DAEA's and EDAEA's in their frontier mode.
+    pub frontier_goal: FrontierGoal,
+    /// DAEA's trigger of its frontier mode.
+    pub daea_second_mode: DaeaSecondMode,
+    /// EDAEA's fallback when no sequence reaches new ground.
+    pub edaea_fallback: EdaeaFallback,
     /// TeSLiSMA's chain, Fillers and mother (Ch 6).
     pub teslisma: super::teslisma::TeslismaParams,
 }
@@ -104,6 +185,11 @@ impl Default for StrategyParams {
             edaea_actions: 4,
             edaea_mismatch: 0.05,
             edaea_confirm: 0.9,
+            brw_turn: BrwTurn::Any,
+            brw_segment: BrwSegment::Steps,
+            frontier_goal: FrontierGoal::Nearest,
+            daea_second_mode: DaeaSecondMode::NoGain,
+            edaea_fallback: EdaeaFallback::Frontier,
             teslisma: Default::default(),
         }
     }
@@ -122,6 +208,16 @@ impl StrategyParams {
             48 => 3,
             _ => 4,
         }
+    }
+
+    /// The Brownian walk of BRW and of EANT's scatter phase on a field whose larger side is
+    /// `cap`.
+    pub fn walk(&self, cap: u32) -> Walk {
+        let scale = match self.brw_segment {
+            BrwSegment::Steps => 1.0,
+            BrwSegment::Seconds => DELTA_T,
+        };
+        Walk { cap, reverse: self.brw_turn == BrwTurn::Any, scale }
     }
 
     pub fn moves(&self) -> Moves {

@@ -5,7 +5,7 @@ use super::Claim;
 use super::spec::{ClaimSpec, Metric, SizedTeam};
 use crate::campaign::{Campaign, Results, benchmark_fit, estimate_params};
 use crate::metrics::RunOutcome;
-use crate::stats::Summary;
+use crate::stats::{PValue, Summary};
 use crate::strategy::Algorithm;
 
 /// A finished campaign as the claims read it.
@@ -95,7 +95,7 @@ impl View<'_> {
         Some(claim(
             &format!("{} mean discovery against {}", a.name(), against.to_uppercase()),
             stated,
-            format!("r = {r:+.3} (p = {p:.2e})"),
+            format!("r = {r:+.3} ({})", PValue(p).stated()),
             agreement(r, p, positive),
         ))
     }
@@ -218,14 +218,21 @@ impl View<'_> {
         (b, b_name): (Algorithm, &str),
         stated_q: (f64, f64),
     ) -> Option<Claim> {
-        let q = |x| self.mean(self.team_of(x, agents)?, Some(group), |o| o.q_ee_m2_per_hour);
-        let r = |x| self.mean(self.team_of(x, agents)?, Some(group), |o| o.r_sc_m2_per_hour);
+        let units = self.campaign.file.scenario.spec.readings.q_ee_units;
+        let q = |x| self.mean(self.team_of(x, agents)?, Some(group), |o| o.q_ee_m2_per_hour.map(|v| units.from_m2(v)));
+        let r = |x| self.mean(self.team_of(x, agents)?, Some(group), |o| o.r_sc_m2_per_hour.map(|v| units.from_m2(v)));
         let (qa, qb, ra, rb) = (q(a)?, q(b)?, r(a)?, r(b)?);
         Some(claim(
             what,
             stated,
-            format!("{a_name} {qa:.3}, {b_name} {qb:.3}; R_SC {ra:.2} and {rb:.2}"),
-            format!("{a_name} {:.2} × {b_name} (stated {:.2} ×)", qa / qb, stated_q.0 / stated_q.1),
+            format!("{a_name} {qa:.3}, {b_name} {qb:.3} {} (q-ee-units); R_SC {ra:.2} and {rb:.2}", units.label()),
+            format!(
+                "{a_name} {:.2} × the stated, {b_name} {:.2} ×; {a_name} {:.2} × {b_name} (stated {:.2} ×)",
+                qa / stated_q.0,
+                qb / stated_q.1,
+                qa / qb,
+                stated_q.0 / stated_q.1
+            ),
         ))
     }
 
@@ -242,7 +249,7 @@ impl View<'_> {
                 claim(
                     &format!("{b} against {a}, level {}", g + 1),
                     &format!("{b} faster, p {} ({section})", stated_p.get(g).unwrap_or(&"–")),
-                    format!("{a} {:.1}, {b} {:.1} steps, p = {:.2e}", c.mean_a, c.mean_b, c.p),
+                    format!("{a} {:.1}, {b} {:.1} steps, {}", c.mean_a, c.mean_b, PValue(c.p).stated()),
                     if c.mean_b < c.mean_a { format!("{b} faster") } else { format!("{b} {:.2} × {a_short}'s time", c.mean_b / c.mean_a) },
                 )
             })
@@ -250,11 +257,10 @@ impl View<'_> {
     }
 
     fn prediction(&self, what: &str, a: Algorithm, measured: &str) -> Option<Claim> {
-        use crate::metrics::benchmark::{DISSERTATION_W, predicted, psd};
+        use crate::metrics::benchmark::{DISSERTATION_W, predicted};
         let fields = &self.campaign.fields;
-        let predicted: f64 =
-            fields.iter().map(|f| predicted(DISSERTATION_W, psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp_2d))).sum::<f64>()
-                / fields.len().max(1) as f64;
+        let h = self.campaign.file.scenario.spec.readings.benchmark_h;
+        let predicted: f64 = fields.iter().map(|f| predicted(DISSERTATION_W, f.psd(h))).sum::<f64>() / fields.len().max(1) as f64;
         let m = self.discovery(a)?;
         Some(claim(
             what,

@@ -263,10 +263,25 @@ mod tests {
             b: (Algorithm::Ant, "ANT"),
             stated_q: (2.0, 1.0),
         };
+        // In cells per agent-hour by default (a cell is 0.01 m²), in m² under the other reading.
         assert_eq!(
             one(&v, &efficiency),
-            pair("BRW 3.000, ANT 1.500; R_SC 0.50 and 0.25", "BRW 2.00 × ANT (stated 2.00 ×)"),
+            pair(
+                "BRW 300.000, ANT 150.000 cells per agent-hour (q-ee-units); R_SC 50.00 and 25.00",
+                "BRW 150.00 × the stated, ANT 150.00 ×; BRW 2.00 × ANT (stated 2.00 ×)"
+            ),
             "group 1 only"
+        );
+        let mut m2 = campaign.file.clone();
+        m2.pick(&crate::scenario::readings::Choices(vec!["q-ee-units=m2-per-agent-hour".parse().unwrap()]));
+        let campaign = crate::campaign::Campaign { file: m2, fields: campaign.fields.clone(), inputs: Vec::new() };
+        let v = View { campaign: &campaign, results: &results };
+        assert_eq!(
+            one(&v, &efficiency),
+            pair(
+                "BRW 3.000, ANT 1.500 m² per agent-hour (q-ee-units); R_SC 0.50 and 0.25",
+                "BRW 1.50 × the stated, ANT 1.50 ×; BRW 2.00 × ANT (stated 2.00 ×)"
+            )
         );
     }
 
@@ -284,7 +299,10 @@ mod tests {
         let correlation = ClaimSpec::Correlation { algorithm: Algorithm::Brw, against: "fdp", stated: "positive", positive: true };
         let got = v.evaluate(&correlation);
         assert_eq!(got[0].what, "brw mean discovery against FDP");
-        assert_eq!((got[0].ours.clone(), got[0].difference.clone()), (format!("r = {r:+.3} (p = {p:.2e})"), agreement(r, p, true)));
+        assert_eq!(
+            (got[0].ours.clone(), got[0].difference.clone()),
+            (format!("r = {r:+.3} ({})", crate::stats::PValue(p).stated()), agreement(r, p, true))
+        );
 
         let welch = ClaimSpec::WelchPerGroup { a: "BRW", a_short: "B", b: "ANT", stated_p: &["< 0.1"], section: "§x" };
         let got = v.evaluate(&welch);
@@ -295,7 +313,7 @@ mod tests {
             let (_, _, p) = crate::stats::welch(&brw, &[60.0, 80.0, 60.0, 80.0, 60.0, 80.0]).unwrap();
             assert_eq!(c.what, format!("ANT against BRW, level {}", g + 1));
             assert_eq!(c.dissertation, format!("ANT faster, p {} (§x)", ["< 0.1", "–"][g]), "a level with no stated p");
-            assert_eq!(c.ours, format!("BRW {:.1}, ANT 70.0 steps, p = {p:.2e}", [110.5, 140.5][g]));
+            assert_eq!(c.ours, format!("BRW {:.1}, ANT 70.0 steps, {}", [110.5, 140.5][g], crate::stats::PValue(p).stated()));
             assert_eq!(c.difference, "ANT faster");
         }
     }
@@ -304,12 +322,11 @@ mod tests {
     /// the prediction of the dissertation's W, both worked out here from each field's P(f).
     #[test]
     fn the_benchmark_claims_fit_and_predict_from_the_fields() {
-        use crate::metrics::benchmark::psd;
         let (campaign, results) = hand_made("Team(algorithm: Brw, agents: 1)", |k, o| {
             o.first_discovery_step = Some(100 + 10 * k.field as u64 + k.run as u64);
         });
         let v = View { campaign: &campaign, results: &results };
-        let xs: Vec<f64> = campaign.fields.iter().map(|f| 1.0 / psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp_2d)).collect();
+        let xs: Vec<f64> = campaign.fields.iter().map(|f| 1.0 / f.psd(Default::default())).collect();
         let ys: Vec<f64> = (0..6).map(|f| 100.5 + 10.0 * f as f64).collect();
         let (mx, my) = (xs.iter().sum::<f64>() / 6.0, ys.iter().sum::<f64>() / 6.0);
         let w1 = xs.iter().zip(&ys).map(|(x, y)| (x - mx) * (y - my)).sum::<f64>() / xs.iter().map(|x| (x - mx).powi(2)).sum::<f64>();

@@ -163,8 +163,8 @@ const FIG6_17_18: &[ClaimSpec] = &[
 /// Tables 6.3–6.4: TeSLiSMA's exploration efficiency against TREE's.
 const TABLE6_3_6_4: &[ClaimSpec] = &[
     Efficiency {
-        what: "Q_EE in m²/hour, 24 agents",
-        stated: "TeSLiSMA 2.48, TREE 1.37 (Table 6.3)",
+        what: "Q_EE, 24 agents",
+        stated: "TeSLiSMA 2.48, TREE 1.37 \"m²/hour\" (Table 6.3)",
         agents: 24,
         group: 0,
         a: (Algorithm::Teslisma, "TeSLiSMA"),
@@ -172,8 +172,8 @@ const TABLE6_3_6_4: &[ClaimSpec] = &[
         stated_q: (2.48, 1.37),
     },
     Efficiency {
-        what: "Q_EE in m²/hour, 8 agents",
-        stated: "TeSLiSMA 2.61, TREE 1.24 (Table 6.4)",
+        what: "Q_EE, 8 agents",
+        stated: "TeSLiSMA 2.61, TREE 1.24 \"m²/hour\" (Table 6.4)",
         agents: 8,
         group: 1,
         a: (Algorithm::Teslisma, "TeSLiSMA"),

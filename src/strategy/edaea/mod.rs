@@ -13,7 +13,7 @@
 //!   reached the cell (§5.4.3).
 //! - The dual-mode controller of eq 5.9 ([`controller`]) picks reward or information
 //!   seeking, and falls back to DAEA's frontier mode when no short sequence reaches new
-//!   ground. It is done when its memory is complete — under slip, complete in visits its
+//!   ground (or, under `EdaeaFallback::Ant`, to ANT's least-visited step). It is done when its memory is complete — under slip, complete in visits its
 //!   belief confirmed (`confirm_visit`), and never merely because what is left was given up.
 
 mod belief;
@@ -22,7 +22,7 @@ mod transition;
 
 use bevy::prelude::*;
 
-use crate::strategy::StrategyParams;
+use crate::strategy::{EdaeaFallback, StrategyParams};
 
 pub use belief::Belief;
 pub use controller::{Choice, Situation};
@@ -49,7 +49,7 @@ pub enum EdaeaMode {
     Reward,
     /// argmin EE (eq 5.9, otherwise).
     Information,
-    /// DAEA's frontier mode.
+    /// The fallback: DAEA's frontier mode, or ANT's step (`EdaeaFallback`).
     Frontier,
 }
 
@@ -253,6 +253,10 @@ fn decide(
                 }
                 Some(first)
             }
+            Choice::Frontier if params.edaea_fallback == EdaeaFallback::Ant => {
+                e.mode = EdaeaMode::Frontier;
+                super::ant::least_visited(memory, here, &window, moves, params.ties, &mut a.rng.rng)
+            }
             Choice::Frontier => {
                 e.mode = EdaeaMode::Frontier;
                 match to_frontier(&mut a, memory, &mut search, params, &mut e.frontier) {
@@ -286,7 +290,43 @@ fn decide(
 
 #[cfg(test)]
 mod tests {
+    use std::sync::Arc;
+
     use super::*;
+    use crate::field::{GeneratorParams, generate};
+    use crate::metrics::StopRule;
+    use crate::strategy::Algorithm;
+    use crate::{RunConfig, Sim};
+
+    /// A lone EDAEA agent's fallback steps over a run to its memory's completion on a 20×20
+    /// field, and whether its frontier pursuit ever had a target.
+    fn fallback(fallback: EdaeaFallback) -> (usize, bool) {
+        let field = Arc::new(generate(&GeneratorParams::new(20, 20), 4).unwrap().field);
+        let params = StrategyParams { edaea_fallback: fallback, ..Default::default() };
+        let config = RunConfig { stop: StopRule::TeamDone, max_steps: 3000, params, ..RunConfig::new(vec![Algorithm::Edaea]) };
+        let mut sim = Sim::new(field, config, 2).unwrap();
+        let (mut steps, mut targeted) = (0, false);
+        while sim.stopped().is_none() {
+            sim.step();
+            let world = sim.world_mut();
+            for e in world.query::<&Edaea>().iter(world) {
+                steps += (e.mode == EdaeaMode::Frontier) as usize;
+                targeted |= e.frontier.target.is_some();
+            }
+        }
+        (steps, targeted)
+    }
+
+    /// §5.4.4's "ANT algorithm can help this technique … complete its exploration" read as
+    /// the fallback itself: the agent falls back as often, but never searches its memory
+    /// for a frontier; it takes ANT's least-visited step instead.
+    #[test]
+    fn the_ant_fallback_never_seeks_a_frontier() {
+        let (steps, targeted) = fallback(EdaeaFallback::Frontier);
+        assert!(steps > 0 && targeted, "the default falls back to the frontier mode");
+        let (steps, targeted) = fallback(EdaeaFallback::Ant);
+        assert!(steps > 0 && !targeted, "{steps} fallback steps");
+    }
 
     /// A 7×7 room, all free and all sensed, with one booked visit of its middle.
     fn room() -> (MemoryGrid, Pos, Window) {

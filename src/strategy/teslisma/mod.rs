@@ -190,6 +190,18 @@ pub enum Spreading {
     Technique3,
 }
 
+/// Who leaves the chain at a Technique 1 release with `release_pair` (§6.2.4: "dispatches
+/// two agents after nns time steps. One of these is a Filler and the other one the Head").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum PairRelease {
+    /// The rear nnr = ⌊ana/2⌋ (eq 6.5): the Tail a Filler, the front one the Head of a chain
+    /// the agents between them follow.
+    #[default]
+    RearHalf,
+    /// Exactly two: the Tail a Filler, the agent before it the Head of a chain of its own.
+    Two,
+}
+
 /// TeSLiSMA's parameters (Table 6.2 and §6.2.3–6.2.6).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -213,6 +225,10 @@ pub struct TeslismaParams {
     /// as a Filler and its front as the Head of a chain of its own. false: the Tail alone
     /// leaves, as a Filler.
     pub release_pair: bool,
+    /// Who forms the pair of a Technique 1 release: the rear half of the chain (eq 6.5's
+    /// nnr), or exactly two agents, the Tail as a Filler and the one before it as a Head
+    /// alone.
+    pub pair: PairRelease,
     /// Subspaces are distributed (Ch 6 introduction, "breaking the exploration area up into
     /// subspaces and distribute these"): a Filler is not dropped where more than this share
     /// of its frame lies in frames teammates have claimed; the chain carries it on. 1 drops
@@ -260,6 +276,7 @@ impl Default for TeslismaParams {
             min_release_steps: 20,
             max_release_steps: 33,
             release_pair: true,
+            pair: PairRelease::RearHalf,
             claimed_share: 0.5,
             wall_moves: WallMoves::Eight,
             reconnect_steps: 1,

@@ -31,7 +31,7 @@ use bevy::prelude::*;
 use crate::strategy::{StrategyParams, Team};
 
 use super::wall::{Hand, WallMoves};
-use super::{Docking, FillerState, Lead, Role, Spreading, Teslisma, TeslismaParams};
+use super::{Docking, FillerState, Lead, PairRelease, Role, Spreading, Teslisma, TeslismaParams};
 use super::{filler, pebble};
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Intent, Moves, Pose, Window, terrain_free};
 use crate::field::{Field, NEIGHBOURS_8, Pos, Seen};
@@ -152,13 +152,13 @@ impl Context<'_> {
 
     /// Who leaves `id`'s chain when it releases (§6.2.4, §6.2.6): Technique 3 (where the
     /// field holds a frame for every agent of the chain) nnr Fillers from its end; Technique
-    /// 1 its Tail as a Filler and, with `release_pair`, the front of the rear nnr as the Head
-    /// of a chain of its own. Places from the Tail: the Fillers, and the new Head's.
+    /// 1 its Tail as a Filler and, with `release_pair`, the front of the rear nnr (or, with
+    /// `pair: Two`, the agent before the Tail) as the Head of a chain of its own. Places from the Tail: the Fillers, and the new Head's.
     fn release_plan(&self, id: u16) -> (usize, Option<usize>) {
         let (len, nnr) = (self.chains.len[id as usize], self.nnr(id));
         match self.params.spreading {
             Spreading::Technique3 if self.params.technique3_fits(self.size.0 as u64 * self.size.1 as u64, len) => (nnr, None),
-            _ if self.params.release_pair && nnr >= 2 => (1, Some(nnr - 1)),
+            _ if self.params.release_pair && nnr >= 2 => (1, Some(if self.params.pair == PairRelease::Two { 1 } else { nnr - 1 })),
             _ => (1, None),
         }
     }

@@ -1,0 +1,327 @@
+//! Every reading usar knows, with the lines of the dissertation it rests on (SPEC §8a;
+//! `docs/interpretations.md` gives each its full paragraph).
+
+use super::{Reading, Stage};
+use crate::metrics::StopRule;
+use crate::strategy::teslisma::{PairRelease, WallMoves};
+use crate::strategy::{BrwSegment, BrwTurn, DaeaSecondMode, EdaeaFallback, FrontierGoal};
+
+use super::kinds::{BenchmarkH, OdometryEffect, QeeUnits, TeamMemory};
+
+/// Scenes whose fields are chosen by their FDP (`fdp_band`) or whose claims read it.
+const FDP_SCENES: &[&str] = &[
+    "fig3_5_fdp_vs_brw",
+    "fig3_5_any_fdp",
+    "fig3_8_tree_ant_brw_oracle",
+    "fig4_2_4_3_psd_regression",
+    "fig4_4_oracle_vs_predicted",
+    "fig5_1_discovery_33",
+    "sec4_3_2_estimate_params",
+    "fig6_13_tech1_50",
+    "fig6_14_tech2_50",
+    "fig6_15_tech1_100",
+    "fig6_16_kidnap",
+    "fig6_17_18_percentage",
+    "fig7_1_multiagent",
+    "fig7_2_team_size",
+    "sec8_1_1_pvalues",
+    "table6_3_6_4_efficiency",
+];
+
+/// Scenes with a TeSLiSMA team.
+const TESLISMA_SCENES: &[&str] = &[
+    "fig6_13_tech1_50",
+    "fig6_14_tech2_50",
+    "fig6_15_tech1_100",
+    "fig6_16_kidnap",
+    "fig6_17_18_percentage",
+    "fig7_1_multiagent",
+    "fig7_2_team_size",
+    "sec8_1_1_pvalues",
+    "table6_3_6_4_efficiency",
+];
+
+/// Scenes with a claim on a BRW team, or on EANT, whose scatter walks Brownian segments.
+const BRW_SCENES: &[&str] = &[
+    "fig3_5_fdp_vs_brw",
+    "fig3_5_any_fdp",
+    "fig4_2_4_3_psd_regression",
+    "fig4_4_oracle_vs_predicted",
+    "fig5_1_discovery_33",
+    "fig7_1_multiagent",
+    "fig7_2_team_size",
+];
+
+/// Scenes with an EDAEA team or TeSLiSMA's Fillers, which explore by EDAEA.
+const EDAEA_SCENES: &[&str] = &[
+    "fig5_4_odometry_error",
+    "sec5_4_2_frontier_reach",
+    "fig6_13_tech1_50",
+    "fig6_14_tech2_50",
+    "fig6_15_tech1_100",
+    "fig6_16_kidnap",
+    "fig6_17_18_percentage",
+    "fig7_1_multiagent",
+    "fig7_2_team_size",
+    "sec8_1_1_pvalues",
+    "table6_3_6_4_efficiency",
+];
+
+/// Scenes with a frontier explorer: DAEA's frontier mode, EDAEA's fallback, the Fillers.
+const FRONTIER_SCENES: &[&str] = &[
+    "fig5_1_discovery_33",
+    "fig5_4_odometry_error",
+    "sec5_4_2_frontier_reach",
+    "fig6_13_tech1_50",
+    "fig6_14_tech2_50",
+    "fig6_15_tech1_100",
+    "fig6_16_kidnap",
+    "fig6_17_18_percentage",
+    "fig7_1_multiagent",
+    "fig7_2_team_size",
+    "sec8_1_1_pvalues",
+    "table6_3_6_4_efficiency",
+];
+
+/// Scenes whose memory-based teams run under the 6.6 % odometry error without slip.
+const ODOMETRY_SCENES: &[&str] =
+    &["fig5_4_odometry_error", "sec5_3_bm_completion_with_error", "fig7_1_multiagent", "fig7_2_team_size", "sec8_1_1_pvalues"];
+
+/// TeSLiSMA scenes that spread by Technique 1 (all but Fig 6.14's Technique 2).
+const TECHNIQUE1_SCENES: &[&str] = &[
+    "fig6_13_tech1_50",
+    "fig6_15_tech1_100",
+    "fig6_16_kidnap",
+    "fig6_17_18_percentage",
+    "fig7_1_multiagent",
+    "fig7_2_team_size",
+    "sec8_1_1_pvalues",
+    "table6_3_6_4_efficiency",
+];
+
+/// The scenes of Ch 6–7 that compare teams which may share what they learn.
+const SHARING_SCENES: &[&str] = &["fig7_1_multiagent", "fig7_2_team_size", "table6_3_6_4_efficiency"];
+
+pub static READINGS: &[Reading] = &[
+    Reading {
+        name: "q-ee-units",
+        values: &["cells-per-agent-hour", "m2-per-agent-hour"],
+        sections: "§4.2 eq 4.2 and under eq 4.1 (A_Ac counts visited cells); Tables 6.3–6.4 \"m²/hour\" (2.48, 2.61)",
+        rationale: "SPEC §8: the stated values exceed 1 m² per agent-hour, the most one agent can cover (0.01 m² cell per 0.01 h step); in cells per agent-hour (eq 4.2's number) they are possible",
+        scenes: &["table6_3_6_4_efficiency"],
+        stage: Stage::Report,
+        only_in: None,
+        get: |s| Some(s.readings.q_ee_units as usize),
+        set: |s, i| s.readings.q_ee_units = [QeeUnits::CellsPerAgentHour, QeeUnits::M2PerAgentHour][i],
+    },
+    Reading {
+        name: "benchmark-h",
+        values: &["2-fdp", "2-fdp-2d"],
+        sections: "§4.4: \"H = 2 − FD\" before eq 4.10, the PSD of eq 4.10–4.15 and Alg 5; the text after Alg 5: the fractal dimension computed \"using the FracLac tool\"",
+        rationale: "SPEC §8: the dimension is FracLac's, the FDP convention of §3.2.2 (2.45–2.75), so H = 2 − FDP (−0.75 to −0.45, outside any Hurst range); 2 − fdp_2d, the planar dimension, gives 0.25–0.55",
+        scenes: &["fig4_2_4_3_psd_regression", "fig4_4_oracle_vs_predicted"],
+        stage: Stage::Report,
+        only_in: None,
+        get: |s| Some(s.readings.benchmark_h as usize),
+        set: |s, i| s.readings.benchmark_h = [BenchmarkH::TwoMinusFdp, BenchmarkH::TwoMinusFdp2d][i],
+    },
+    Reading {
+        name: "odometry-effect",
+        values: &["false-visits", "false-visits-and-slip"],
+        sections: "§5.4.4: every 15 steps the agent picks a cell \"and add it to the list of visited and explored cells\" (6.6 %); §5.4: slip, T of the transition model, 0.15; §6.2.3 \"odometry errors due to slippage\"",
+        rationale: "§5.4.4 makes the error false records in memory, so by default no pose is wrong; the alternative adds §5.4's slip of 0.15 where the odometry error acts (§6.2.3 ties the error to slippage), which gives EDAEA's filter something to do",
+        scenes: ODOMETRY_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(s.readings.odometry_effect as usize),
+        set: |s, i| s.readings.odometry_effect = [OdometryEffect::FalseVisits, OdometryEffect::FalseVisitsAndSlip][i],
+    },
+    Reading {
+        name: "estimate-stop",
+        values: &["first-victim", "full-coverage"],
+        sections: "§4.3.2: n = 7 and P̄ = 0.83 from ANT runs on 70 fields of 50×50, \"for the minimum discovery time of each search field\", cells \"revisited up to 7 times … to find a goal\"",
+        rationale: "the text's runs end at the goal, and so do ours by default; full coverage is no reading of the text but a check of how far n and P̄ depend on the stop (a run to full coverage revisits far more)",
+        scenes: &["sec4_3_2_estimate_params"],
+        stage: Stage::Run,
+        only_in: Some(&["sec4_3_2_estimate_params"]),
+        get: |s| match s.stop {
+            StopRule::FirstVictim => Some(0),
+            StopRule::Coverage(f) if f >= 1.0 => Some(1),
+            _ => None,
+        },
+        set: |s, i| s.stop = [StopRule::FirstVictim, StopRule::Coverage(1.0)][i],
+    },
+    Reading {
+        name: "fd-edge-boxes",
+        values: &["share", "whole"],
+        sections: "§3.2.2 (box counting of pathways and obstacles with FracLac, boxes up to 40 % of the image); §2.2.2; the dissertation says nothing of edge boxes",
+        rationale: "usar's: a box that reaches past the bounding box counts by its share inside it, which removes the low bias of partly filled boxes (a square gives 2); FracLac, which gave every FDP band of the dissertation, counts them whole",
+        scenes: FDP_SCENES,
+        stage: Stage::Field,
+        only_in: None,
+        get: |s| Some(s.readings.edge_boxes as usize),
+        set: |s, i| s.readings.edge_boxes = [crate::field::EdgeBoxes::Share, crate::field::EdgeBoxes::Whole][i],
+    },
+    Reading {
+        name: "team-memory",
+        values: &["own", "shared-ant-marks", "shared-except-hybrid"],
+        sections: "§3.3: \"All the visited cells are recorded in an occupancy grid memory\" (ANT after [KL01]); §5.3 \"There is no interaction among the agents\"; §7.1: \"all algorithms except Hybrid-B&M (with no information sharing among the team) and EANT\"; §6.5 \"the traditional collaborating TREE system\"",
+        rationale: "Ch 5 gives every agent its own memory and says so; §7.1's aside suggests the other Ch 7 teams shared (shared-except-hybrid), and ants of [KL01] read each other's marks (shared-ant-marks); only in the Ch 6–7 comparisons",
+        scenes: SHARING_SCENES,
+        stage: Stage::Run,
+        only_in: Some(SHARING_SCENES),
+        get: |s| Some(s.readings.team_memory as usize),
+        set: |s, i| s.readings.team_memory = [TeamMemory::Own, TeamMemory::SharedAntMarks, TeamMemory::SharedExceptHybrid][i],
+    },
+    Reading {
+        name: "brw-turn",
+        values: &["any", "no-reversal"],
+        sections: "§3.1.3: the agent \"selects one of the sensor directions randomly if it reads empty space\"; Alg 4 line 9: \"select a free cell randomly, direction α\"",
+        rationale: "the text names no exception, so the way back is one of the four; no-reversal excludes it unless it is the only open way",
+        scenes: BRW_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(s.params.brw_turn as usize),
+        set: |s, i| s.params.brw_turn = [BrwTurn::Any, BrwTurn::NoReversal][i],
+    },
+    Reading {
+        name: "brw-segment-units",
+        values: &["steps", "seconds"],
+        sections: "§3.1.3 eq 3.1: ω = |1/GRN × Δt| seconds with Δt = 36 s; Alg 4 line 6 counts ω down by one per time step",
+        rationale: "ω seconds make ω/Δt steps, so Δt cancels: max(1, round(|1/Z|)) steps; seconds takes Alg 4's count at its word, max(1, round(36/|Z|)) steps",
+        scenes: BRW_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(s.params.brw_segment as usize),
+        set: |s, i| s.params.brw_segment = [BrwSegment::Steps, BrwSegment::Seconds][i],
+    },
+    Reading {
+        name: "frontier-goal",
+        values: &["nearest", "random"],
+        sections: "§5.2 Basic Frontier-based: \"the shortest obstacle-free path to the cell containing the goal location. Among multi goal cells one will be selected randomly\"",
+        rationale: "Yamauchi's frontier explorer, which §5.2 follows, heads for the nearest frontier (ties at random); random reads \"one will be selected randomly\" over all goal cells",
+        scenes: FRONTIER_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(s.params.frontier_goal as usize),
+        set: |s, i| s.params.frontier_goal = [FrontierGoal::Nearest, FrontierGoal::Random][i],
+    },
+    Reading {
+        name: "daea-second-mode",
+        values: &["no-gain", "penalised", "own-reward"],
+        sections: "§5.2 eq 5.2 (a* = max E[R(s)] if R ≠ −1, max Nr otherwise); Alg 6 lines 7–13; §5.1 \"reward after each time step\"",
+        rationale: "no-gain (SPEC §6): frontier mode when no neighbour improves U or every reward is −1; penalised, the text's words: only when every eligible neighbour has R = −1; own-reward: when the agent's latest step earned −1; the mode's action is a frontier walk in all three (Alg 6 line 13's max P^Cr step is not a reading yet)",
+        scenes: &["fig5_1_discovery_33"],
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(s.params.daea_second_mode as usize),
+        set: |s, i| s.params.daea_second_mode = [DaeaSecondMode::NoGain, DaeaSecondMode::Penalised, DaeaSecondMode::OwnReward][i],
+    },
+    Reading {
+        name: "edaea-fallback",
+        values: &["frontier", "ant"],
+        sections: "§5.4.4: \"ANT algorithm can help this technique to deal with its positional uncertainty and complete its exploration\"",
+        rationale: "EDAEA builds on DAEA, whose own second mode (the frontier) completes exploration; ant follows §5.4.4's suggestion, said there of the frontier technique and DAEA under odometry errors; under slip, frontier too takes ANT steps once every target is given up",
+        scenes: EDAEA_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(s.params.edaea_fallback as usize),
+        set: |s, i| s.params.edaea_fallback = [EdaeaFallback::Frontier, EdaeaFallback::Ant][i],
+    },
+    Reading {
+        name: "technique1-agents",
+        values: &["pair-rear-half", "pair-two", "one"],
+        sections: "§6.2.4 Technique 1: \"dispatches two agents after nns time steps. One of these is a Filler and the other one the Head\"; eq 6.5 (nnr = ana/2); §6.2.2 \"the tail of the chain will sever its connection\"",
+        rationale: "Technique 1 dispatches a Filler and a Head; the text does not say whether the agents between them follow the new Head: pair-rear-half lets eq 6.5's rear nnr leave (the Tail a Filler, the front a Head others follow), pair-two exactly two (a Head alone); one is usar's former reading, the Tail alone",
+        scenes: TECHNIQUE1_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| {
+            let t = &s.params.teslisma;
+            Some(if !t.release_pair {
+                2
+            } else if t.pair == PairRelease::Two {
+                1
+            } else {
+                0
+            })
+        },
+        set: |s, i| {
+            let t = &mut s.params.teslisma;
+            (t.release_pair, t.pair) = [(true, PairRelease::RearHalf), (true, PairRelease::Two), (false, PairRelease::RearHalf)][i];
+        },
+    },
+    Reading {
+        name: "filler-frame-anchor",
+        values: &["offset-6", "centred"],
+        sections: "§6.2.3, Fig 6.8: the merging point at (x0, y0) = (6, 6) of the M′×M′ local frame",
+        rationale: "§6.2.3 gives x0 = y0 = 6 for the merging point in the frame (X_robot = X_f − x0 read as the frame's origin 6 cells south-west of the release; the frame always extends north-east, whatever the chain's heading); centred, the release at the frame's centre, has no line of its own: the symmetric check",
+        scenes: TESLISMA_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| {
+            let t = &s.params.teslisma;
+            if t.frame_offset == 6 {
+                Some(0)
+            } else if t.frame_offset == t.local_frame / 2 {
+                Some(1)
+            } else {
+                None
+            }
+        },
+        set: |s, i| s.params.teslisma.frame_offset = if i == 0 { 6 } else { s.params.teslisma.local_frame / 2 },
+    },
+    Reading {
+        name: "filler-subspaces",
+        values: &["distributed", "overlapping"],
+        sections: "Ch 6 introduction: \"breaking the exploration area up into subspaces and distribute these among themselves\"; §6.2.3",
+        rationale: "distributed: a Filler is not dropped where more than half its frame lies in one frame a teammate claimed, and the release waits (the half is usar's: no threshold is given); overlapping drops it anywhere, as \"merging local, often overlapping, memory grids\" (Ch 6) and §6.2.3's \"assign each subspace to two or more agents\" allow",
+        scenes: TECHNIQUE1_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| {
+            let share = s.params.teslisma.claimed_share;
+            if share == 0.5 {
+                Some(0)
+            } else if share >= 1.0 {
+                Some(1)
+            } else {
+                None
+            }
+        },
+        set: |s, i| s.params.teslisma.claimed_share = [0.5, 1.0][i],
+    },
+    Reading {
+        name: "wall-follow-directions",
+        values: &["8", "4"],
+        sections: "§6.2.1 and App E.1, Alg 18 (wall following: lines 20, 30, 40, 50 round a wall's end by a diagonal move)",
+        rationale: "Alg 18 as written moves diagonally round a wall's end (8 directions), past the blocked corner SPEC §2 otherwise forbids cutting; 4 makes the diagonal a step and a turn",
+        scenes: TESLISMA_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(usize::from(s.params.teslisma.wall_moves != WallMoves::Eight)),
+        set: |s, i| s.params.teslisma.wall_moves = [WallMoves::Eight, WallMoves::Four][i],
+    },
+    Reading {
+        name: "redispatch",
+        values: &["on", "off"],
+        sections: "§6.2.4 and §6.6 (the mother sends agents in again toward what her map leaves unexplored; \"more agents\" below 95 %)",
+        rationale: "the mother's guidance along her topological map is part of the system Ch 6 builds (usar's is looser than §6.6: single agents, no 95 % gate, no recharge delay); off is the chain and its Fillers alone, as the Ch 6 figures may have run",
+        scenes: TESLISMA_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(usize::from(!s.params.teslisma.redispatch)),
+        set: |s, i| s.params.teslisma.redispatch = i == 0,
+    },
+    Reading {
+        name: "sealed-check",
+        values: &["on", "off"],
+        sections: "§6.2.3, the paragraph on odometry errors: the Filler follows the walls of an area before filling it, \"otherwise it will enter the sub-void\"",
+        rationale: "§6.2.3 asks for the wall-following check before automatic filling; off fills what memory seals at once",
+        scenes: TESLISMA_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(usize::from(!s.params.teslisma.confirm_sealed)),
+        set: |s, i| s.params.teslisma.confirm_sealed = i == 0,
+    },
+];
