@@ -53,7 +53,7 @@ pub fn pearson(xs: &[f64], ys: &[f64]) -> Option<(f64, f64)> {
         0.0
     } else {
         let t = r * (df / (1.0 - r * r)).sqrt();
-        2.0 * (1.0 - StudentsT::new(0.0, 1.0, df).expect("df > 0").cdf(t.abs()))
+        2.0 * StudentsT::new(0.0, 1.0, df).expect("df > 0").sf(t.abs())
     };
     Some((r, p))
 }
@@ -90,7 +90,8 @@ pub fn welch(xs: &[f64], ys: &[f64]) -> Option<(f64, f64, f64)> {
     }
     let t = (a.mean - b.mean) / (va + vb).sqrt();
     let df = (va + vb).powi(2) / (va * va / (a.n - 1) as f64 + vb * vb / (b.n - 1) as f64);
-    let p = 2.0 * (1.0 - StudentsT::new(0.0, 1.0, df).expect("df > 0").cdf(t.abs()));
+    // The upper tail itself, not 1 − cdf: that is 0 for every p below about 1e-16.
+    let p = 2.0 * StudentsT::new(0.0, 1.0, df).expect("df > 0").sf(t.abs());
     Some((t, df, p))
 }
 
@@ -102,8 +103,13 @@ mod tests {
     fn a_p_value_that_underflows_prints_as_below_1e_300_never_as_zero() {
         assert_eq!((PValue(0.0).to_string(), PValue(0.0).stated()), ("< 1e-300".into(), "p < 1e-300".into()));
         assert_eq!((PValue(1.234e-4).to_string(), PValue(0.5).stated()), ("1.23e-4".into(), "p = 5.00e-1".into()));
-        let far: Vec<f64> = (0..50).map(|i| 1000.0 + (i % 3) as f64).collect();
-        let near: Vec<f64> = (0..50).map(|i| (i % 3) as f64).collect();
+        // t ≈ 15 on 800 degrees of freedom: p ≈ 1e-44, which 1 − cdf would make 0.
+        let xs: Vec<f64> = (0..400).map(|i| 150.0 + (i % 7) as f64 * 20.0).collect();
+        let ys: Vec<f64> = (0..400).map(|i| 100.0 + (i % 7) as f64 * 20.0).collect();
+        let (_, _, p) = welch(&xs, &ys).unwrap();
+        assert!(p > 1e-60 && p < 1e-30, "{p:e}");
+        let far: Vec<f64> = (0..300).map(|i| 1000.0 + (i % 3) as f64).collect();
+        let near: Vec<f64> = (0..300).map(|i| (i % 3) as f64).collect();
         assert_eq!(PValue(welch(&far, &near).unwrap().2).stated(), "p < 1e-300");
     }
 

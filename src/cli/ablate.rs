@@ -59,15 +59,22 @@ pub fn ablate_file(file: &ScenarioFile, out: &Path, scale: f64, resume: bool, ex
     };
     let (base, base_results) = run(scaled.clone(), "defaults")?;
     let mut runs: Vec<(String, Campaign, Option<Results>)> = Vec::new();
+    let mut failed = Vec::new();
     for choice in variants(&scaled) {
         let picked = scaled.clone().picking(&Choices(vec![choice]))?;
         let label = choice.to_string();
         // A reading of the report alone reads the defaults' runs again.
-        if choice.reading.stage == Stage::Report {
-            runs.push((label, Campaign::prepare(picked)?, None));
+        let variant = if choice.reading.stage == Stage::Report {
+            Campaign::prepare(picked).map(|c| (c, None))
         } else {
-            let (c, r) = run(picked, &label)?;
-            runs.push((label, c, Some(r)));
+            run(picked, &label).map(|(c, r)| (c, Some(r)))
+        };
+        // A variant that cannot run (e.g. no field in the scene's FDP band under another box
+        // counting) is reported as such; the others still are.
+        match variant {
+            Ok((c, r)) => runs.push((label, c, r)),
+            Err(e @ usar::error::Error::Input(_)) => failed.push((label, e.to_string())),
+            Err(e) => return Err(e),
         }
     }
     let whole = if scale == 1.0 { "the whole scene".to_string() } else { format!("--scale {scale} of the scene") };
@@ -77,8 +84,15 @@ pub fn ablate_file(file: &ScenarioFile, out: &Path, scale: f64, resume: bool, ex
         campaign: c,
         results: r.as_ref().unwrap_or(&base_results),
     }));
+    let mut md = ablation_md(&variants, &whole);
+    if !failed.is_empty() {
+        md.push_str("\n## Variants that could not run\n\n");
+        for (label, why) in &failed {
+            md.push_str(&format!("- `{label}`: {why}\n"));
+        }
+    }
     let path = out.join("ablation.md");
-    write_atomically(&path, ablation_md(&variants, &whole).as_bytes())?;
+    write_atomically(&path, md.as_bytes())?;
     Ok(path)
 }
 

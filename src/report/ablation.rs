@@ -76,6 +76,9 @@ pub fn ablation_md(variants: &[Variant], whole: &str) -> String {
                 if std::ptr::eq(v, base) {
                     return format!("{:.1}", m.mean);
                 }
+                if xs == ys {
+                    return format!("{:.1} (the same runs)", m.mean);
+                }
                 match welch(&xs, &ys) {
                     Some((_, _, p)) => format!("{:.1} (p {})", m.mean, PValue(p)),
                     None => format!("{:.1} (p –)", m.mean),
