@@ -362,6 +362,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             };
             let mut spec = RunSpec { stop, max_steps, battery, trace_every, ..RunSpec::default() };
             memory.apply(&mut spec);
+            readings.choices().check("sim")?;
             readings.choices().apply("sim", &mut spec);
             spec.validate()?;
             let team = Team { algorithm, agents, name: None };

@@ -142,6 +142,10 @@ fn readings_list_as_json_with_every_field() {
     }
     let bad = usar(&["sim", "--size", "20x20", "--reading", "brw-turn=sideways"]);
     assert_eq!(bad.status.code(), Some(2));
+    // A reading that acts only in its scenes is refused elsewhere, naming them.
+    let elsewhere = usar(&["sim", "--size", "20x20", "--reading", "estimate-stop=full-coverage"]);
+    assert_eq!(elsewhere.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&elsewhere.stderr).contains("acts only in sec4_3_2_estimate_params"));
     let sim = usar(&["sim", "--size", "20x20", "--json", "--reading", "brw-turn=no-reversal"]);
     let json: serde_json::Value = serde_json::from_slice(&sim.stdout).unwrap();
     assert_eq!(json["readings"]["brw-turn"], "no-reversal");
