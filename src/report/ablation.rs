@@ -50,6 +50,10 @@ pub fn ablation_md(variants: &[Variant], whole: &str) -> String {
                 // A variant's claims in the defaults' order; matched by name where one is left out.
                 let same = cs.get(i).filter(|x| x.what == c.what).or_else(|| cs.iter().find(|x| x.what == c.what));
                 match same {
+                    // A stated number computed from the fields (Alg 5's prediction) moves with them.
+                    Some(x) if x.dissertation != c.dissertation => {
+                        _ = writeln!(md, "| {} | {} (dissertation's, here: {}) | {} |", v.label, x.ours, x.dissertation, x.difference)
+                    }
                     Some(x) => _ = writeln!(md, "| {} | {} | {} |", v.label, x.ours, x.difference),
                     None => _ = writeln!(md, "| {} | – | – |", v.label),
                 }
