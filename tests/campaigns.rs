@@ -153,7 +153,8 @@ fn report_and_benchmark_fit_read_a_campaign_directory() {
             .filter(|r| r[field_col] == f.index.to_string() && r[team_col] == "brw-2" && !r[found_col].is_empty())
             .map(|r| r[found_col].parse().unwrap())
             .collect();
-        xs.push(1.0 / usar::metrics::benchmark::psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp_2d));
+        // H = 2 − FDP, the default reading `benchmark-h` (SPEC §8).
+        xs.push(1.0 / usar::metrics::benchmark::psd(f.map.free_cells(), f.map.cell_count(), f.complexity.fdp));
         ys.push(found.iter().sum::<f64>() / found.len() as f64);
     }
     let n = xs.len() as f64;

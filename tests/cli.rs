@@ -379,7 +379,8 @@ fn bench_times_runs_that_match_fresh_simulations() {
 /// `usar sim` builds its run from a `RunSpec` as scenarios and the app do; the same flags give,
 /// byte for byte, what they gave when it built its own `RunConfig` (tests/golden/, written by
 /// the binary as it stood then; `sim_edaea_errors.json` rewritten since, when slipping EDAEA
-/// agents began to confirm their visits by their belief, issue 19).
+/// agents began to confirm their visits by their belief, issue 19; the readings a run records
+/// are checked apart, issue 20).
 #[test]
 fn sim_flags_give_the_runs_they_gave_before_the_run_spec() {
     let base = ["sim", "--size", "33x33", "--generators", "2", "--seed", "4", "--stop", "team-done"];
@@ -399,7 +400,16 @@ fn sim_flags_give_the_runs_they_gave_before_the_run_spec() {
         let out = usar(&args);
         assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
         let want = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden").join(golden)).unwrap();
-        assert_eq!(String::from_utf8_lossy(&out.stdout), want, "usar {}", args.join(" "));
+        let mut got = String::from_utf8_lossy(&out.stdout).into_owned();
+        if golden.ends_with(".json") {
+            // The goldens predate the readings a run records (issue 20): every default here.
+            let mut json: serde_json::Value = serde_json::from_str(&got).unwrap();
+            let readings = json.as_object_mut().unwrap().remove("readings").expect("sim --json records its readings");
+            let defaults = usar::scenario::readings::record("sim", &usar::scenario::RunSpec::default());
+            assert_eq!(readings, serde_json::json!(defaults));
+            got = json.to_string() + "\n";
+        }
+        assert_eq!(got, want, "usar {}", args.join(" "));
     }
 }
 
