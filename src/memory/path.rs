@@ -52,8 +52,6 @@ impl PathSearch {
         rng: &mut SimRng,
     ) -> Option<Route> {
         let from = self.start(memory, from);
-        let width = memory.width() as usize;
-        let index = |p: Pos| p.y as usize * width + p.x as usize;
         let mut found: Option<(Pos, u32)> = None;
         let mut ties = 0u32;
         while let Some((p, d)) = self.frontier.pop_front() {
@@ -61,19 +59,12 @@ impl PathSearch {
                 break;
             }
             for k in moves.directions() {
-                let q = p + NEIGHBOURS_8[k];
-                if !memory.contains(q) || self.stamp[index(q)] == self.generation {
-                    continue;
-                }
-                if !moves.corner_ok(k, |j| memory.is_free(p + NEIGHBOURS_8[j])) {
-                    continue;
-                }
+                let Some(q) = self.unreached(memory, p, k, moves) else { continue };
                 let is_goal = goal(q);
                 if !is_goal && !passable(q) {
                     continue;
                 }
-                self.stamp[index(q)] = self.generation;
-                self.came_by[index(q)] = k as u8;
+                self.reach(memory, q, k);
                 if is_goal {
                     ties += 1;
                     let take = match found {
@@ -109,24 +100,15 @@ impl PathSearch {
         rng: &mut SimRng,
     ) -> Option<Route> {
         let from = self.start(memory, from);
-        let width = memory.width() as usize;
-        let index = |p: Pos| p.y as usize * width + p.x as usize;
         self.goals.clear();
         while let Some((p, d)) = self.frontier.pop_front() {
             for k in moves.directions() {
-                let q = p + NEIGHBOURS_8[k];
-                if !memory.contains(q) || self.stamp[index(q)] == self.generation {
-                    continue;
-                }
-                if !moves.corner_ok(k, |j| memory.is_free(p + NEIGHBOURS_8[j])) {
-                    continue;
-                }
+                let Some(q) = self.unreached(memory, p, k, moves) else { continue };
                 let (is_goal, through) = (goal(q), passable(q));
                 if !is_goal && !through {
                     continue;
                 }
-                self.stamp[index(q)] = self.generation;
-                self.came_by[index(q)] = k as u8;
+                self.reach(memory, q, k);
                 if is_goal {
                     self.goals.push((q, d + 1));
                 }
@@ -142,6 +124,23 @@ impl PathSearch {
             None => &self.goals[rng.random_range(0..self.goals.len())],
         };
         Some(self.route(memory, from, target, length))
+    }
+
+    /// The neighbour of `p` in direction `k` the search may step to and has not reached:
+    /// inside memory, its corner checked against known-free memory.
+    #[inline]
+    fn unreached(&self, memory: &MemoryGrid, p: Pos, k: usize, moves: Moves) -> Option<Pos> {
+        let q = p + NEIGHBOURS_8[k];
+        let fresh = memory.contains(q) && self.stamp[q.y as usize * memory.width() as usize + q.x as usize] != self.generation;
+        (fresh && moves.corner_ok(k, |j| memory.is_free(p + NEIGHBOURS_8[j]))).then_some(q)
+    }
+
+    /// The search reached `q` by a step in direction `k`.
+    #[inline]
+    fn reach(&mut self, memory: &MemoryGrid, q: Pos, k: usize) {
+        let i = q.y as usize * memory.width() as usize + q.x as usize;
+        self.stamp[i] = self.generation;
+        self.came_by[i] = k as u8;
     }
 
     /// Readies the scratch for a search of `memory` from `from` (clamped into it), queued.
