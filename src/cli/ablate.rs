@@ -35,11 +35,16 @@ pub struct AblateArgs {
     pub exec: Execution,
 }
 
+/// Whether some reading lists the scene of `file` as one whose claims it can move.
+pub fn listed(file: &ScenarioFile) -> bool {
+    READINGS.iter().any(|r| r.scenes.contains(&file.scenario.name.as_str()))
+}
+
 /// The variants of the scene `scene`: one per alternative of every reading that lists it (or,
 /// for a scene of one's own that none lists, of every reading acting in it).
 fn variants(file: &ScenarioFile) -> Vec<Choice> {
     let scene = file.scenario.name.as_str();
-    let listed = READINGS.iter().any(|r| r.scenes.contains(&scene));
+    let listed = listed(file);
     let readings = READINGS.iter().filter(|r| if listed { r.scenes.contains(&scene) } else { r.acts_in(scene) });
     readings
         .flat_map(|r| (0..r.values.len()).map(move |value| Choice { reading: r, value }))

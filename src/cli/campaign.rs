@@ -131,8 +131,8 @@ fn run_into(args: &RunArgs) -> Result<(Campaign, Results)> {
     run_file(file, args)
 }
 
-/// Runs (or resumes) the campaign of `file` (already loaded; `args.scenario` unused) into
-/// `args.out` and writes its outputs.
+/// Runs (or resumes) the campaign of `file` (already loaded and picked; `args.scenario` and
+/// `args.readings` unused) into `args.out` and writes its outputs.
 pub(super) fn run_file(file: ScenarioFile, args: &RunArgs) -> Result<(Campaign, Results)> {
     let campaign = Campaign::prepare(file)?;
     let shard = args.shard.unwrap_or(Shard::WHOLE);
@@ -200,7 +200,7 @@ pub struct ThesisArgs {
     /// and link each from the report.
     #[arg(long)]
     pub ablate: bool,
-    /// The share of fields (and of runs per field) the ablations keep.
+    /// The share of each field group, of the goal placements and of the runs the ablations keep.
     #[arg(long, default_value_t = 0.25, requires = "ablate")]
     pub ablate_scale: f64,
     #[command(flatten)]
@@ -254,11 +254,6 @@ pub fn validate(path: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Whether some reading can move the claims of the scene of `file`.
-fn ablated(file: &ScenarioFile) -> bool {
-    usar::scenario::readings::READINGS.iter().any(|r| r.scenes.contains(&file.scenario.name.as_str()))
-}
-
 /// The top report's line on the readings: the defaults, or the ones picked.
 fn readings_summary(picks: &Choices) -> String {
     if picks.is_empty() {
@@ -305,7 +300,7 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
             out: out.clone(),
             shard: None,
             resume: args.resume,
-            readings: args.readings.clone(),
+            readings: ReadingArgs::default(), // the file is picked below, scene by scene
             exec: args.exec,
         };
         let done_before = args.resume && out.join("runs.csv").exists();
@@ -331,10 +326,10 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
         let seconds = if done_before { results.wall_seconds } else { t.elapsed().as_secs_f64() };
         total += seconds;
         usar::report::write_report(&campaign, &results, &out)?;
-        if args.ablate && ablated(&campaign.file) {
+        if args.ablate && super::ablate::listed(&campaign.file) {
             drop(_lock);
-            let md = super::ablate::ablate_file(&campaign.file, &out.join("ablation"), args.ablate_scale, args.resume, args.exec)?;
-            ablations.push(format!("- [{stem}]({stem}/ablation/{})", md.file_name().map_or("ablation.md".into(), |n| n.to_string_lossy())));
+            super::ablate::ablate_file(&campaign.file, &out.join("ablation"), args.ablate_scale, args.resume, args.exec)?;
+            ablations.push(format!("- [{stem}]({stem}/ablation/ablation.md)"));
         }
         let _ = writeln!(index, "| `{}` | {} | {:.1} | [{stem}]({stem}/report.md) |", scene.display(), results.runs.len(), seconds);
         let _ = writeln!(timings, "{stem},{},{seconds:.1}", results.runs.len());
