@@ -54,7 +54,7 @@ fn tags_detect_close_and_finish_a_ring_the_memory_walk_just_leaves() {
         assert_eq!(state(&mut tags), AgentState::Finished);
         // Round once exploring, once controlling, once closing (the last cell closes where
         // it stands).
-        assert_eq!(o.steps, 3 * ring_cells as u64 - 1 + 1, "seed {seed}: {} steps", o.steps);
+        assert_eq!(o.steps, 3 * ring_cells as u64, "seed {seed}: {} steps", o.steps);
 
         let mut walk = sim(RING, Algorithm::BrickMortar, params(BmLoopDetection::MemoryWalk, BmMarking::Connectivity), seed);
         let w = walk.run();
@@ -126,7 +126,7 @@ fn generated(size: u32, seed: u64) -> Arc<usar::field::FieldMap> {
     Arc::new(generate(&GeneratorParams { generators: 2, ..GeneratorParams::new(size, size) }, seed).unwrap().field)
 }
 
-/// Single B&M agents on 30 generated fields of 30×30 (Fig 5.4's size) without error, under
+/// Single B&M agents on 12 generated fields of 30×30 (Fig 5.4's size) without error, under
 /// each combination of the readings: fields completely covered, and runs that stopped.
 fn coverage(algorithm: Algorithm, loops: BmLoopDetection, marking: BmMarking) -> (u32, u32) {
     let (mut complete, mut stopped) = (0, 0);

@@ -11,22 +11,18 @@ use usar::field::{CellKind, FieldMap, GeneratorParams, NEIGHBOURS_8, files, gene
 use usar::memory::{ErrorModels, Kidnap, Memories, MemoryMode, Odometry};
 use usar::metrics::RunOutcome;
 use usar::schedule::StopReason;
-use usar::strategy::{Algorithm, BmLoopDetection, BmMarking, EantScatter, EantWeights, HybridFallback, StrategyParams, TreeRandomStep};
+use usar::strategy::{Algorithm, EantScatter, EantWeights, HybridFallback, StrategyParams, TreeRandomStep};
 use usar::{RunConfig, Sim, StopRule};
 
 fn field(size: u32, generators: u32, seed: u64) -> Arc<FieldMap> {
     Arc::new(generate(&GeneratorParams { generators, ..GeneratorParams::new(size, size) }, seed).unwrap().field)
 }
 
-/// usar's former Brick & Mortar readings (memory walk, connectivity marking, ANT once done),
-/// which the tests that name them are about; `tests/brick_mortar.rs` tests the letter's.
-fn todays_bm() -> StrategyParams {
-    StrategyParams {
-        bm_loop_detection: BmLoopDetection::MemoryWalk,
-        bm_marking: BmMarking::Connectivity,
-        hybrid_fallback: HybridFallback::WhenDone,
-        ..Default::default()
-    }
+/// usar's former Hybrid B&M fallback (ANT only once B&M is done), which the tests that use it
+/// were written for; B&M's marking and loop walk are the defaults (SPEC §6), and
+/// `tests/brick_mortar.rs` tests the others.
+fn hybrid_when_done() -> StrategyParams {
+    StrategyParams { hybrid_fallback: HybridFallback::WhenDone, ..Default::default() }
 }
 
 fn config(algorithm: Algorithm, agents: usize, stop: StopRule, max_steps: u64) -> RunConfig {
@@ -105,7 +101,7 @@ proptest! {
     #[test]
     fn brick_and_mortar_alone_covers_every_reachable_cell_and_stops_complete(size in 8u32..40, generators in 1u32..3, seed in 0u64..10_000) {
         let map = field(size, generators, seed);
-        let c = RunConfig { params: todays_bm(), ..config(Algorithm::BrickMortar, 1, StopRule::TeamDone, 1_000_000) };
+        let c = RunConfig { params: hybrid_when_done(), ..config(Algorithm::BrickMortar, 1, StopRule::TeamDone, 1_000_000) };
         let mut sim = Sim::new(map, c, seed).unwrap();
         let o = sim.run();
         prop_assert_eq!(o.stop_reason, Some(StopReason::TeamDone));
@@ -170,7 +166,7 @@ fn teams_of_every_memory_strategy_cover_fields_and_go_home() {
         for memory in [MemoryMode::Own, MemoryMode::Shared] {
             let mut home = 0;
             for f in 0..6 {
-                let mut c = RunConfig { params: todays_bm(), ..config(algorithm, 3, StopRule::TeamDone, 100_000) };
+                let mut c = RunConfig { params: hybrid_when_done(), ..config(algorithm, 3, StopRule::TeamDone, 100_000) };
                 c.memory = memory;
                 // EANT by weights alone (Alg 9's letter) need not complete its memory.
                 c.params.eant_weights = EantWeights::VisitsThenWeights;
@@ -211,7 +207,7 @@ fn completion(algorithm: Algorithm, stop: StopRule, errors: ErrorModels, fields:
     let mut outcomes = Vec::new();
     for f in 0..fields {
         let map = field(30, 2, 1000 + f);
-        let mut c = RunConfig { params: todays_bm(), ..config(algorithm, 1, stop, 60_000) };
+        let mut c = RunConfig { params: hybrid_when_done(), ..config(algorithm, 1, stop, 60_000) };
         c.errors = errors;
         let o = Sim::new(map, c, f).unwrap().run();
         complete += (o.covered_cells == o.reachable_cells) as u64;
@@ -243,7 +239,7 @@ fn hybrid_brick_and_mortar_without_error_is_brick_and_mortar() {
     for seed in 0..10 {
         let map = field(33, 2, 21 + seed);
         let run = |a| {
-            let c = RunConfig { params: todays_bm(), ..config(a, 1, StopRule::TeamDone, 100_000) };
+            let c = RunConfig { params: hybrid_when_done(), ..config(a, 1, StopRule::TeamDone, 100_000) };
             Sim::new(map.clone(), c, seed).unwrap().run()
         };
         assert_eq!(run(Algorithm::BrickMortar), run(Algorithm::HybridBrickMortar), "seed {seed}");
@@ -372,7 +368,8 @@ fn eant_stops_by_itself_when_its_memory_is_complete_and_ant_never_does() {
         // Alg 9 at its word ranks by weight alone and may never complete its memory: the
         // step budget then ends the run.
         let alone = Sim::new(map.clone(), eant_config(EantWeights::WeightsAlone, 2, StopRule::TeamDone, budget), seed).unwrap().run();
-        assert!(alone.steps <= budget && alone.stop_reason.is_some(), "seed {seed}: {:?}", alone.stop_reason);
+        assert_eq!(alone.stop_reason, Some(StopReason::MaxSteps), "seed {seed}: weights alone ended by itself");
+        assert!(alone.covered_cells < alone.reachable_cells, "seed {seed}: weights alone covered the field");
         assert_eq!(eant.covered_cells, eant.reachable_cells);
         let mut ant = Sim::new(map, config(Algorithm::Ant, 2, StopRule::TeamDone, budget), seed).unwrap();
         let o = ant.run();

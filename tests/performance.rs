@@ -77,7 +77,8 @@ fn daea_discovers_far_sooner_than_brw() {
             .collect()
     };
     let nearest = StrategyParams { frontier_goal: usar::strategy::FrontierGoal::Nearest, ..Default::default() };
-    let (oracle, daea, brw) = (found(Algorithm::Oracle, nearest), found(Algorithm::Daea, nearest), found(Algorithm::Brw, nearest));
+    let (oracle, brw) = (found(Algorithm::Oracle, StrategyParams::default()), found(Algorithm::Brw, StrategyParams::default()));
+    let daea = found(Algorithm::Daea, nearest);
     let (mo, md, mb) = (mean(&oracle), mean(&daea), mean(&brw));
     let random = mean(&found(Algorithm::Daea, StrategyParams::default()));
     eprintln!("mean first discovery: Oracle {mo:.1}, DAEA {md:.1} (random goal {random:.1}), BRW {mb:.1}");
@@ -168,7 +169,7 @@ fn edaea_completes_coverage_where_frontier_and_daea_stall() {
 /// short of full coverage (one at 99.6 %) — a known defect, pinned here so that it cannot
 /// grow unseen.
 #[test]
-fn a_slipping_edaea_agent_is_never_done_before_it_has_stood_on_every_cell() {
+fn a_slipping_edaea_agent_is_done_early_only_in_the_pinned_runs() {
     use usar::strategy::{EdaeaSequenceEnd, FrontierGoal};
     let former =
         StrategyParams { frontier_goal: FrontierGoal::Nearest, edaea_sequence_end: EdaeaSequenceEnd::FirstNewCell, ..Default::default() };

@@ -183,8 +183,8 @@ fn the_runs_that_stalled_at_the_cap_now_end() {
         // border: its drifted belief turned its way round at every step.
         ("scenes/fig6_15_tech1_100.ron", 1, key(0, 3, 1), StopReason::TeamDone),
     ];
-    // Each ends before the cap, by the reason it ended with when it was fixed or, where the
-    // readings of issue 21 changed its course, by another of its scene's stops.
+    // Each ends before the cap. `stop` is the reason it ended with when it was fixed, kept for
+    // the message: issue 21's readings changed some of these courses and their stops.
     for (scene, fields, key, stop) in cases {
         let (reason, steps, _) = replay(scene, fields, key, |_| {});
         assert!(reason.is_some_and(|r| r != StopReason::MaxSteps), "{scene} {key:?}: {reason:?} after {steps} steps (was {stop:?})");

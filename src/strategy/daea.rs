@@ -56,7 +56,8 @@ pub struct Daea {
 /// the window allows, unless `params.daea_second_mode` calls for the frontier mode: by
 /// default when no neighbour is unvisited or that reward is −1; under `Penalised` only when
 /// it is −1 (every neighbour penalised); under `OwnReward` when the reward the agent earned
-/// for its latest step, on the cell it stands on, was −1.
+/// for its latest step, on the cell it stands on, was −1. `None` hands over to the second
+/// mode: the frontier walk, or under `MaxPcr` Alg 6's step to the largest P^Cr.
 fn reward_mode(
     a: &mut super::ExplorerItem<'_, '_>,
     perf: &Performance,
@@ -88,7 +89,7 @@ fn reward_mode(
     if to_second_mode(params.daea_second_mode, improves, all_penalised, own) { None } else { choice }
 }
 
-/// Whether DAEA's frontier mode takes over (eq 5.2): `improves`, some neighbour is
+/// Whether DAEA's second mode (the frontier walk, or `MaxPcr`'s step) takes over (eq 5.2): `improves`, some neighbour is
 /// unvisited; `all_penalised`, every neighbour's reward is −1 (or none is open); `own`, the
 /// reward of the agent's latest step.
 fn to_second_mode(trigger: DaeaSecondMode, improves: bool, all_penalised: bool, own: f64) -> bool {

@@ -1,6 +1,6 @@
 //! Extended ANT (§7.1, Alg 9, eq 7.1–7.4): each agent has a default angle from {N, NE, E}
-//! that scatters the team. It first follows that angle, getting round obstacles by Alg 4's
-//! Brownian walk; then every step it weights each free vision segment by an EWMA (λ = 0.7)
+//! that scatters the team. It first follows that angle for NP steps, getting round obstacles
+//! as the reading [`EantScatter`] says; then every step it weights each free vision segment by an EWMA (λ = 0.7)
 //! of how often it chose that segment (eq 7.1), with the segment opposite its default angle
 //! penalised by NP (eq 7.3), and takes the lightest. It stops when its memory frame is
 //! complete.
@@ -55,7 +55,7 @@ impl Eant {
     /// eq 7.4: the EWMA of each free segment's share of the steps; the segment opposite the
     /// default angle counts NP more choices (eq 7.3: W_o, as eq 7.4 and §7.1 have it; Alg 9
     /// lines 11 and 18 swap the labels). Returns the lightest free segment (`weights-alone`)
-    /// or, of the least-visited (`visits`), the lightest. (Alg 9 starts W_min at 1, which
+    /// or, of the least-visited (`visits-then-weights`), the lightest. (Alg 9 starts W_min at 1, which
     /// would leave an agent whose only way out weighs more than 1 standing for ever; we take
     /// the lightest.)
     fn weigh(
@@ -96,18 +96,16 @@ fn decide(params: Res<StrategyParams>, field: Res<Field>, memories: Res<Memories
         if eant.np < params.eant_scatter_steps {
             let k = eant.default_angle;
             let AgentRng { rng, normal } = &mut *a.rng;
-            let k = match params.eant_scatter {
-                // NP counts the steps of the scatter phase; at an obstacle a random free
-                // step of the four (Alg 4 lines 8–10), then angle_p again.
-                EantScatter::DefaultAngle => {
-                    eant.np += 1;
-                    if eight.can_move(window, k) { Some(k) } else { random_open(window, Moves::FOUR, rng, |_| true) }
-                }
-                EantScatter::Brownian => {
-                    eant.np += 1;
-                    if eight.can_move(window, k) {
-                        Some(k)
-                    } else {
+            // NP counts every step of the scatter phase.
+            eant.np += 1;
+            let k = if eight.can_move(window, k) {
+                Some(k)
+            } else {
+                match params.eant_scatter {
+                    // At an obstacle a random free step of the four (Alg 4 lines 8–10), then
+                    // angle_p again.
+                    EantScatter::DefaultAngle => random_open(window, Moves::FOUR, rng, |_| true),
+                    EantScatter::Brownian => {
                         eant.walk.next(|h| window.orthogonal(h as usize).is_open(), normal, rng, rules).map(|h| 2 * h as usize)
                     }
                 }

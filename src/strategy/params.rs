@@ -102,7 +102,7 @@ pub enum EantScatter {
     /// Alg 9 line 37 with Alg 4: θ = angle_p for the scatter's ω = NP × 36 s, i.e. NP steps
     /// (§7.1: "follows the default angle … for a number of predefined steps"; Table 7.1: NP,
     /// the "number of steps that agent follows angle_p"). At an obstacle Alg 4 lines 8–10
-    /// pick a random free cell of the four; the eq 3.1 ω drawn there never plays, for the
+    /// pick a random free cell of the four; no ω of eq 3.1 is drawn there, for the
     /// next step starts from angle_p again (§7.1: "Once the obstacle has been avoided it
     /// continues to follow the default angle"). Every step of the phase counts: counting only
     /// the steps along angle_p would leave an agent whose angle never opens (NE in a 1-wide

@@ -41,7 +41,9 @@ enum Pending {
     Forward { from: Pos, to: Pos },
     /// Back to the parent on top of the stack.
     Back { to: Pos },
-    /// Alg 3 lines 22–25: `stack = x; parent_cell = x'; x = x'`.
+    /// Alg 3 lines 22–25: `stack = x; parent_cell = x'; x = x'`, read as a push (x on top of
+    /// the stack): the stack keeps the way back through every random step, growing by one
+    /// cell per random step, which a run's step cap bounds.
     Random { from: Pos, to: Pos },
 }
 
@@ -155,10 +157,9 @@ fn random_step(a: &mut ExplorerItem<'_, '_>, tree: &mut Tree, memories: &Memorie
         Act::Back => match back_to_parent(tree, here, a) {
             Some(k) => (k, |_, to| Pending::Back { to }),
             None => {
-                // No parent left to go back to (forgotten after a drift): rescan here.
-                if tree.stack.is_empty() {
-                    tree.parent = Some(here);
-                }
+                // The parent is not where memory put it (the pose drifted): it is
+                // forgotten, and the agent rescans here as its own parent.
+                tree.parent = Some(here);
                 return;
             }
         },

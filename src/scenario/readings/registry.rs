@@ -43,15 +43,14 @@ const TESLISMA_SCENES: &[&str] = &[
     "table6_3_6_4_efficiency",
 ];
 
-/// Scenes with a claim on a BRW team, or on EANT, whose scatter walks Brownian segments
-/// under `eant-scatter=brownian`.
+/// Scenes with a claim on a BRW team. (EANT's scatter walks Brownian segments only under
+/// `eant-scatter=brownian`, and an ablation changes one reading at a time.)
 const BRW_SCENES: &[&str] = &[
     "fig3_5_fdp_vs_brw",
     "fig3_5_any_fdp",
     "fig4_2_4_3_psd_regression",
     "fig4_4_oracle_vs_predicted",
     "fig5_1_discovery_33",
-    "fig7_1_multiagent",
     "fig7_2_team_size",
 ];
 
@@ -73,7 +72,6 @@ const EDAEA_SCENES: &[&str] = &[
 /// Scenes with a frontier explorer: DAEA's frontier mode, EDAEA's fallback, the Fillers.
 const FRONTIER_SCENES: &[&str] = &[
     "fig5_1_discovery_33",
-    "fig5_2_reward",
     "fig5_4_odometry_error",
     "sec5_4_2_frontier_reach",
     "fig6_13_tech1_50",
@@ -90,7 +88,6 @@ const FRONTIER_SCENES: &[&str] = &[
 /// Scenes with a Brick & Mortar or Hybrid B&M team.
 const BM_SCENES: &[&str] = &[
     "fig5_1_discovery_33",
-    "fig5_2_reward",
     "fig5_4_odometry_error",
     "sec5_3_bm_completion_with_error",
     "fig7_1_multiagent",
@@ -98,13 +95,12 @@ const BM_SCENES: &[&str] = &[
     "sec8_1_1_pvalues",
 ];
 
-/// Scenes with a Hybrid B&M team.
-const HYBRID_BM_SCENES: &[&str] =
-    &["fig5_4_odometry_error", "sec5_3_bm_completion_with_error", "fig7_1_multiagent", "fig7_2_team_size", "sec8_1_1_pvalues"];
-
 /// Scenes whose memory-based teams run under the 6.6 % odometry error without slip.
 const ODOMETRY_SCENES: &[&str] =
     &["fig5_4_odometry_error", "sec5_3_bm_completion_with_error", "fig7_1_multiagent", "fig7_2_team_size", "sec8_1_1_pvalues"];
+
+/// Scenes with a Hybrid B&M team: the odometry scenes, every one of which has one.
+const HYBRID_BM_SCENES: &[&str] = ODOMETRY_SCENES;
 
 /// TeSLiSMA scenes that spread by Technique 1 (all but Fig 6.14's Technique 2).
 const TECHNIQUE1_SCENES: &[&str] = &[
@@ -123,7 +119,6 @@ const TREE_SCENES: &[&str] = &[
     "fig3_8_tree_ant_brw_oracle",
     "fig4_4_oracle_vs_predicted",
     "fig5_1_discovery_33",
-    "fig5_2_reward",
     "fig5_4_odometry_error",
     "table6_3_6_4_efficiency",
     "fig7_1_multiagent",
@@ -278,7 +273,7 @@ pub static READINGS: &[Reading] = &[
         values: &["no-gain", "penalised", "own-reward", "max-pcr"],
         sections: "§5.2 eq 5.2 (a* = max E[R(s)] if R ≠ −1, max Nr otherwise); §5.2 \"When all eligible cells around the agent have R = −1, the agent moves to a boundary\"; Alg 6 lines 7–16; §5.1 \"we apply a reward function (equ: 5.1) after each time step\"",
         rationale: "no-gain (SPEC §6): frontier mode when no neighbour improves U or every reward is −1; penalised, the text's words: only when every eligible neighbour has R = −1; own-reward: when the agent's latest step earned −1; the mode's action is a frontier walk in these three (eq 5.2's max Nr read as §5.2's walk to a boundary); max-pcr is Alg 6 at its word: at all R = −1 a step to the neighbour of largest P^Cr, no frontier mode. The default stays SPEC §6's, which fixes this reading",
-        scenes: &["fig5_1_discovery_33", "fig5_2_reward"],
+        scenes: &["fig5_1_discovery_33"],
         stage: Stage::Run,
         only_in: None,
         get: |s| Some(s.params.daea_second_mode as usize),

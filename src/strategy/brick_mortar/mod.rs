@@ -90,7 +90,7 @@ fn decide(
         }
         marks.wall = bricked;
         // A hybrid walled in on every side takes ANT's step at once (§2.3.1, §5.4.4).
-        let walled_in = NEIGHBOURS_4.iter().all(|&d| Some(here + d) == bricked || !memory.is_accessible(here + d));
+        let walled_in = NEIGHBOURS_4.iter().all(|&d| !memory.is_accessible(here + d));
         let ant_now = bm.hybrid && when_trapped && walled_in && !memory.is_complete();
         // 2. Navigation: an unexplored neighbour, the most walled-in first.
         let unexplored_next = |k: usize| {

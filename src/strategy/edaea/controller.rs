@@ -159,11 +159,11 @@ impl Situation<'_> {
         let mut ahead = [None; 8];
         for k in self.moves.directions().filter(|&k| self.moves.can_move(self.window, k)) {
             let (lambda, threshold) = self.evidence(k);
-            let improves = match self.gate {
+            let eligible = match self.gate {
                 EdaeaRewardGate::Lambda => true,
                 EdaeaRewardGate::LambdaAndNewGround => self.is_new(self.here + NEIGHBOURS_8[k]),
             };
-            if improves && lambda <= threshold && self.ties.offer(&mut best, -self.value(&near, k, &mut ahead), rng) {
+            if eligible && lambda <= threshold && self.ties.offer(&mut best, -self.value(&near, k, &mut ahead), rng) {
                 reward_choice = Some(k);
             }
         }

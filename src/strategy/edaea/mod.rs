@@ -236,14 +236,13 @@ fn decide(
             Choice::Information { .. } if e.seeking >= params.frontier_timeout => Choice::Frontier,
             c => c,
         };
-        let beside_new = situation.beside_new();
         let before = e.mode;
         let here = a.believed.0;
         let k = match choice {
             Choice::Reward(k) => {
                 // The episode reached its frontier if it ends beside new ground (always so
                 // when the reward mode asks for new ground, `EdaeaRewardGate`).
-                e.reached += (before == EdaeaMode::Information && beside_new) as u32;
+                e.reached += (before == EdaeaMode::Information && situation.beside_new()) as u32;
                 e.mode = EdaeaMode::Reward;
                 e.seeking = 0;
                 Some(k)
