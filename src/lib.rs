@@ -20,6 +20,7 @@ pub mod memory;
 pub mod metrics;
 pub mod mother;
 pub mod performance;
+pub mod picture;
 pub mod report;
 pub mod rng;
 pub mod run;

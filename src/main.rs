@@ -3,7 +3,6 @@
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::sync::Arc;
 
 use clap::{Parser, Subcommand};
 
@@ -29,10 +28,8 @@ use serde_json::json;
 use usar::campaign::{Campaign, Progress, RunPlan, Shard};
 use usar::error::{Error, Result};
 use usar::field::{Complexity, FieldMap, GeneratorParams, GeneratorStop, files, generate};
-use usar::memory::{Kidnap, MemoryMode, Odometry};
 use usar::metrics::RunOutcome;
-use usar::rng::{derive_seed, stream};
-use usar::scenario::{RunSpec, ScenarioFile, Team};
+use usar::scenario::ScenarioFile;
 use usar::strategy::Algorithm;
 use usar::{Sim, StopRule};
 
@@ -109,46 +106,20 @@ enum Command {
     },
     /// Run one simulation and print its metrics.
     Sim {
-        /// A field file (.ron, .png, .map); otherwise one is generated with --size.
-        #[arg(long, conflicts_with = "size", required_unless_present = "size")]
-        field: Option<PathBuf>,
-        /// Generate a field of this size (e.g. 33x33) from the seed.
-        #[arg(long, value_parser = parse_size)]
-        size: Option<(u32, u32)>,
-        /// Victims of the generated field (default 1; a field file brings its own).
-        #[arg(long)]
-        victims: Option<u32>,
-        /// Generator agents of the generated field (default 1).
-        #[arg(long)]
-        generators: Option<u32>,
-        /// Exploration strategy.
-        #[arg(long, default_value = "brw", value_parser = parse_algorithm)]
-        algorithm: Algorithm,
-        #[arg(long, default_value_t = 3)]
-        agents: u32,
-        #[arg(long, default_value_t = 0)]
-        seed: u64,
-        /// first-victim, all-victims, coverage[=F], team-done or max-steps.
-        #[arg(long, default_value = "first-victim", value_parser = parse_stop)]
-        stop: StopRule,
-        #[arg(long, default_value_t = 1_000_000)]
-        max_steps: u64,
-        /// Step budget per agent (battery).
-        #[arg(long)]
-        battery: Option<u32>,
+        #[command(flatten)]
+        setup: cli::sim::SimSetup,
         /// Sample coverage every N steps into `coverage_trace` (JSON).
         #[arg(long)]
         trace_every: Option<u32>,
-        #[command(flatten)]
-        memory: MemoryArgs,
         /// After the run, write the team's memories, merged, as a ROS map_server map (.yaml + .pgm).
         #[arg(long, value_name = "YAML")]
         memory_map: Option<PathBuf>,
-        #[command(flatten)]
-        readings: cli::readings::ReadingArgs,
         #[arg(long)]
         json: bool,
     },
+    /// Draw one run as an animated GIF or APNG (or one step of it as a PNG), with TeSLiSMA's
+    /// chain, the Fillers' frames, Pebbles and the mother's map as overlays; no window needed.
+    Animate(cli::animate::AnimateArgs),
     /// Run a scenario's campaign and write runs.csv, summary.csv, manifest.json and more into DIR:
     /// in parallel, resumable (--resume), or one shard of it (--shard I/N).
     Run(cli::campaign::RunArgs),
@@ -195,37 +166,6 @@ fn parse_generator_stop(s: &str) -> std::result::Result<GeneratorStop, String> {
         "all-victims" => Ok(GeneratorStop::AllVictims),
         "first-victim" => Ok(GeneratorStop::FirstVictim),
         _ => Err(format!("'{s}': use all-victims or first-victim")),
-    }
-}
-
-/// Memory and error-model options of `usar sim` (SPEC §5); they act on memory-based strategies.
-#[derive(clap::Args, Debug)]
-struct MemoryArgs {
-    /// Periodic odometry error: every N steps a random frontier cell is recorded as visited
-    /// (§5.4.4; 15 is the dissertation's "6.6 %").
-    #[arg(long, value_name = "EVERY")]
-    odometry: Option<u32>,
-    /// Actuation slip: probability of deviating to each side of an intended move (§5.4: 0.15).
-    #[arg(long, value_name = "P")]
-    slip: Option<f64>,
-    /// Kidnap agent 0 at this step: it loses its last 10 records (§5.7).
-    #[arg(long, value_name = "STEP")]
-    kidnap: Option<u64>,
-    /// One memory shared by the team instead of one per agent.
-    #[arg(long)]
-    shared_memory: bool,
-    /// Moves of ANT, Oracle, Frontier and the walk home: 4 or 8.
-    #[arg(long, default_value_t = 8)]
-    neighbourhood: u8,
-}
-
-impl MemoryArgs {
-    fn apply(&self, spec: &mut RunSpec) {
-        spec.odometry = self.odometry.map(|every| Odometry::Periodic { every });
-        spec.slip = self.slip;
-        spec.kidnap = self.kidnap.map(|step| Kidnap { step, agent: 0, records: 10, draw: None });
-        spec.memory = if self.shared_memory { MemoryMode::Shared } else { MemoryMode::Own };
-        spec.params.neighbourhood = self.neighbourhood;
     }
 }
 
@@ -331,46 +271,10 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             }
             Ok(())
         }
-        Some(Command::Sim {
-            field,
-            size,
-            victims,
-            generators,
-            algorithm,
-            agents,
-            seed,
-            stop,
-            max_steps,
-            battery,
-            trace_every,
-            memory,
-            memory_map,
-            readings,
-            json,
-        }) => {
-            if field.is_some() && (victims.is_some() || generators.is_some()) {
-                return Err(Error::input("--victims and --generators shape a generated field (--size); a field file brings its own"));
-            }
-            let map = match (field, size) {
-                (Some(path), _) => files::load(&path)?,
-                (None, Some((w, h))) => {
-                    let (victims, generators) = (victims.unwrap_or(1), generators.unwrap_or(1));
-                    let params = GeneratorParams { victims, generators, ..GeneratorParams::new(w, h) };
-                    generate(&params, derive_seed(seed, &[stream::FIELD]))?.field
-                }
-                (None, None) => unreachable!("clap requires --field or --size"),
-            };
-            let mut spec = RunSpec { stop, max_steps, battery, trace_every, ..RunSpec::default() };
-            memory.apply(&mut spec);
-            readings.choices().check("sim")?;
-            readings.choices().apply("sim", &mut spec);
-            spec.validate()?;
-            let team = Team { algorithm, agents, name: None };
-            usar::limits::at_most("--agents", agents as u64, usar::limits::MAX_AGENTS)?;
-            usar::limits::product("--agents x cells:", &[agents as u64, map.kinds().len() as u64], usar::limits::MAX_AGENT_CELLS)?;
-            let config = spec.run_config(&team);
+        Some(Command::Sim { setup, trace_every, memory_map, json }) => {
+            let cli::sim::Setup { map, spec, team, config } = setup.build("sim", trace_every)?;
+            let (algorithm, agents, seed) = (team.algorithm, team.agents, setup.seed);
             let complexity = Complexity::of_with(&map, spec.readings.edge_boxes);
-            let map = Arc::new(map);
             if let Some(path) = &memory_map
                 && files::FieldFormat::of_path(path)? != files::FieldFormat::Ros
             {
@@ -391,6 +295,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
             }
             Ok(())
         }
+        Some(Command::Animate(args)) => cli::animate::animate(&args),
         Some(Command::Run(args)) => cli::campaign::run(&args),
         Some(Command::Merge(args)) => cli::campaign::merge(&args),
         Some(Command::Report(args)) => cli::campaign::report(&args),

@@ -6,7 +6,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 /// Bottom first. The binary (`main.rs`, `cli/`) stands above them all.
-const LAYERS: [&str; 18] = [
+const LAYERS: [&str; 19] = [
     "error",
     "limits",
     "rng",
@@ -21,6 +21,7 @@ const LAYERS: [&str; 18] = [
     "strategy",
     "metrics",
     "run",
+    "picture",
     "scenario",
     "campaign",
     "report",

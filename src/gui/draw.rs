@@ -14,6 +14,7 @@ use super::panel::PANEL_WIDTH;
 use crate::agent::{Agent, Led};
 use crate::field::{CellKind, Discovered, Field, Pos, Victim};
 use crate::memory::{Memories, MemorySlot, OCCUPIED, UNKNOWN};
+use crate::picture::palette::{BELIEVED_RUBBLE, EXPLORED, MOTHER, OBSTACLE, UNEXPLORED, VICTIM, VICTIM_FOUND, dim, heat, led_colour};
 
 /// The sprite showing the field texture.
 #[derive(Component)]
@@ -23,30 +24,11 @@ pub struct FieldView;
 #[derive(Component)]
 pub struct MotherView;
 
-const OBSTACLE: [u8; 4] = [48, 48, 52, 255];
-const UNEXPLORED: [u8; 4] = [255, 255, 255, 255];
-const EXPLORED: [u8; 4] = [178, 178, 178, 255];
-const VICTIM: [u8; 4] = [230, 30, 30, 255];
-const VICTIM_FOUND: [u8; 4] = [120, 10, 10, 255];
-
-/// The colour an agent shows: its LED (Table 6.1), or orange while its strategy uses none.
-pub fn led_colour(led: Led) -> [u8; 4] {
-    match led {
-        Led::Red => [255, 40, 40, 255],
-        Led::Green => [40, 200, 60, 255],
-        Led::Yellow => [250, 220, 40, 255],
-        Led::Blue => [50, 90, 255, 255],
-        Led::Purple => [160, 60, 200, 255],
-        Led::White => [250, 250, 250, 255],
-        Led::Off => [255, 140, 0, 255],
-    }
-}
-
 pub fn setup(mut commands: Commands, mut images: ResMut<Assets<Image>>, live: Res<Live>) {
     commands.spawn(Camera2d);
     let image = images.add(field_image(&live));
     commands.spawn((FieldView, Sprite::from_image(image), Transform::default()));
-    commands.spawn((MotherView, Sprite::from_color(Color::srgb(0.65, 0.2, 0.75), Vec2::ONE), Transform::default()));
+    commands.spawn((MotherView, Sprite::from_color(Color::srgb_u8(MOTHER[0], MOTHER[1], MOTHER[2]), Vec2::ONE), Transform::default()));
 }
 
 fn field_image(live: &Live) -> Image {
@@ -151,15 +133,15 @@ fn cell_colours(live: &mut Live) -> Vec<u8> {
                 // The selected agent's memory: unknown dimmed, believed rubble tinted blue.
                 let o = m.occupancy(p);
                 if o == UNKNOWN {
-                    colour = colour.map(|c| c / 3);
+                    colour = dim(colour);
                 } else if o == OCCUPIED && map.kind(p) == Some(CellKind::Free) {
-                    colour = [90, 110, 230, 255];
+                    colour = BELIEVED_RUBBLE;
                 }
             }
             if let Some(global) = &merged {
                 match global.belief(p) {
-                    None => colour = colour.map(|c| c / 3),
-                    Some(false) if map.kind(p) == Some(CellKind::Free) => colour = [90, 110, 230, 255],
+                    None => colour = dim(colour),
+                    Some(false) if map.kind(p) == Some(CellKind::Free) => colour = BELIEVED_RUBBLE,
                     _ => {}
                 }
             }
@@ -173,12 +155,6 @@ fn cell_colours(live: &mut Live) -> Vec<u8> {
         }
     }
     pixels
-}
-
-/// Visit counts as a heat map, pale yellow to deep red.
-fn heat(t: f32) -> [u8; 4] {
-    let t = t.clamp(0.0, 1.0).sqrt();
-    [255, (235.0 * (1.0 - t) + 20.0) as u8, (150.0 * (1.0 - t)) as u8, 255]
 }
 
 /// A click on the field selects the agent on that cell (or clears the selection).

@@ -1,0 +1,114 @@
+//! The options that set up one run — its field, team, error models, stop and readings —
+//! shared by `usar sim` and `usar animate`.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use usar::error::{Error, Result};
+use usar::field::{FieldMap, GeneratorParams, files, generate};
+use usar::memory::{Kidnap, MemoryMode, Odometry};
+use usar::rng::{derive_seed, stream};
+use usar::scenario::{RunSpec, Team};
+use usar::strategy::Algorithm;
+use usar::{RunConfig, StopRule};
+
+use crate::{parse_algorithm, parse_size, parse_stop};
+
+/// One run: a field file or a generated field, a team, its error models, stop and readings.
+#[derive(clap::Args, Debug)]
+pub struct SimSetup {
+    /// A field file (.ron, .png, .map); otherwise one is generated with --size.
+    #[arg(long, conflicts_with = "size")]
+    pub field: Option<PathBuf>,
+    /// Generate a field of this size (e.g. 33x33) from the seed.
+    #[arg(long, value_parser = parse_size)]
+    pub size: Option<(u32, u32)>,
+    /// Victims of the generated field (default 1; a field file brings its own).
+    #[arg(long)]
+    pub victims: Option<u32>,
+    /// Generator agents of the generated field (default 1).
+    #[arg(long)]
+    pub generators: Option<u32>,
+    /// Exploration strategy.
+    #[arg(long, default_value = "brw", value_parser = parse_algorithm)]
+    pub algorithm: Algorithm,
+    #[arg(long, default_value_t = 3)]
+    pub agents: u32,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// first-victim, all-victims, coverage[=F], team-done or max-steps.
+    #[arg(long, default_value = "first-victim", value_parser = parse_stop)]
+    pub stop: StopRule,
+    #[arg(long, default_value_t = 1_000_000)]
+    pub max_steps: u64,
+    /// Step budget per agent (battery).
+    #[arg(long)]
+    pub battery: Option<u32>,
+    #[command(flatten)]
+    pub memory: MemoryArgs,
+    #[command(flatten)]
+    pub readings: super::readings::ReadingArgs,
+}
+
+/// Memory and error-model options (SPEC §5); they act on memory-based strategies.
+#[derive(clap::Args, Debug)]
+pub struct MemoryArgs {
+    /// Periodic odometry error: every N steps a random frontier cell is recorded as visited
+    /// (§5.4.4; 15 is the dissertation's "6.6 %").
+    #[arg(long, value_name = "EVERY")]
+    odometry: Option<u32>,
+    /// Actuation slip: probability of deviating to each side of an intended move (§5.4: 0.15).
+    #[arg(long, value_name = "P")]
+    slip: Option<f64>,
+    /// Kidnap agent 0 at this step: it loses its last 10 records (§5.7).
+    #[arg(long, value_name = "STEP")]
+    kidnap: Option<u64>,
+    /// One memory shared by the team instead of one per agent.
+    #[arg(long)]
+    shared_memory: bool,
+    /// Moves of ANT, Oracle, Frontier and the walk home: 4 or 8.
+    #[arg(long, default_value_t = 8)]
+    neighbourhood: u8,
+}
+
+/// A run set up: its field, the spec it runs under, its team and the world's configuration.
+pub struct Setup {
+    pub map: Arc<FieldMap>,
+    pub spec: RunSpec,
+    pub team: Team,
+    pub config: RunConfig,
+}
+
+impl SimSetup {
+    /// Loads or generates the field and checks the run's options; `command` names the
+    /// command in messages about readings, `trace_every` samples coverage into the outcome.
+    pub fn build(&self, command: &str, trace_every: Option<u32>) -> Result<Setup> {
+        if self.field.is_some() && (self.victims.is_some() || self.generators.is_some()) {
+            return Err(Error::input("--victims and --generators shape a generated field (--size); a field file brings its own"));
+        }
+        let map = match (&self.field, self.size) {
+            (Some(path), _) => files::load(path)?,
+            (None, Some((w, h))) => {
+                let (victims, generators) = (self.victims.unwrap_or(1), self.generators.unwrap_or(1));
+                let params = GeneratorParams { victims, generators, ..GeneratorParams::new(w, h) };
+                generate(&params, derive_seed(self.seed, &[stream::FIELD]))?.field
+            }
+            (None, None) => return Err(Error::input("a field is needed: --field FILE or --size WxH")),
+        };
+        let mut spec = RunSpec { stop: self.stop, max_steps: self.max_steps, battery: self.battery, trace_every, ..RunSpec::default() };
+        let m = &self.memory;
+        spec.odometry = m.odometry.map(|every| Odometry::Periodic { every });
+        spec.slip = m.slip;
+        spec.kidnap = m.kidnap.map(|step| Kidnap { step, agent: 0, records: 10, draw: None });
+        spec.memory = if m.shared_memory { MemoryMode::Shared } else { MemoryMode::Own };
+        spec.params.neighbourhood = m.neighbourhood;
+        self.readings.choices().check(command)?;
+        self.readings.choices().apply(command, &mut spec);
+        spec.validate()?;
+        let team = Team { algorithm: self.algorithm, agents: self.agents, name: None };
+        usar::limits::at_most("--agents", self.agents as u64, usar::limits::MAX_AGENTS)?;
+        usar::limits::product("--agents x cells:", &[self.agents as u64, map.kinds().len() as u64], usar::limits::MAX_AGENT_CELLS)?;
+        let config = spec.run_config(&team);
+        Ok(Setup { map: Arc::new(map), spec, team, config })
+    }
+}
