@@ -27,19 +27,29 @@ impl View<'_> {
 
     /// Mean of a metric over team `t`'s runs, restricted to field group `group` if given.
     fn mean(&self, t: usize, group: Option<usize>, f: impl Fn(&RunOutcome) -> Option<f64>) -> Option<f64> {
-        let xs: Vec<f64> = self
+        self.measured(t, group, f).map(|m| m.mean)
+    }
+
+    /// The mean of a metric over the runs of team `t` that reached it, and how many did.
+    fn measured(&self, t: usize, group: Option<usize>, f: impl Fn(&RunOutcome) -> Option<f64>) -> Option<Measured> {
+        let runs: Vec<&RunOutcome> = self
             .results
             .runs
             .iter()
             .filter(|r| r.key.team == t && group.is_none_or(|g| self.campaign.fields[r.key.field].group == g))
-            .filter_map(|r| f(&r.outcome))
+            .map(|r| &r.outcome)
             .collect();
-        Summary::of(&xs).map(|s| s.mean)
+        let xs: Vec<f64> = runs.iter().filter_map(|o| f(o)).collect();
+        Summary::of(&xs).map(|s| Measured { mean: s.mean, reached: xs.len(), runs: runs.len() })
     }
 
     /// Mean discovery of the first team of `a`.
     fn discovery(&self, a: Algorithm) -> Option<f64> {
-        self.mean(self.team(a)?, None, |o| Metric::Discovery.of(o))
+        self.discovered(a).map(|m| m.mean)
+    }
+
+    fn discovered(&self, a: Algorithm) -> Option<Measured> {
+        self.measured(self.team(a)?, None, |o| Metric::Discovery.of(o))
     }
 
     fn correlation(&self, a: Algorithm, against: &str) -> Option<(f64, f64)> {
@@ -47,15 +57,16 @@ impl View<'_> {
         self.campaign.correlations(self.results).into_iter().find(|c| c.team == t && c.against == against).map(|c| (c.r, c.p))
     }
 
-    /// The team with the lowest mean discovery among all but the Oracle.
-    fn fastest_explorer(&self) -> Option<(String, f64)> {
+    /// The team with the lowest mean discovery among all but the Oracle, with how many of
+    /// its runs found a victim.
+    fn fastest_explorer(&self) -> Option<(String, Measured)> {
         let teams = &self.campaign.file.scenario.teams;
         teams
             .iter()
             .enumerate()
             .filter(|(_, t)| t.algorithm != Algorithm::Oracle)
-            .filter_map(|(i, t)| self.mean(i, None, |o| Metric::Discovery.of(o)).map(|m| (t.label(), m)))
-            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .filter_map(|(i, t)| self.measured(i, None, |o| Metric::Discovery.of(o)).map(|m| (t.label(), m)))
+            .min_by(|a, b| a.1.mean.total_cmp(&b.1.mean))
     }
 
     /// Our side of `spec`, in the order the report lists it.
@@ -101,16 +112,18 @@ impl View<'_> {
     }
 
     fn fastest_is(&self, what: &str, stated: &str, a: Algorithm) -> Option<Claim> {
-        let (team, mean) = self.fastest_explorer()?;
-        let theirs = self.discovery(a).unwrap_or(f64::NAN);
-        let difference = if team.starts_with(a.name()) { "as stated".into() } else { format!("{stated}: {theirs:.1}") };
-        Some(claim(what, stated, format!("{team} ({mean:.1} steps)"), difference))
+        let (team, m) = self.fastest_explorer()?;
+        let theirs = self.discovered(a).map_or("–".into(), |t| t.steps());
+        let difference = if team.starts_with(a.name()) { "as stated".into() } else { format!("{stated}: {theirs}") };
+        Some(claim(what, stated, format!("{team} ({})", m.steps()), difference))
     }
 
     fn fastest_against(&self, what: &str, stated: &str, a: Algorithm, name: &str) -> Option<Claim> {
-        let (team, mean) = self.fastest_explorer()?;
-        let t = self.discovery(a).unwrap_or(f64::NAN);
-        Some(claim(what, stated, format!("{team} at {mean:.1} steps; {name} {t:.1}"), format!("{name} {:.2} × the fastest", t / mean)))
+        let (team, m) = self.fastest_explorer()?;
+        let t = self.discovered(a);
+        let theirs = t.map_or("–".into(), |t| t.steps());
+        let ratio = t.map_or(f64::NAN, |t| t.mean) / m.mean;
+        Some(claim(what, stated, format!("{team} at {}; {name} {theirs}", m.steps()), format!("{name} {ratio:.2} × the fastest")))
     }
 
     fn close_to(&self, what: &str, stated: &str, a: Algorithm, b: Algorithm, of: &str) -> Option<Claim> {
@@ -131,8 +144,9 @@ impl View<'_> {
         (b, b_name): (Algorithm, &str),
         b_short: &str,
     ) -> Option<Claim> {
-        let (x, y) = (self.discovery(a)?, self.discovery(b)?);
-        Some(claim(what, stated, format!("{a_name} {x:.1}, {b_name} {y:.1} steps"), format!("{a_name} {:.2} × {b_short}'s time", x / y)))
+        let (x, y) = (self.discovered(a)?, self.discovered(b)?);
+        let ours = format!("{a_name} {}, {b_name} {}", x.steps(), y.steps());
+        Some(claim(what, stated, ours, format!("{a_name} {:.2} × {b_short}'s time", x.mean / y.mean)))
     }
 
     fn together(&self, specs: &[ClaimSpec]) -> Vec<Claim> {
@@ -237,9 +251,14 @@ impl View<'_> {
     }
 
     fn team_size(&self, what: &str, stated: &str, a: Algorithm, small: u32, large: u32, metric: Metric) -> Option<Claim> {
-        let at = |n| self.mean(self.team_of(a, n)?, None, |o| metric.of(o));
+        let at = |n| self.measured(self.team_of(a, n)?, None, |o| metric.of(o));
         let (s, l) = (at(small)?, at(large)?);
-        Some(claim(what, stated, format!("{s:.1} and {l:.1} steps"), format!("{large} agents: {:.2} × the time of {small}", l / s)))
+        let ours = if s.reached == s.runs && l.reached == l.runs {
+            format!("{:.1} and {:.1} steps", s.mean, l.mean)
+        } else {
+            format!("{} and {}", s.steps(), l.steps())
+        };
+        Some(claim(what, stated, ours, format!("{large} agents: {:.2} × the time of {small}", l.mean / s.mean)))
     }
 
     fn welch_per_group(&self, a: &str, a_short: &str, b: &str, stated_p: &[&str], section: &str) -> Vec<Claim> {
@@ -300,6 +319,26 @@ impl View<'_> {
             out.push(claim(&format!("P-bar with n = {n}"), &stated_p, format!("{:.3}", e.p_bar), format!("{:+.3}", e.p_bar - p_bar)));
         }
         out
+    }
+}
+
+/// A mean over the runs that reached what it measures (a victim found, a coverage level).
+#[derive(Debug, Clone, Copy)]
+struct Measured {
+    mean: f64,
+    reached: usize,
+    runs: usize,
+}
+
+impl Measured {
+    /// The mean in steps, and, where some runs never reached it, how many did: a mean over
+    /// a few lucky runs must not read as a team's time.
+    fn steps(self) -> String {
+        if self.reached == self.runs {
+            format!("{:.1} steps", self.mean)
+        } else {
+            format!("{:.1} steps in {} of {} runs", self.mean, self.reached, self.runs)
+        }
     }
 }
 

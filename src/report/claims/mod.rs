@@ -115,8 +115,13 @@ mod tests {
         };
         let got = v.evaluate(&pair);
         assert_eq!(got.len(), 1);
-        assert_eq!(got[0].ours, "EDAEA 40.0, Hybrid B&M 10.0 steps");
+        assert_eq!(got[0].ours, "EDAEA 40.0 steps, Hybrid B&M 10.0 steps");
         assert_eq!(got[0].difference, "EDAEA 4.00 × Hybrid's time");
+        // A mean over the runs that found the victim says how many did.
+        let (same, mut short) = self::campaign();
+        short.runs[0].outcome.first_discovery_step = None;
+        let v_short = View { campaign: &same, results: &short };
+        assert_eq!(v_short.evaluate(&pair)[0].ours, "EDAEA 43.3 steps in 3 of 4 runs, Hybrid B&M 10.0 steps");
         let share = ClaimSpec::Share {
             what: "covering",
             stated: "17 %",
@@ -128,7 +133,7 @@ mod tests {
         assert_eq!((got[0].ours.as_str(), got[0].difference.as_str()), ("25.0 %", "+8.0 points"));
         let fastest = ClaimSpec::FastestIs { what: "fastest", stated: "B&M", algorithm: Algorithm::BrickMortar };
         let got = v.evaluate(&fastest);
-        assert_eq!((got[0].ours.as_str(), got[0].difference.as_str()), ("hybrid-brick-mortar-1 (10.0 steps)", "B&M: NaN"));
+        assert_eq!((got[0].ours.as_str(), got[0].difference.as_str()), ("hybrid-brick-mortar-1 (10.0 steps)", "B&M: –"));
         let teams = ClaimSpec::OneAgainstTeams {
             what: "teams",
             stated: "",
@@ -229,7 +234,7 @@ mod tests {
         let (campaign, results) = four_teams();
         let v = View { campaign: &campaign, results: &results };
         let fastest = ClaimSpec::FastestAgainst { what: "", stated: "", algorithm: Algorithm::Brw, name: "BRW" };
-        assert_eq!(one(&v, &fastest), pair("ant-3 at 35.0 steps; BRW 125.5", "BRW 3.59 × the fastest"), "125.5 / 35 = 3.586");
+        assert_eq!(one(&v, &fastest), pair("ant-3 at 35.0 steps; BRW 125.5 steps", "BRW 3.59 × the fastest"), "125.5 / 35 = 3.586");
         let faster =
             ClaimSpec::FasterThan { what: "", stated: "", a: Algorithm::Ant, b: Algorithm::Brw, of: "BRW's time", difference: "see Welch" };
         assert_eq!(one(&v, &faster), pair("0.558 × BRW's time", "see Welch"), "the first ANT team: 70 / 125.5");
