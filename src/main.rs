@@ -63,6 +63,10 @@ enum Command {
         /// step, however fast the machine draws).
         #[arg(long)]
         steps: Option<u64>,
+        /// Overlays on at the start: all, none, or a comma list of chain, frames, pebbles,
+        /// mother, visits (the panel switches them).
+        #[arg(long, default_value = "none")]
+        overlays: String,
         #[command(flatten)]
         readings: cli::readings::ReadingArgs,
     },
@@ -224,10 +228,17 @@ fn dispatch(command: Option<Command>) -> Result<()> {
     match command {
         None => default_command(),
         #[cfg(feature = "gui")]
-        Some(Command::Gui { scenario, screenshot, frames, play, steps, readings }) => {
+        Some(Command::Gui { scenario, screenshot, frames, play, steps, overlays, readings }) => {
             let file = quickstart_or(scenario.as_deref())?.picking(&readings.choices())?;
+            let overlays = overlays.parse()?;
             check_display()?;
-            let options = usar::gui::GuiOptions { screenshot: screenshot.zip(frames), play, steps: steps.unwrap_or(0) };
+            let options = usar::gui::GuiOptions {
+                screenshot: screenshot.zip(frames),
+                play,
+                steps: steps.unwrap_or(0),
+                overlays,
+                scene: Some(file.path.clone()),
+            };
             usar::gui::run(usar::gui::Settings::from_scenario(&file), options)
         }
         Some(Command::Import(args)) => cli::maps::import(&args),
@@ -316,7 +327,8 @@ fn default_command() -> Result<()> {
     #[cfg(feature = "gui")]
     if std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some() {
         let file = quickstart_or(None)?;
-        return usar::gui::run(usar::gui::Settings::from_scenario(&file), Default::default());
+        let options = usar::gui::GuiOptions { scene: Some(file.path.clone()), ..Default::default() };
+        return usar::gui::run(usar::gui::Settings::from_scenario(&file), options);
     }
     quickstart()
 }

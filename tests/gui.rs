@@ -53,3 +53,50 @@ fn the_app_draws_the_field_an_agent_and_the_side_panel() {
     assert_ne!(fill, [30, 30, 36], "the panel is not the window's clear colour");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `usar gui … --overlays`: on a TeSLiSMA team of 12 at step 240 (the README's animation:
+/// its chain on the wall, Fillers in their frames), each overlay's colour is in the field
+/// only with the overlay on — the chain's magenta links and the Head's dark-red ring, the
+/// Fillers' teal frame borders, the mother's dimmed undecided cells.
+#[test]
+fn each_overlay_shows_in_the_window_only_when_it_is_on() {
+    use usar::picture::palette::{CHAIN_LINK, FILLER_FRAME, HEAD_RING, UNEXPLORED, dim};
+    let dir = std::env::temp_dir().join(format!("usar-gui-overlays-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("teslisma.ron");
+    std::fs::write(
+        &scene,
+        "Scenario(name: \"teslisma\", seed: 2, fields: [Generate(size: (50, 50), count: 1, victims: 1, generators: 2)], \
+         runs: 1, teams: [Team(algorithm: Teslisma, agents: 12)], stop: MaxSteps, max_steps: 600)",
+    )
+    .unwrap();
+    let shot = |overlays: &str| {
+        let path = dir.join(format!("{}.png", overlays.replace(',', "-")));
+        let out = Command::new("xvfb-run")
+            .args(["-a", "-s", "-screen 0 1280x800x24"])
+            .arg(env!("CARGO_BIN_EXE_usar"))
+            .arg("gui")
+            .arg(&scene)
+            .args(["--steps", "240", "--frames", "10", "--overlays", overlays, "--screenshot"])
+            .arg(&path)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .expect("xvfb-run is installed");
+        assert!(out.status.success(), "{overlays}: {}", String::from_utf8_lossy(&out.stderr));
+        // Above the status bar, whose anti-aliased text has greys of every shade.
+        let img = image::open(&path).expect("a screenshot").to_rgb8();
+        image::imageops::crop_imm(&img, 0, 0, img.width(), img.height() - 40).to_image()
+    };
+    let rgb = |c: [u8; 4]| [c[0], c[1], c[2]];
+    let (none, all) = (shot("none"), shot("chain,frames,mother"));
+    let panel_end = 330;
+    let w = all.width();
+    for (what, colour) in
+        [("chain links", CHAIN_LINK), ("the Head's ring", HEAD_RING), ("frames", FILLER_FRAME), ("undecided cells", dim(UNEXPLORED))]
+    {
+        let (off, on) = (count(&none, panel_end, w, rgb(colour)), count(&all, panel_end, w, rgb(colour)));
+        assert_eq!(off, 0, "{what}: {colour:?} in the field with no overlay");
+        assert!(on > 20, "{what}: only {on} px of {colour:?} with the overlays on");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -1,7 +1,8 @@
 //! The field as the dissertation draws it: obstacles dark, unexplored pathways white, explored
 //! grey, victims red (darker once found), agents in their LED colours, the mother beside the
-//! entrance. One texture of a pixel per cell, rewritten each frame: 100×100 cells are 10 000
-//! pixels, far cheaper than a sprite per cell.
+//! entrance, and the overlays chosen in the panel — drawn on the CPU by `crate::picture`, as
+//! `usar animate` draws it, into one texture of a few pixels per cell rewritten each frame
+//! (100×100 cells at 8 pixels are 640 000 pixels, far cheaper than a sprite per cell).
 
 use bevy::asset::RenderAssetUsages;
 use bevy::image::ImageSampler;
@@ -11,10 +12,13 @@ use bevy::window::PrimaryWindow;
 
 use super::live::Live;
 use super::panel::PANEL_WIDTH;
-use crate::agent::{Agent, Led};
-use crate::field::{CellKind, Discovered, Field, Pos, Victim};
+use crate::agent::Agent;
+use crate::field::{CellKind, Field, Pos};
 use crate::memory::{Memories, MemorySlot, OCCUPIED, UNKNOWN};
-use crate::picture::palette::{BELIEVED_RUBBLE, EXPLORED, MOTHER, OBSTACLE, UNEXPLORED, VICTIM, VICTIM_FOUND, dim, heat, led_colour};
+use crate::picture::palette::{BELIEVED_RUBBLE, MOTHER, Rgba, UNEXPLORED, dim};
+
+/// The selected agent.
+const SELECTED: Rgba = [0, 220, 255, 255];
 
 /// The sprite showing the field texture.
 #[derive(Component)]
@@ -33,8 +37,9 @@ pub fn setup(mut commands: Commands, mut images: ResMut<Assets<Image>>, live: Re
 
 fn field_image(live: &Live) -> Image {
     let (w, h) = (live.map.width(), live.map.height());
+    let s = texture_scale(w, h);
     let mut image = Image::new_fill(
-        Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+        Extent3d { width: w * s, height: h * s, depth_or_array_layers: 1 },
         TextureDimension::D2,
         &UNEXPLORED,
         TextureFormat::Rgba8UnormSrgb,
@@ -57,10 +62,11 @@ pub fn draw(
 ) {
     let Ok((mut sprite, mut transform)) = view.single_mut() else { return };
     let (w, h) = (live.map.width(), live.map.height());
-    if images.get(&sprite.image).is_none_or(|i| i.width() != w || i.height() != h) {
+    let s = texture_scale(w, h);
+    if images.get(&sprite.image).is_none_or(|i| i.width() != w * s || i.height() != h * s) {
         sprite.image = images.add(field_image(&live));
     }
-    let pixels = cell_colours(&mut live);
+    let pixels = field_pixels(&mut live);
     if let Some(mut image) = images.get_mut(&sprite.image)
         && let Some(data) = image.data.as_mut()
     {
@@ -98,63 +104,42 @@ pub fn cell_at(window: &Window, w: u32, h: u32, world: Vec2) -> Pos {
     ((world - origin) / cell).floor().as_ivec2()
 }
 
-fn cell_colours(live: &mut Live) -> Vec<u8> {
+/// Pixels per cell side of the field texture: enough for the overlays' lines and frames,
+/// within about 800 pixels a side.
+pub fn texture_scale(w: u32, h: u32) -> u32 {
+    (800 / w.max(h)).clamp(1, 8)
+}
+
+/// The field as `usar animate` draws it (`crate::picture`), with the selected agent in cyan
+/// and, if asked, its memory over the field.
+fn field_pixels(live: &mut Live) -> Vec<u8> {
     let map = live.map.clone();
-    let (w, h) = (map.width() as i32, map.height() as i32);
     let world = live.sim.world_mut();
-    let found: Vec<(Pos, bool)> = world.query::<(&Victim, &Discovered)>().iter(world).map(|(v, d)| (v.pos, d.0.is_some())).collect();
-    let leds: Vec<(u16, Led, Entity)> = world.query::<(Entity, &Agent, &Led)>().iter(world).map(|(e, a, l)| (a.id, *l, e)).collect();
+    let selected = live.selected;
+    let memory = live
+        .memory_overlay
+        .then(|| {
+            let e = world.query::<(Entity, &Agent)>().iter(world).find(|(_, a)| Some(a.id) == selected)?.0;
+            let slot = world.get::<MemorySlot>(e)?;
+            world.get_resource::<Memories>()?.0.get(slot.0).cloned()
+        })
+        .flatten();
     let field = world.resource::<Field>();
-    let max_visits = (0..map.cell_count()).map(|i| field.visits(map.pos(i))).max().unwrap_or(1).max(1);
-    let memory = live.memory_overlay.then(|| {
-        let e = leds.iter().find(|(id, _, _)| Some(*id) == live.selected)?.2;
-        let slot = world.get::<MemorySlot>(e)?;
-        world.get_resource::<Memories>()?.0.get(slot.0).cloned()
-    });
-    let memory = memory.flatten();
-    // The team's merged memory is the mother's eq 6.6 map (§6.2.5).
-    let merged = live.merged_overlay.then(|| crate::mother::team_map(world)).flatten();
-    let mut pixels = vec![0u8; (w * h * 4) as usize];
-    for y in 0..h {
-        for x in 0..w {
-            let p = IVec2::new(x, y);
-            let code = field.code(p);
-            let mut colour = match map.kind(p) {
-                Some(CellKind::Obstacle) => OBSTACLE,
-                Some(CellKind::Victim) => {
-                    let seen = found.iter().any(|&(v, f)| f && (p - v).cmpge(IVec2::ZERO).all() && (p - v).cmple(IVec2::ONE).all());
-                    if seen { VICTIM_FOUND } else { VICTIM }
-                }
-                _ if live.heat_map && field.visits(p) > 0 => heat(field.visits(p) as f32 / max_visits as f32),
-                _ if field.visits(p) > 0 => EXPLORED,
-                _ => UNEXPLORED,
-            };
-            if let Some(m) = &memory {
-                // The selected agent's memory: unknown dimmed, believed rubble tinted blue.
-                let o = m.occupancy(p);
-                if o == UNKNOWN {
-                    colour = dim(colour);
-                } else if o == OCCUPIED && map.kind(p) == Some(CellKind::Free) {
-                    colour = BELIEVED_RUBBLE;
-                }
-            }
-            if let Some(global) = &merged {
-                match global.belief(p) {
-                    None => colour = dim(colour),
-                    Some(false) if map.kind(p) == Some(CellKind::Free) => colour = BELIEVED_RUBBLE,
-                    _ => {}
-                }
-            }
-            if let Some(id) = code.agent_id() {
-                let led = leds.iter().find(|(a, _, _)| *a == id).map_or(Led::Off, |l| l.1);
-                colour = if Some(id) == live.selected { [0, 220, 255, 255] } else { led_colour(led) };
-            }
-            // Textures list rows from the top: the north edge first.
-            let i = (((h - 1 - y) * w + x) * 4) as usize;
-            pixels[i..i + 4].copy_from_slice(&colour);
+    let occupants: Vec<Option<u16>> = (0..map.cell_count()).map(|i| field.code(map.pos(i)).agent_id()).collect();
+    let tint = |p: Pos, colour| {
+        let i = map.index(p).expect("a cell of the field");
+        if let Some(id) = occupants[i] {
+            return if Some(id) == selected { SELECTED } else { colour };
         }
-    }
-    pixels
+        match &memory {
+            // The selected agent's memory: unknown dimmed, believed rubble tinted blue.
+            Some(m) if m.occupancy(p) == UNKNOWN => dim(colour),
+            Some(m) if m.occupancy(p) == OCCUPIED && map.kind(p) == Some(CellKind::Free) => BELIEVED_RUBBLE,
+            _ => colour,
+        }
+    };
+    let scale = texture_scale(map.width(), map.height());
+    crate::picture::paint_with(world, &map, &live.overlays, scale, tint).into_raw()
 }
 
 /// A click on the field selects the agent on that cell (or clears the selection).

@@ -11,6 +11,7 @@ use crate::error::Result;
 use crate::field::{FieldMap, GeneratorParams, files, generate};
 use crate::metrics::RunMetrics;
 use crate::performance::Performance;
+use crate::picture::Overlays;
 use crate::rng::{derive_seed, stream};
 use crate::run::{RunConfig, Sim};
 use crate::scenario::{FieldSource, RunSpec, Scenario, ScenarioFile, Team};
@@ -120,10 +121,13 @@ pub struct Live {
     pub speed: Option<f32>,
     pub trace: Vec<Sample>,
     pub selected: Option<u16>,
-    pub heat_map: bool,
+    /// What is drawn over the field: TeSLiSMA's chain, the Fillers' frames, Pebbles, the
+    /// mother's eq 6.6 map (the team's memories merged where nobody reports to her), visits.
+    pub overlays: Overlays,
+    /// The selected agent's memory: unknown cells dimmed, believed rubble tinted.
     pub memory_overlay: bool,
-    /// What the team's memories know together (the mother's map until she merges reports).
-    pub merged_overlay: bool,
+    /// The scene file the run came from, if any (the panel's scene box shows it).
+    pub scene: Option<PathBuf>,
     /// The last error (bad settings, a file that did not load), shown in the panel.
     pub message: Option<String>,
     owed: f32,
@@ -141,9 +145,9 @@ impl Live {
             speed: Some(30.0),
             trace: Vec::new(),
             selected: None,
-            heat_map: false,
+            overlays: Overlays::default(),
             memory_overlay: false,
-            merged_overlay: false,
+            scene: None,
             message: None,
             owed: 0.0,
         };
@@ -156,8 +160,9 @@ impl Live {
     pub fn rebuild(&mut self) {
         match Live::new(self.settings.clone()) {
             Ok(mut fresh) => {
-                (fresh.speed, fresh.heat_map, fresh.memory_overlay, fresh.merged_overlay) =
-                    (self.speed, self.heat_map, self.memory_overlay, self.merged_overlay);
+                (fresh.speed, fresh.memory_overlay) = (self.speed, self.memory_overlay);
+                fresh.overlays = std::mem::take(&mut self.overlays);
+                fresh.scene = self.scene.take();
                 *self = fresh;
             }
             Err(e) => self.message = Some(e.to_string()),

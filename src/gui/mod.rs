@@ -26,6 +26,10 @@ pub struct GuiOptions {
     pub play: bool,
     /// Steps played before the first frame.
     pub steps: u64,
+    /// The overlays on at the start (`--overlays`).
+    pub overlays: crate::picture::Overlays,
+    /// The scene file the settings came from.
+    pub scene: Option<PathBuf>,
 }
 
 /// Opens the app on `settings`; returns when the window closes (or the screenshot is saved).
@@ -35,6 +39,8 @@ pub fn run(settings: Settings, options: GuiOptions) -> Result<()> {
         live.step();
     }
     live.playing = options.play;
+    live.overlays = options.overlays;
+    live.scene = options.scene;
     let mut app = App::new();
     app.add_plugins(DefaultPlugins.set(WindowPlugin {
         primary_window: Some(Window {

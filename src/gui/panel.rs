@@ -15,10 +15,12 @@ use crate::memory::{MemoryMode, Odometry};
 use crate::metrics::StopRule;
 use crate::metrics::{RunMetrics, STEP_SECONDS};
 use crate::performance::Performance;
+use crate::picture::{Overlay, palette};
 use crate::scenario::ScenarioFile;
 use crate::strategy::Algorithm;
 use crate::strategy::daea::Daea;
 use crate::strategy::edaea::Edaea;
+use crate::strategy::teslisma::Role;
 
 /// Width of the side panel in logical pixels.
 pub const PANEL_WIDTH: f32 = 330.0;
@@ -84,7 +86,8 @@ fn scenario_section(ui: &mut Ui, live: &mut Live) {
             .unwrap_or_default();
         let mut scenes = scenes;
         scenes.sort();
-        egui::ComboBox::from_label("scene").selected_text("open a scene…").show_ui(ui, |ui| {
+        let open = live.scene.as_ref().and_then(|p| p.file_stem()).map_or("a generated field".into(), |s| s.to_string_lossy().into_owned());
+        egui::ComboBox::from_label("scene").selected_text(open).show_ui(ui, |ui| {
             for path in &scenes {
                 let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
                 if ui.selectable_label(false, name).clicked() {
@@ -93,7 +96,8 @@ fn scenario_section(ui: &mut Ui, live: &mut Live) {
             }
         });
         let id = ui.id().with("path");
-        let mut path: String = ui.data_mut(|d| d.get_temp::<String>(id).unwrap_or_else(|| "scenes/quickstart.ron".into()));
+        let shown = live.scene.as_ref().map_or("scenes/quickstart.ron".into(), |p| p.display().to_string());
+        let mut path: String = ui.data_mut(|d| d.get_temp::<String>(id).unwrap_or(shown));
         ui.horizontal(|ui| {
             ui.text_edit_singleline(&mut path);
         });
@@ -123,6 +127,7 @@ fn open_scenario(live: &mut Live, path: &std::path::Path) {
         Ok(file) => {
             live.settings = super::live::Settings::from_scenario(&file);
             live.rebuild();
+            live.scene = Some(path.to_path_buf());
         }
         Err(e) => live.message = Some(e.to_string()),
     }
@@ -275,10 +280,48 @@ fn run_section(ui: &mut Ui, live: &mut Live) {
 
 fn overlay_section(ui: &mut Ui, live: &mut Live) {
     egui::CollapsingHeader::new("Overlays").default_open(false).show(ui, |ui| {
-        ui.checkbox(&mut live.heat_map, "visit heat map");
+        for (overlay, label) in [
+            (Overlay::Chain, "TeSLiSMA's chains (links, the Head ringed)"),
+            (Overlay::Frames, "Fillers' local frames"),
+            (Overlay::Pebbles, "Pebbles"),
+            (Overlay::Mother, "the mother's map (eq 6.6)"),
+            (Overlay::Visits, "visit heat map"),
+        ] {
+            let mut on = live.overlays.has(overlay);
+            if ui.checkbox(&mut on, label).changed() {
+                live.overlays.0.retain(|&o| o != overlay);
+                if on {
+                    live.overlays.0.push(overlay);
+                }
+            }
+        }
         ui.checkbox(&mut live.memory_overlay, "selected agent's memory");
-        ui.checkbox(&mut live.merged_overlay, "the team's merged memory");
+        if live.settings.team.algorithm == Algorithm::Teslisma {
+            ui.label("roles (Table 6.1 LEDs):");
+            for role in [Role::Head, Role::Follower, Role::Tail, Role::Lost, Role::Idle, Role::Filler, Role::Pebble] {
+                ui.horizontal(|ui| {
+                    let [r, g, b, _] = palette::led_colour(role.led());
+                    let (rect, _) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
+                    ui.painter().rect_filled(rect, 0.0, egui::Color32::from_rgb(r, g, b));
+                    ui.label(role_name(role));
+                });
+            }
+        }
     });
+}
+
+fn role_name(role: Role) -> &'static str {
+    match role {
+        Role::Head => "Head",
+        Role::Follower => "Follower",
+        Role::Tail => "Tail (and joining)",
+        Role::Lost => "Lost (and reversing)",
+        Role::Idle => "Idle",
+        Role::Filler => "Filler",
+        Role::Pebble => "Pebble",
+        Role::Joining => "Joining",
+        Role::Reversing => "Reversing",
+    }
 }
 
 fn inspector(ui: &mut Ui, live: &mut Live) {
@@ -332,18 +375,26 @@ fn inspector(ui: &mut Ui, live: &mut Live) {
     });
 }
 
+/// The charts zoom only on purpose — Ctrl and the wheel, or a drag of the box with the
+/// right button — and the wheel alone scrolls the panel over them; a double click or the
+/// reset button fits them to the data again.
 fn charts(ui: &mut Ui, live: &Live) {
     egui::CollapsingHeader::new("Charts").default_open(true).show(ui, |ui| {
+        let reset = ui.button("reset the charts' axes").clicked();
+        let plot = |name: &str, height: f32| {
+            let plot = Plot::new(name.to_owned()).height(height).allow_scroll(false).include_y(0.0);
+            if reset { plot.reset() } else { plot }
+        };
         let coverage: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.coverage]).collect();
         ui.label("coverage % over steps");
-        Plot::new("coverage").height(110.0).include_y(0.0).include_y(100.0).show(ui, |p| p.line(Line::new("coverage %", coverage)));
+        plot("coverage", 110.0).include_y(100.0).show(ui, |p| p.line(Line::new("coverage %", coverage)));
         let victims: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.victims_found as f64]).collect();
         ui.label("victims found over steps");
-        Plot::new("victims").height(90.0).include_y(0.0).show(ui, |p| p.line(Line::new("victims", victims)));
+        plot("victims", 90.0).show(ui, |p| p.line(Line::new("victims", victims)));
         let u: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.effectiveness]).collect();
         let r: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.reward_per_step]).collect();
         ui.label("team mean U (eq 4.9) and reward per step (eq 5.1)");
-        Plot::new("effectiveness").height(90.0).include_y(0.0).include_y(1.0).show(ui, |p| {
+        plot("effectiveness", 90.0).include_y(1.0).show(ui, |p| {
             p.line(Line::new("U", u));
             p.line(Line::new("reward/step", r));
         });

@@ -123,8 +123,18 @@ pub fn cell_colours(world: &mut World, map: &FieldMap, overlays: &Overlays) -> V
 
 /// One frame: every cell a `scale` × `scale` square, north up, with the overlays drawn.
 pub fn paint(world: &mut World, map: &FieldMap, overlays: &Overlays, scale: u32) -> RgbaImage {
+    paint_with(world, map, overlays, scale, |_, c| c)
+}
+
+/// [`paint`], each cell's colour passed through `tint` before the overlays are drawn (the
+/// app marks the selected agent and its memory so).
+pub fn paint_with(world: &mut World, map: &FieldMap, overlays: &Overlays, scale: u32, tint: impl Fn(Pos, Colour) -> Colour) -> RgbaImage {
     let (w, h) = (map.width(), map.height());
-    let cells = cell_colours(world, map, overlays);
+    let cells: Vec<Colour> = cell_colours(world, map, overlays)
+        .into_iter()
+        .enumerate()
+        .map(|(i, c)| tint(IVec2::new((i as u32 % w) as i32, (i as u32 / w) as i32), c))
+        .collect();
     let mut img = RgbaImage::from_fn(w * scale, h * scale, |px, py| {
         let (x, y) = (px / scale, h - 1 - py / scale);
         Rgba(cells[(y * w + x) as usize])
