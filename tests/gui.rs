@@ -100,3 +100,30 @@ fn each_overlay_shows_in_the_window_only_when_it_is_on() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A scenario with two teams opens side by side: TeSLiSMA and Hybrid B&M on the same field,
+/// each half of the field area drawn, the status bar naming the second team.
+#[test]
+fn a_scenario_with_two_teams_opens_side_by_side() {
+    let dir = std::env::temp_dir().join(format!("usar-gui-sides-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let shot = dir.join("sides.png");
+    let out = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1280x800x24"])
+        .arg(env!("CARGO_BIN_EXE_usar"))
+        .args(["gui", "scenes/teslisma_vs_hybrid.ron", "--steps", "150", "--frames", "10", "--screenshot"])
+        .arg(&shot)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("xvfb-run is installed");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let img = image::open(&shot).expect("a screenshot").to_rgb8();
+    let (w, panel_end) = (img.width(), 330);
+    let middle = (panel_end + w) / 2;
+    let left = count(&img, panel_end, middle - 4, [48, 48, 52]);
+    let right = count(&img, middle + 4, w, [48, 48, 52]);
+    assert!(left > 5_000 && right > 5_000, "rubble in both views: {left} and {right} px");
+    // The same field: each view's rubble within a few per cent of the other's.
+    assert!(left.abs_diff(right) * 20 < left, "the same field twice: {left} against {right} px");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -20,19 +20,22 @@ use crate::picture::palette::{BELIEVED_RUBBLE, MOTHER, Rgba, UNEXPLORED, dim};
 /// The selected agent.
 const SELECTED: Rgba = [0, 220, 255, 255];
 
-/// The sprite showing the field texture.
+/// The sprite showing a team's field texture: 0 the first team, 1 the second beside it.
 #[derive(Component)]
-pub struct FieldView;
+pub struct FieldView(pub usize);
 
-/// The mother's marker, outside the entrance.
+/// The mother's marker outside the entrance, in view 0 or 1.
 #[derive(Component)]
-pub struct MotherView;
+pub struct MotherView(pub usize);
 
 pub fn setup(mut commands: Commands, mut images: ResMut<Assets<Image>>, live: Res<Live>) {
     commands.spawn(Camera2d);
-    let image = images.add(field_image(&live));
-    commands.spawn((FieldView, Sprite::from_image(image), Transform::default()));
-    commands.spawn((MotherView, Sprite::from_color(Color::srgb_u8(MOTHER[0], MOTHER[1], MOTHER[2]), Vec2::ONE), Transform::default()));
+    for view in 0..2 {
+        let image = images.add(field_image(&live));
+        commands.spawn((FieldView(view), Sprite::from_image(image), Transform::default()));
+        let mother = Sprite::from_color(Color::srgb_u8(MOTHER[0], MOTHER[1], MOTHER[2]), Vec2::ONE);
+        commands.spawn((MotherView(view), mother, Transform::default()));
+    }
 }
 
 fn field_image(live: &Live) -> Image {
@@ -49,59 +52,79 @@ fn field_image(live: &Live) -> Image {
     image
 }
 
-type SpriteAt = (&'static mut Sprite, &'static mut Transform);
+type SpriteAt = (&'static mut Sprite, &'static mut Transform, &'static mut Visibility);
 
-/// Rewrites the texture from the run's state and fits the field into the window beside the
-/// panel.
+/// Rewrites the textures from the runs' state and fits the fields into the window beside
+/// the panel: one view, or the second team's beside the first.
 pub fn draw(
     mut live: ResMut<Live>,
     mut images: ResMut<Assets<Image>>,
-    mut view: Query<SpriteAt, (With<FieldView>, Without<MotherView>)>,
-    mut mother: Query<SpriteAt, (With<MotherView>, Without<FieldView>)>,
+    mut views: Query<(&FieldView, SpriteAt), Without<MotherView>>,
+    mut mothers: Query<(&MotherView, SpriteAt), Without<FieldView>>,
     window: Single<&Window, With<PrimaryWindow>>,
 ) {
-    let Ok((mut sprite, mut transform)) = view.single_mut() else { return };
     let (w, h) = (live.map.width(), live.map.height());
     let s = texture_scale(w, h);
-    if images.get(&sprite.image).is_none_or(|i| i.width() != w * s || i.height() != h * s) {
-        sprite.image = images.add(field_image(&live));
+    let count = if live.rival.is_some() { 2 } else { 1 };
+    let layout = Layout::of(&window, w, h, count);
+    for (FieldView(view), (mut sprite, mut transform, mut visibility)) in &mut views {
+        *visibility = if *view < count { Visibility::Visible } else { Visibility::Hidden };
+        if *view >= count {
+            continue;
+        }
+        if images.get(&sprite.image).is_none_or(|i| i.width() != w * s || i.height() != h * s) {
+            sprite.image = images.add(field_image(&live));
+        }
+        let pixels = if *view == 0 { field_pixels(&mut live) } else { rival_pixels(&mut live) };
+        if let Some(mut image) = images.get_mut(&sprite.image)
+            && let Some(data) = image.data.as_mut()
+        {
+            data.copy_from_slice(&pixels);
+        }
+        sprite.custom_size = Some(Vec2::new(w as f32 * layout.cell, h as f32 * layout.cell));
+        transform.translation = layout.centres[*view].extend(0.0);
     }
-    let pixels = field_pixels(&mut live);
-    if let Some(mut image) = images.get_mut(&sprite.image)
-        && let Some(data) = image.data.as_mut()
-    {
-        data.copy_from_slice(&pixels);
-    }
-    let cell = cell_size(&window, w, h);
-    sprite.custom_size = Some(Vec2::new(w as f32 * cell, h as f32 * cell));
-    transform.translation = Vec3::new(PANEL_WIDTH / 2.0, 12.0, 0.0);
-    if let Ok((mut m, mut t)) = mother.single_mut() {
-        m.custom_size = Some(Vec2::splat(cell * 0.9));
-        let entrance = live.map.entrance();
-        let at = cell_centre(&window, w, h, entrance - IVec2::new(1, 0));
-        t.translation = at.extend(1.0);
+    for (MotherView(view), (mut m, mut t, mut visibility)) in &mut mothers {
+        *visibility = if *view < count { Visibility::Visible } else { Visibility::Hidden };
+        m.custom_size = Some(Vec2::splat(layout.cell * 0.9));
+        t.translation = layout.cell_centre(*view, w, h, live.map.entrance() - IVec2::new(1, 0)).extend(1.0);
     }
 }
 
-/// Side of a cell in logical pixels so the field fits beside the panel, above the status bar.
-pub fn cell_size(window: &Window, w: u32, h: u32) -> f32 {
-    let free_w = (window.width() - PANEL_WIDTH - 40.0).max(50.0);
-    let free_h = (window.height() - 70.0).max(50.0);
-    (free_w / w as f32).min(free_h / h as f32)
+/// Where the field views go, right of the panel and above the status bar: one, or two side
+/// by side with a gap.
+pub struct Layout {
+    /// Side of a cell in logical pixels.
+    pub cell: f32,
+    /// Each view's centre in world coordinates.
+    pub centres: [Vec2; 2],
 }
 
-/// Where a cell's centre is in world coordinates.
-pub fn cell_centre(window: &Window, w: u32, h: u32, p: Pos) -> Vec2 {
-    let cell = cell_size(window, w, h);
-    let origin = Vec2::new(PANEL_WIDTH / 2.0 - w as f32 * cell / 2.0, 12.0 - h as f32 * cell / 2.0);
-    origin + (p.as_vec2() + Vec2::splat(0.5)) * cell
-}
+impl Layout {
+    pub fn of(window: &Window, w: u32, h: u32, views: usize) -> Self {
+        const GAP: f32 = 16.0;
+        let n = views.max(1) as f32;
+        let free_w = (window.width() - PANEL_WIDTH - 40.0).max(50.0);
+        let free_h = (window.height() - 70.0).max(50.0);
+        let cell = ((free_w - GAP * (n - 1.0)) / n / w as f32).min(free_h / h as f32);
+        let middle = Vec2::new(PANEL_WIDTH / 2.0, 12.0);
+        let apart = if views > 1 { (w as f32 * cell + GAP) / 2.0 } else { 0.0 };
+        Self { cell, centres: [middle - Vec2::new(apart, 0.0), middle + Vec2::new(apart, 0.0)] }
+    }
 
-/// The cell under a world position.
-pub fn cell_at(window: &Window, w: u32, h: u32, world: Vec2) -> Pos {
-    let cell = cell_size(window, w, h);
-    let origin = Vec2::new(PANEL_WIDTH / 2.0 - w as f32 * cell / 2.0, 12.0 - h as f32 * cell / 2.0);
-    ((world - origin) / cell).floor().as_ivec2()
+    fn origin(&self, view: usize, w: u32, h: u32) -> Vec2 {
+        self.centres[view] - Vec2::new(w as f32, h as f32) * self.cell / 2.0
+    }
+
+    /// Where a cell's centre is in world coordinates, in `view`.
+    pub fn cell_centre(&self, view: usize, w: u32, h: u32, p: Pos) -> Vec2 {
+        self.origin(view, w, h) + (p.as_vec2() + Vec2::splat(0.5)) * self.cell
+    }
+
+    /// The cell of `view` under a world position.
+    pub fn cell_at(&self, view: usize, w: u32, h: u32, world: Vec2) -> Pos {
+        ((world - self.origin(view, w, h)) / self.cell).floor().as_ivec2()
+    }
 }
 
 /// Pixels per cell side of the field texture: enough for the overlays' lines and frames,
@@ -142,6 +165,13 @@ fn field_pixels(live: &mut Live) -> Vec<u8> {
     crate::picture::paint_with(world, &map, &live.overlays, scale, tint).into_raw()
 }
 
+/// The second team's field, with the same overlays.
+fn rival_pixels(live: &mut Live) -> Vec<u8> {
+    let map = live.map.clone();
+    let Some(rival) = &mut live.rival else { return Vec::new() };
+    crate::picture::paint(rival.sim.world_mut(), &map, &live.overlays, texture_scale(map.width(), map.height())).into_raw()
+}
+
 /// A click on the field selects the agent on that cell (or clears the selection).
 pub fn select(
     buttons: Res<ButtonInput<MouseButton>>,
@@ -156,7 +186,8 @@ pub fn select(
     let Some(cursor) = window.cursor_position() else { return };
     let (camera, at) = *camera;
     let Ok(world) = camera.viewport_to_world_2d(at, cursor) else { return };
-    let p = cell_at(&window, live.map.width(), live.map.height(), world);
+    let (w, h) = (live.map.width(), live.map.height());
+    let p = Layout::of(&window, w, h, if live.rival.is_some() { 2 } else { 1 }).cell_at(0, w, h, world);
     let selected = live.sim.world().resource::<Field>().occupant(p);
     live.selected = selected;
 }

@@ -30,6 +30,9 @@ pub struct Settings {
     pub field_file: Option<PathBuf>,
     pub seed: u64,
     pub team: Team,
+    /// A second team on the same field with the same seed, stepped in lockstep beside the
+    /// first (a scenario's second team).
+    pub rival: Option<Team>,
     pub spec: RunSpec,
 }
 
@@ -43,6 +46,7 @@ impl Default for Settings {
             field_file: None,
             seed: 0,
             team: Team { algorithm: Algorithm::Brw, agents: 3, name: None },
+            rival: None,
             spec: RunSpec::default(),
         }
     }
@@ -56,6 +60,7 @@ impl Settings {
         if let Some(team) = s.teams.first() {
             settings.team = team.clone();
         }
+        settings.rival = s.teams.get(1).cloned();
         match s.fields.first() {
             Some(FieldSource::Generate { size, victims, generators, fdp_band, .. }) => {
                 (settings.size, settings.victims, settings.generators, settings.fdp_band) = (*size, *victims, *generators, *fdp_band);
@@ -76,7 +81,7 @@ impl Settings {
             description: "Saved from the usar desktop app".into(),
             seed: self.seed,
             spec: self.spec,
-            ..Scenario::new("from-the-app", vec![field], vec![self.team.clone()])
+            ..Scenario::new("from-the-app", vec![field], std::iter::once(&self.team).chain(&self.rival).cloned().collect())
         }
     }
 
@@ -96,6 +101,11 @@ impl Settings {
     pub fn config(&self) -> RunConfig {
         self.spec.run_config(&self.team)
     }
+
+    /// The second team's configuration, if there is one.
+    pub fn rival_config(&self) -> Option<RunConfig> {
+        self.rival.as_ref().map(|team| self.spec.run_config(team))
+    }
 }
 
 /// One point of the live charts.
@@ -110,12 +120,19 @@ pub struct Sample {
     pub reward_per_step: f64,
 }
 
+/// The second team's run, beside the first: same field, same seed, stepped with it.
+pub struct Rival {
+    pub sim: Sim,
+    pub trace: Vec<Sample>,
+}
+
 /// The run in the window.
 #[derive(Resource)]
 pub struct Live {
     pub settings: Settings,
     pub map: Arc<FieldMap>,
     pub sim: Sim,
+    pub rival: Option<Rival>,
     pub playing: bool,
     /// Steps per second; `None`: as fast as the frame allows.
     pub speed: Option<f32>,
@@ -137,10 +154,15 @@ impl Live {
     pub fn new(settings: Settings) -> Result<Self> {
         let map = Arc::new(settings.field()?);
         let sim = Sim::new(map.clone(), settings.config(), settings.seed)?;
+        let rival = match settings.rival_config() {
+            Some(config) => Some(Rival { sim: Sim::new(map.clone(), config, settings.seed)?, trace: Vec::new() }),
+            None => None,
+        };
         let mut live = Self {
             settings,
             map,
             sim,
+            rival,
             playing: false,
             speed: Some(30.0),
             trace: Vec::new(),
@@ -173,25 +195,44 @@ impl Live {
     pub fn reset(&mut self) {
         self.sim.reset(self.settings.seed);
         self.trace.clear();
+        if let Some(rival) = &mut self.rival {
+            rival.sim.reset(self.settings.seed);
+            rival.trace.clear();
+        }
         self.selected = None;
         self.sample();
     }
 
+    /// One step of each team still running, in lockstep.
     pub fn step(&mut self) {
         if self.sim.stopped().is_none() {
             self.sim.step();
             let step = self.sim.steps();
             // Keep the traces a few thousand points long, however long the run.
             if step.is_multiple_of((step / 2000).max(1)) {
-                self.sample();
+                self.trace.push(sample(&mut self.sim, &self.map));
             }
         }
+        if let Some(rival) = &mut self.rival
+            && rival.sim.stopped().is_none()
+        {
+            rival.sim.step();
+            let step = rival.sim.steps();
+            if step.is_multiple_of((step / 2000).max(1)) {
+                rival.trace.push(sample(&mut rival.sim, &self.map));
+            }
+        }
+    }
+
+    /// Whether every team on screen has stopped.
+    pub fn stopped(&self) -> bool {
+        self.sim.stopped().is_some() && self.rival.as_ref().is_none_or(|r| r.sim.stopped().is_some())
     }
 
     /// Steps until the stop rule (or `budget` runs out; the rest waits for the next frame).
     pub fn run_for(&mut self, budget: Duration) {
         let start = Instant::now();
-        while self.sim.stopped().is_none() && start.elapsed() < budget {
+        while !self.stopped() && start.elapsed() < budget {
             for _ in 0..64 {
                 self.step();
             }
@@ -199,26 +240,34 @@ impl Live {
     }
 
     fn sample(&mut self) {
-        let step = self.sim.steps();
-        let world = self.sim.world_mut();
-        let (mut released, mut u, mut earned, mut steps) = (0usize, 0.0, 0.0, 0u64);
-        for p in world.query::<&Performance>().iter(world) {
-            if p.unique_cells > 0 {
-                released += 1;
-                u += p.coverage;
-                earned += p.earned;
-                steps += p.steps as u64;
-            }
+        self.trace.push(sample(&mut self.sim, &self.map));
+        if let Some(rival) = &mut self.rival {
+            rival.trace.push(sample(&mut rival.sim, &self.map));
         }
-        let metrics = world.resource::<RunMetrics>();
-        let reachable = self.map.reachable_cells().max(1);
-        self.trace.push(Sample {
-            step,
-            coverage: 100.0 * metrics.covered as f64 / reachable as f64,
-            victims_found: metrics.discovered,
-            effectiveness: if released == 0 { 0.0 } else { u / released as f64 },
-            reward_per_step: if steps == 0 { 0.0 } else { earned / steps as f64 },
-        });
+    }
+}
+
+/// A run's point of the charts now.
+fn sample(sim: &mut Sim, map: &FieldMap) -> Sample {
+    let step = sim.steps();
+    let world = sim.world_mut();
+    let (mut released, mut u, mut earned, mut steps) = (0usize, 0.0, 0.0, 0u64);
+    for p in world.query::<&Performance>().iter(world) {
+        if p.unique_cells > 0 {
+            released += 1;
+            u += p.coverage;
+            earned += p.earned;
+            steps += p.steps as u64;
+        }
+    }
+    let metrics = world.resource::<RunMetrics>();
+    let reachable = map.reachable_cells().max(1);
+    Sample {
+        step,
+        coverage: 100.0 * metrics.covered as f64 / reachable as f64,
+        victims_found: metrics.discovered,
+        effectiveness: if released == 0 { 0.0 } else { u / released as f64 },
+        reward_per_step: if steps == 0 { 0.0 } else { earned / steps as f64 },
     }
 }
 
@@ -237,7 +286,7 @@ pub fn advance(mut live: ResMut<Live>, time: Res<Time>) {
             }
         }
     }
-    if live.sim.stopped().is_some() {
+    if live.stopped() {
         live.playing = false;
     }
 }
@@ -392,6 +441,34 @@ mod tests {
         assert_eq!(frame(&mut world, 250), 7, "2.5 steps: 2, the half owed");
         assert_eq!(frame(&mut world, 50), 8, "the owed half and this frame's");
         assert_eq!(frame(&mut world, 10_000), 18, "a 10 s stall plays one second's steps");
+    }
+
+    /// A scenario with two teams opens side by side: the same field and seed, stepped in
+    /// lockstep (the second exactly as `usar sim` runs it alone), reset together, and saved
+    /// back with both teams.
+    #[test]
+    fn a_second_team_runs_beside_the_first_in_lockstep() {
+        let file = ScenarioFile::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/teslisma_vs_hybrid.ron")).unwrap();
+        let mut live = Live::new(Settings::from_scenario(&file)).unwrap();
+        let rival_team = live.settings.rival.clone().expect("the second team");
+        assert_eq!((live.settings.team.algorithm, rival_team.algorithm), (Algorithm::Teslisma, Algorithm::HybridBrickMortar));
+        for _ in 0..120 {
+            live.step();
+        }
+        let rival = live.rival.as_mut().expect("its run");
+        assert_eq!((live.sim.steps(), rival.sim.steps()), (120, 120));
+        assert_eq!(live.trace.len(), rival.trace.len());
+        // The same run as the second team alone on the same field and seed.
+        let mut alone = Sim::new(live.map.clone(), live.settings.rival_config().unwrap(), live.settings.seed).unwrap();
+        for _ in 0..120 {
+            alone.step();
+        }
+        let covered = |sim: &Sim| sim.world().resource::<RunMetrics>().covered;
+        assert_eq!(covered(&rival.sim), covered(&alone));
+        assert_ne!(rival.trace.last().unwrap().coverage, live.trace.last().unwrap().coverage, "two teams, two runs");
+        live.reset();
+        assert_eq!((live.sim.steps(), live.rival.as_ref().unwrap().sim.steps()), (0, 0));
+        assert_eq!(live.settings.to_scenario().teams, file.scenario.teams);
     }
 
     #[test]

@@ -16,7 +16,7 @@ use crate::metrics::StopRule;
 use crate::metrics::{RunMetrics, STEP_SECONDS};
 use crate::performance::Performance;
 use crate::picture::{Overlay, palette};
-use crate::scenario::ScenarioFile;
+use crate::scenario::{ScenarioFile, Team};
 use crate::strategy::Algorithm;
 use crate::strategy::daea::Daea;
 use crate::strategy::edaea::Edaea;
@@ -56,6 +56,17 @@ fn status_bar(ui: &mut Ui, live: &Live) {
         ui.label(format!("coverage {:.1} %", 100.0 * metrics.covered as f64 / reachable as f64));
         ui.separator();
         ui.label(format!("victims found {} of {}", metrics.discovered, live.map.victims().len()));
+        if let Some(rival) = &live.rival {
+            let m = rival.sim.world().resource::<RunMetrics>();
+            ui.separator();
+            let name = live.settings.rival.as_ref().map_or(String::new(), |t| t.label());
+            let stopped = rival.sim.stopped().map_or(String::new(), |r| format!(", stopped: {}", r.name()));
+            ui.label(format!(
+                "right, {name}: coverage {:.1} %, victims {}{stopped}",
+                100.0 * m.covered as f64 / reachable as f64,
+                m.discovered
+            ));
+        }
         ui.separator();
         ui.label(state);
     });
@@ -199,6 +210,22 @@ fn team_section(ui: &mut Ui, live: &mut Live) {
             ui.end_row();
             ui.label("agents");
             ui.add(egui::DragValue::new(&mut s.team.agents).range(1..=100));
+            ui.end_row();
+            ui.label("side by side");
+            ui.horizontal(|ui| {
+                let mut on = s.rival.is_some();
+                ui.checkbox(&mut on, "");
+                let mut rival = s.rival.clone().unwrap_or(Team { algorithm: Algorithm::HybridBrickMortar, ..s.team.clone() });
+                ui.add_enabled_ui(on, |ui| {
+                    egui::ComboBox::from_id_salt("rival").selected_text(rival.algorithm.name()).show_ui(ui, |ui| {
+                        for a in Algorithm::all() {
+                            ui.selectable_value(&mut rival.algorithm, a, a.name());
+                        }
+                    });
+                    ui.add(egui::DragValue::new(&mut rival.agents).range(1..=100));
+                });
+                s.rival = on.then_some(rival);
+            });
             ui.end_row();
             ui.label("odometry error");
             ui.horizontal(|ui| {
@@ -385,12 +412,28 @@ fn charts(ui: &mut Ui, live: &Live) {
             let plot = Plot::new(name.to_owned()).height(height).allow_scroll(false).include_y(0.0);
             if reset { plot.reset() } else { plot }
         };
-        let coverage: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.coverage]).collect();
+        // The second team's curves beside the first's, on the same charts.
+        let mut teams = vec![(live.settings.team.label(), &live.trace)];
+        if let (Some(rival), Some(team)) = (&live.rival, &live.settings.rival) {
+            teams.push((team.label(), &rival.trace));
+        }
+        let curves = |f: fn(&super::live::Sample) -> f64| -> Vec<(String, PlotPoints)> {
+            teams.iter().map(|(name, trace)| (name.clone(), trace.iter().map(|s| [s.step as f64, f(s)]).collect())).collect()
+        };
         ui.label("coverage % over steps");
-        plot("coverage", 110.0).include_y(100.0).show(ui, |p| p.line(Line::new("coverage %", coverage)));
-        let victims: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.victims_found as f64]).collect();
+        let legend = teams.len() > 1;
+        let with_legend = |p: Plot<'static>| if legend { p.legend(egui_plot::Legend::default()) } else { p };
+        with_legend(plot("coverage", 110.0).include_y(100.0)).show(ui, |p| {
+            for (name, points) in curves(|s| s.coverage) {
+                p.line(Line::new(name, points));
+            }
+        });
         ui.label("victims found over steps");
-        plot("victims", 90.0).show(ui, |p| p.line(Line::new("victims", victims)));
+        with_legend(plot("victims", 90.0)).show(ui, |p| {
+            for (name, points) in curves(|s| s.victims_found as f64) {
+                p.line(Line::new(name, points));
+            }
+        });
         let u: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.effectiveness]).collect();
         let r: PlotPoints = live.trace.iter().map(|s| [s.step as f64, s.reward_per_step]).collect();
         ui.label("team mean U (eq 4.9) and reward per step (eq 5.1)");
