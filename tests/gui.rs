@@ -111,7 +111,7 @@ fn a_scenario_with_two_teams_opens_side_by_side() {
     let out = Command::new("xvfb-run")
         .args(["-a", "-s", "-screen 0 1280x800x24"])
         .arg(env!("CARGO_BIN_EXE_usar"))
-        .args(["gui", "scenes/teslisma_vs_hybrid.ron", "--steps", "150", "--frames", "10", "--screenshot"])
+        .args(["gui", "scenes/app_teslisma_vs_hybrid.ron", "--steps", "150", "--frames", "10", "--screenshot"])
         .arg(&shot)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()

@@ -448,7 +448,7 @@ mod tests {
     /// back with both teams.
     #[test]
     fn a_second_team_runs_beside_the_first_in_lockstep() {
-        let file = ScenarioFile::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/teslisma_vs_hybrid.ron")).unwrap();
+        let file = ScenarioFile::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/app_teslisma_vs_hybrid.ron")).unwrap();
         let mut live = Live::new(Settings::from_scenario(&file)).unwrap();
         let rival_team = live.settings.rival.clone().expect("the second team");
         assert_eq!((live.settings.team.algorithm, rival_team.algorithm), (Algorithm::Teslisma, Algorithm::HybridBrickMortar));
