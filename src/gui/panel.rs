@@ -16,11 +16,12 @@ use crate::metrics::StopRule;
 use crate::metrics::{RunMetrics, STEP_SECONDS};
 use crate::performance::Performance;
 use crate::picture::{Overlay, palette};
+use crate::scenario::readings::{Choice, Choices, READINGS, Stage};
 use crate::scenario::{ScenarioFile, Team};
 use crate::strategy::Algorithm;
 use crate::strategy::daea::Daea;
 use crate::strategy::edaea::Edaea;
-use crate::strategy::teslisma::Role;
+use crate::strategy::teslisma::{FillerState, Role, Teslisma};
 
 /// Width of the side panel in logical pixels.
 pub const PANEL_WIDTH: f32 = 330.0;
@@ -81,6 +82,7 @@ fn controls(ui: &mut Ui, live: &mut Live) {
     let before = live.settings.clone();
     field_section(ui, live);
     team_section(ui, live);
+    readings_section(ui, live);
     if live.settings != before {
         live.message = None;
     }
@@ -266,6 +268,32 @@ fn team_section(ui: &mut Ui, live: &mut Live) {
     });
 }
 
+/// Every reading of the dissertation that acts on a run (`usar readings`), switchable: the
+/// value the settings run under, the default first; "Apply (new run)" runs under them.
+fn readings_section(ui: &mut Ui, live: &mut Live) {
+    egui::CollapsingHeader::new("Readings").default_open(false).show(ui, |ui| {
+        let spec = &mut live.settings.spec;
+        egui::Grid::new("readings").num_columns(2).show(ui, |ui| {
+            for reading in READINGS.iter().filter(|r| r.stage != Stage::Report && r.only_in.is_none()) {
+                ui.label(reading.name).on_hover_text(reading.sections);
+                let now = reading.value_of(spec);
+                egui::ComboBox::from_id_salt(reading.name).selected_text(now).show_ui(ui, |ui| {
+                    for (i, value) in reading.values.iter().enumerate() {
+                        let label = if i == 0 { format!("{value} (default)") } else { value.to_string() };
+                        if ui.selectable_label(now == *value, label).clicked() {
+                            Choices(vec![Choice { reading, value: i }]).apply("app", spec);
+                        }
+                    }
+                });
+                ui.end_row();
+            }
+        });
+        if ui.button("Apply (new run)").clicked() {
+            live.rebuild();
+        }
+    });
+}
+
 fn stop_name(rule: StopRule) -> String {
     match rule {
         StopRule::FirstVictim => "first victim".into(),
@@ -382,6 +410,18 @@ fn inspector(ui: &mut Ui, live: &mut Live) {
             rows.push(("Ns, Nr", format!("{}, {}", p.steps, p.unique_cells)));
             rows.push(("U (eq 4.9)", format!("{:.4}", p.coverage)));
             rows.push(("reward (eq 5.1)", format!("{:.2}", p.earned)));
+        }
+        if let Some(t) = world.get::<Teslisma>(e) {
+            rows.push(("TeSLiSMA role", role_name(t.role).to_string()));
+            if let Some(ahead) = t.ahead {
+                rows.push(("follows", format!("agent {ahead}")));
+            }
+            if let Some(f) = world.get::<FillerState>(e).filter(|_| t.role == Role::Filler) {
+                rows.push(("Filler", format!("{:?}", f.phase)));
+                if let Some((a, b)) = f.frame {
+                    rows.push(("frame", format!("({}, {}) – ({}, {})", a.x, a.y, b.x - 1, b.y - 1)));
+                }
+            }
         }
         if let Some(d) = world.get::<Daea>(e) {
             rows.push(("DAEA mode", format!("{:?}", d.mode)));
@@ -533,6 +573,20 @@ mod tests {
         assert!(live.playing && live.speed.is_none(), "as fast as possible until the stop rule");
     }
 
+    /// The Readings section switches a reading for the next run: EANT's weights from Alg 9's
+    /// (the default) to usar's former ANT-with-weights.
+    #[test]
+    fn a_reading_is_switched_in_the_panel() {
+        let (ctx, mut live) = (egui::Context::default(), small_run());
+        let texts = click(&ctx, &mut live, "Readings");
+        assert!(shows(&texts, "eant-weights") && shows(&texts, "weights-alone"), "{texts:?}");
+        click(&ctx, &mut live, "weights-alone");
+        click(&ctx, &mut live, "visits-then-weights");
+        assert_eq!(live.settings.spec.params.eant_weights, crate::strategy::EantWeights::VisitsThenWeights);
+        let texts = frame(&ctx, &mut live, Vec::new());
+        assert!(shows(&texts, "visits-then-weights"), "the combo shows the value picked: {texts:?}");
+    }
+
     #[test]
     fn the_inspector_shows_the_selected_agent() {
         let (ctx, mut live) = (egui::Context::default(), small_run());
@@ -550,5 +604,29 @@ mod tests {
         }
         assert!(shows(&texts, &format!("({}, {})", pose.x, pose.y)), "agent 0 at {pose:?}: {texts:?}");
         assert!(shows(&texts, &steps.to_string()));
+        assert!(!shows(&texts, "TeSLiSMA role"), "a BRW agent has none");
+    }
+
+    /// A TeSLiSMA agent shows its role (Table 6.1) and whom it follows.
+    #[test]
+    fn the_inspector_shows_a_teslisma_agents_role() {
+        let mut settings = Settings { size: (30, 30), seed: 3, ..Settings::default() };
+        settings.team = crate::scenario::Team { algorithm: Algorithm::Teslisma, agents: 6, name: None };
+        let (ctx, mut live) = (egui::Context::default(), Live::new(settings).unwrap());
+        for _ in 0..12 {
+            live.step();
+        }
+        let world = live.sim.world_mut();
+        let (id, role, ahead) = world
+            .query::<(&crate::agent::Agent, &Teslisma)>()
+            .iter(world)
+            .find(|(_, t)| t.ahead.is_some())
+            .map(|(a, t)| (a.id, t.role, t.ahead))
+            .unwrap();
+        live.selected = Some(id);
+        frame(&ctx, &mut live, Vec::new());
+        let texts = frame(&ctx, &mut live, Vec::new());
+        assert!(shows(&texts, "TeSLiSMA role") && shows(&texts, role_name(role)), "{role:?}: {texts:?}");
+        assert!(shows(&texts, &format!("agent {}", ahead.unwrap())), "{texts:?}");
     }
 }
