@@ -16,9 +16,17 @@ use crate::agent::Agent;
 use crate::field::{CellKind, Field, Pos};
 use crate::memory::{Memories, MemorySlot, OCCUPIED, UNKNOWN};
 use crate::picture::palette::{BELIEVED_RUBBLE, MOTHER, Rgba, UNEXPLORED, dim};
+use crate::strategy::edaea::Edaea;
 
 /// The selected agent.
 const SELECTED: Rgba = [0, 220, 255, 255];
+/// The selected EDAEA agent's belief over its pose, at its most likely.
+const BELIEF: Rgba = [200, 0, 230, 255];
+
+fn mix(a: Rgba, b: Rgba, t: f64) -> Rgba {
+    let m = |x: u8, y: u8| (x as f64 + (y as f64 - x as f64) * t).round() as u8;
+    [m(a[0], b[0]), m(a[1], b[1]), m(a[2], b[2]), 255]
+}
 
 /// The sprite showing a team's field texture: 0 the first team, 1 the second beside it.
 #[derive(Component)]
@@ -147,6 +155,13 @@ fn field_pixels(live: &mut Live) -> Vec<u8> {
             world.get_resource::<Memories>()?.0.get(slot.0).cloned()
         })
         .flatten();
+    let belief = live
+        .belief_overlay
+        .then(|| {
+            let e = world.query::<(Entity, &Agent)>().iter(world).find(|(_, a)| Some(a.id) == selected)?.0;
+            world.get::<Edaea>(e).map(|x| x.belief.clone())
+        })
+        .flatten();
     let field = world.resource::<Field>();
     let occupants: Vec<Option<u16>> = (0..map.cell_count()).map(|i| field.code(map.pos(i)).agent_id()).collect();
     let tint = |p: Pos, colour| {
@@ -154,11 +169,16 @@ fn field_pixels(live: &mut Live) -> Vec<u8> {
         if let Some(id) = occupants[i] {
             return if Some(id) == selected { SELECTED } else { colour };
         }
-        match &memory {
+        let colour = match &memory {
             // The selected agent's memory: unknown dimmed, believed rubble tinted blue.
             Some(m) if m.occupancy(p) == UNKNOWN => dim(colour),
             Some(m) if m.occupancy(p) == OCCUPIED && map.kind(p) == Some(CellKind::Free) => BELIEVED_RUBBLE,
             _ => colour,
+        };
+        // Its belief over its pose: the likelier a cell, the deeper its magenta.
+        match belief.as_ref().map(|b| b.at(p)).filter(|&b| b > 1e-3) {
+            Some(b) => mix(colour, BELIEF, (0.25 + 3.0 * b).min(1.0)),
+            None => colour,
         }
     };
     let scale = texture_scale(map.width(), map.height());
@@ -190,4 +210,63 @@ pub fn select(
     let p = Layout::of(&window, w, h, if live.rival.is_some() { 2 } else { 1 }).cell_at(0, w, h, world);
     let selected = live.sim.world().resource::<Field>().occupant(p);
     live.selected = selected;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gui::live::Settings;
+    use crate::metrics::StopRule;
+    use crate::scenario::Team;
+    use crate::strategy::Algorithm;
+
+    /// The selected EDAEA agent's belief over its pose tints the cells it believes it may
+    /// stand on, the selected agent itself cyan; the agent's own U and reward are traced
+    /// from the step it is selected, afresh for another agent.
+    #[test]
+    fn the_selected_edaea_agents_belief_is_drawn_and_its_own_curves_traced() {
+        let mut settings = Settings { size: (30, 30), seed: 4, ..Settings::default() };
+        settings.team = Team { algorithm: Algorithm::Edaea, agents: 2, name: None };
+        settings.spec.stop = StopRule::MaxSteps;
+        settings.spec.slip = Some(0.15);
+        let mut live = Live::new(settings).unwrap();
+        for _ in 0..40 {
+            live.step();
+        }
+        live.selected = Some(0);
+        for _ in 0..10 {
+            live.step();
+        }
+        assert_eq!((live.traced, live.agent_trace.len()), (Some(0), 10), "ten steps of agent 0");
+        let plain = field_pixels(&mut live);
+        live.belief_overlay = true;
+        let tinted = field_pixels(&mut live);
+        let world = live.sim.world_mut();
+        let (e, pose) = world
+            .query::<(Entity, &Agent, &crate::agent::Pose)>()
+            .iter(world)
+            .find(|(_, a, _)| a.id == 0)
+            .map(|(e, _, p)| (e, p.0))
+            .unwrap();
+        let belief = world.get::<Edaea>(e).unwrap().belief.clone();
+        let (w, h, s) = (live.map.width(), live.map.height(), texture_scale(30, 30));
+        let at = |p: Pos| ((((h - 1 - p.y as u32) * s + s / 2) * w * s + p.x as u32 * s + s / 2) * 4) as usize;
+        let likely: Vec<Pos> =
+            belief.cells().filter(|&(p, b)| b > 0.01 && p != pose && live.map.kind(p) == Some(CellKind::Free)).map(|(p, _)| p).collect();
+        assert!(!likely.is_empty(), "a belief over more than one cell after 50 slipping steps");
+        let mut checked = 0;
+        for p in likely {
+            if live.sim.world().resource::<Field>().code(p).agent_id().is_some() {
+                continue;
+            }
+            checked += 1;
+            assert_ne!(plain[at(p)..at(p) + 4], tinted[at(p)..at(p) + 4], "the belief at {p} drawn");
+            assert!(tinted[at(p) + 2] > tinted[at(p) + 1], "magenta at {p}: {:?}", &tinted[at(p)..at(p) + 4]);
+        }
+        assert!(checked > 0, "a believed cell without an agent on it");
+        assert_eq!(tinted[at(pose)..at(pose) + 4], SELECTED, "the selected agent at {pose}");
+        live.selected = Some(1);
+        live.step();
+        assert_eq!((live.traced, live.agent_trace.len()), (Some(1), 1), "agent 1 traced afresh");
+    }
 }

@@ -143,6 +143,12 @@ pub struct Live {
     pub overlays: Overlays,
     /// The selected agent's memory: unknown cells dimmed, believed rubble tinted.
     pub memory_overlay: bool,
+    /// The selected EDAEA agent's belief over its pose (eq 5.5–5.6), drawn on the field.
+    pub belief_overlay: bool,
+    /// The selected agent's own U and reward per step since it was selected (or step 0).
+    pub agent_trace: Vec<Sample>,
+    /// The agent `agent_trace` follows.
+    pub traced: Option<u16>,
     /// The scene file the run came from, if any (the panel's scene box shows it).
     pub scene: Option<PathBuf>,
     /// The last error (bad settings, a file that did not load), shown in the panel.
@@ -169,6 +175,9 @@ impl Live {
             selected: None,
             overlays: Overlays::default(),
             memory_overlay: false,
+            belief_overlay: false,
+            agent_trace: Vec::new(),
+            traced: None,
             scene: None,
             message: None,
             owed: 0.0,
@@ -182,7 +191,7 @@ impl Live {
     pub fn rebuild(&mut self) {
         match Live::new(self.settings.clone()) {
             Ok(mut fresh) => {
-                (fresh.speed, fresh.memory_overlay) = (self.speed, self.memory_overlay);
+                (fresh.speed, fresh.memory_overlay, fresh.belief_overlay) = (self.speed, self.memory_overlay, self.belief_overlay);
                 fresh.overlays = std::mem::take(&mut self.overlays);
                 fresh.scene = self.scene.take();
                 *self = fresh;
@@ -195,6 +204,7 @@ impl Live {
     pub fn reset(&mut self) {
         self.sim.reset(self.settings.seed);
         self.trace.clear();
+        self.agent_trace.clear();
         if let Some(rival) = &mut self.rival {
             rival.sim.reset(self.settings.seed);
             rival.trace.clear();
@@ -211,6 +221,7 @@ impl Live {
             // Keep the traces a few thousand points long, however long the run.
             if step.is_multiple_of((step / 2000).max(1)) {
                 self.trace.push(sample(&mut self.sim, &self.map));
+                self.sample_selected();
             }
         }
         if let Some(rival) = &mut self.rival
@@ -222,6 +233,21 @@ impl Live {
                 rival.trace.push(sample(&mut rival.sim, &self.map));
             }
         }
+    }
+
+    /// The selected agent's U and reward per step now, into `agent_trace` (started afresh
+    /// when another agent is selected).
+    fn sample_selected(&mut self) {
+        if self.traced != self.selected {
+            self.agent_trace.clear();
+            self.traced = self.selected;
+        }
+        let Some(id) = self.selected else { return };
+        let world = self.sim.world();
+        let Some(p) = world.resource::<crate::field::Field>().agent_entity(id).and_then(|e| world.get::<Performance>(e)) else { return };
+        let reward_per_step = if p.steps == 0 { 0.0 } else { p.earned / p.steps as f64 };
+        let step = self.sim.steps();
+        self.agent_trace.push(Sample { step, coverage: 0.0, victims_found: 0, effectiveness: p.coverage, reward_per_step });
     }
 
     /// Whether every team on screen has stopped.

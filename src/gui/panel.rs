@@ -351,6 +351,7 @@ fn overlay_section(ui: &mut Ui, live: &mut Live) {
             }
         }
         ui.checkbox(&mut live.memory_overlay, "selected agent's memory");
+        ui.checkbox(&mut live.belief_overlay, "selected EDAEA agent's belief over its pose");
         if live.settings.team.algorithm == Algorithm::Teslisma {
             ui.label("roles (Table 6.1 LEDs):");
             for role in [Role::Head, Role::Follower, Role::Tail, Role::Lost, Role::Idle, Role::Filler, Role::Pebble] {
@@ -481,6 +482,21 @@ fn charts(ui: &mut Ui, live: &Live) {
             p.line(Line::new("U", u));
             p.line(Line::new("reward/step", r));
         });
+        if let (Some(id), false) = (live.traced, live.agent_trace.is_empty()) {
+            ui.label(format!("agent {id}: its U and reward per step, the team's means dashed"));
+            let mine =
+                |f: fn(&super::live::Sample) -> f64| -> PlotPoints { live.agent_trace.iter().map(|s| [s.step as f64, f(s)]).collect() };
+            let from = live.agent_trace[0].step;
+            let team = |f: fn(&super::live::Sample) -> f64| -> PlotPoints {
+                live.trace.iter().filter(|s| s.step >= from).map(|s| [s.step as f64, f(s)]).collect()
+            };
+            plot("agent", 90.0).include_y(1.0).legend(egui_plot::Legend::default()).show(ui, |p| {
+                p.line(Line::new("U", mine(|s| s.effectiveness)));
+                p.line(Line::new("reward/step", mine(|s| s.reward_per_step)));
+                p.line(Line::new("team U", team(|s| s.effectiveness)).style(egui_plot::LineStyle::dashed_loose()));
+                p.line(Line::new("team reward/step", team(|s| s.reward_per_step)).style(egui_plot::LineStyle::dashed_loose()));
+            });
+        }
     });
 }
 
