@@ -64,7 +64,7 @@ enum Command {
         #[arg(long)]
         steps: Option<u64>,
         /// Overlays on at the start: all, none, or a comma list of chain, frames, pebbles,
-        /// mother, visits (the panel switches them).
+        /// mother, visits, topology (the panel switches them).
         #[arg(long, default_value = "none")]
         overlays: String,
         #[command(flatten)]

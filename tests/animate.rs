@@ -191,3 +191,34 @@ fn bad_animation_options_are_refused_with_one_line() {
         assert!(!path.exists(), "{extra:?}: nothing written");
     }
 }
+
+/// The topological map overlay, once the mother has made one to send an agent in again
+/// (§6.2.5): every skeleton cell off the critical lines and routes shows the skeleton's dot,
+/// and the regions are tinted apart.
+#[test]
+fn the_mothers_topological_map_is_drawn_once_she_has_one() {
+    use usar::mother::Topology;
+    use usar::picture::palette::SKELETON;
+    let map = Arc::new(generate(&GeneratorParams { generators: 2, ..GeneratorParams::new(40, 40) }, 7).unwrap().field);
+    let config = RunConfig { stop: StopRule::TeamDone, max_steps: 20_000, ..RunConfig::new(vec![Algorithm::Teslisma; 8]) };
+    let mut sim = Sim::new(map.clone(), config, 3).unwrap();
+    while sim.stopped().is_none() && sim.world().get_resource::<Topology>().is_none_or(|t| t.skeleton.is_empty()) {
+        sim.step();
+    }
+    let topology = sim.world().get_resource::<Topology>().cloned().expect("the mother made a topological map");
+    assert!(!topology.skeleton.is_empty(), "a skeleton by step {}", sim.steps());
+    let plain = paint(sim.world_mut(), &map, &Overlays::default(), SCALE);
+    let drawn = paint(sim.world_mut(), &map, &"topology".parse().unwrap(), SCALE);
+    let on_lines: Vec<Pos> = topology.graph.edge_weights().flat_map(|d| d.line.clone()).collect();
+    let dots = topology.skeleton.iter().filter(|p| !on_lines.contains(p)).filter(|&&p| pixel(&drawn, centre(&map, p)) == SKELETON).count();
+    assert!(
+        dots * 2 > topology.skeleton.len() - on_lines.len().min(topology.skeleton.len()),
+        "{dots} of {} skeleton dots",
+        topology.skeleton.len()
+    );
+    let tinted = (0..map.cell_count())
+        .map(|i| map.pos(i))
+        .filter(|&p| topology.region_of(p).is_some() && pixel(&drawn, corner(&map, p)) != pixel(&plain, corner(&map, p)))
+        .count();
+    assert!(tinted > 0, "regions tinted");
+}

@@ -25,7 +25,7 @@ const MAX_FRAME_PIXELS: u64 = 2_000_000;
     agents in their Table 6.1 LED colours (Head red, Follower green, Tail yellow, Lost or reversing blue, Idle purple, \
     Pebble white, Filler and the classic strategies orange), the mother purple beside the entrance. Overlays: chain \
     (magenta links to the member ahead, the Head ringed dark red), frames (each Filler's local frame, teal), pebbles \
-    (ringed black), mother (her eq 6.6 map: undecided cells dimmed, free cells she holds as rubble blue), visits (a heat map).")]
+    (ringed black), mother (her eq 6.6 map: undecided cells dimmed, free cells she holds as rubble blue), visits (a heat map), topology (the mother's topological map: regions tinted apart, the skeleton green, critical lines orange, re-dispatched agents' routes blue).")]
 pub struct AnimateArgs {
     /// The run's field, team, error and stop options, as `usar sim` takes them.
     #[command(flatten)]
@@ -51,7 +51,7 @@ pub struct AnimateArgs {
     /// Pixels per cell side (default: as many as keep the frame within 600 pixels, at least 2).
     #[arg(long)]
     pub scale: Option<u32>,
-    /// Overlays: all, none, or a comma list of chain, frames, pebbles, mother, visits.
+    /// Overlays: all, none, or a comma list of chain, frames, pebbles, mother, visits, topology.
     #[arg(long, default_value = "none")]
     pub overlays: String,
     /// Milliseconds each frame is shown.

@@ -15,18 +15,13 @@ use super::panel::PANEL_WIDTH;
 use crate::agent::Agent;
 use crate::field::{CellKind, Field, Pos};
 use crate::memory::{Memories, MemorySlot, OCCUPIED, UNKNOWN};
-use crate::picture::palette::{BELIEVED_RUBBLE, MOTHER, Rgba, UNEXPLORED, dim};
+use crate::picture::palette::{BELIEVED_RUBBLE, MOTHER, Rgba, UNEXPLORED, dim, mix};
 use crate::strategy::edaea::Edaea;
 
 /// The selected agent.
 const SELECTED: Rgba = [0, 220, 255, 255];
 /// The selected EDAEA agent's belief over its pose, at its most likely.
 const BELIEF: Rgba = [200, 0, 230, 255];
-
-fn mix(a: Rgba, b: Rgba, t: f64) -> Rgba {
-    let m = |x: u8, y: u8| (x as f64 + (y as f64 - x as f64) * t).round() as u8;
-    [m(a[0], b[0]), m(a[1], b[1]), m(a[2], b[2]), 255]
-}
 
 /// The sprite showing a team's field texture: 0 the first team, 1 the second beside it.
 #[derive(Component)]

@@ -14,6 +14,7 @@ use crate::field::Field;
 use crate::memory::{MemoryMode, Odometry};
 use crate::metrics::StopRule;
 use crate::metrics::{RunMetrics, STEP_SECONDS};
+use crate::mother::GlobalMap;
 use crate::performance::Performance;
 use crate::picture::{Overlay, palette};
 use crate::scenario::readings::{Choice, Choices, READINGS, Stage};
@@ -341,6 +342,7 @@ fn overlay_section(ui: &mut Ui, live: &mut Live) {
             (Overlay::Pebbles, "Pebbles"),
             (Overlay::Mother, "the mother's map (eq 6.6)"),
             (Overlay::Visits, "visit heat map"),
+            (Overlay::Topology, "the mother's topological map and routes"),
         ] {
             let mut on = live.overlays.has(overlay);
             if ui.checkbox(&mut on, label).changed() {
@@ -353,6 +355,7 @@ fn overlay_section(ui: &mut Ui, live: &mut Live) {
         ui.checkbox(&mut live.memory_overlay, "selected agent's memory");
         ui.checkbox(&mut live.belief_overlay, "selected EDAEA agent's belief over its pose");
         if live.settings.team.algorithm == Algorithm::Teslisma {
+            reports_list(ui, live);
             ui.label("roles (Table 6.1 LEDs):");
             for role in [Role::Head, Role::Follower, Role::Tail, Role::Lost, Role::Idle, Role::Filler, Role::Pebble] {
                 ui.horizontal(|ui| {
@@ -362,6 +365,19 @@ fn overlay_section(ui: &mut Ui, live: &mut Live) {
                     ui.label(role_name(role));
                 });
             }
+        }
+    });
+}
+
+/// The grids the mother has received (§6.2.5): who delivered, when, and the frame it covered,
+/// the latest first.
+fn reports_list(ui: &mut Ui, live: &Live) {
+    let Some(global) = live.sim.world().get_resource::<GlobalMap>() else { return };
+    ui.label(format!("the mother's reports: {}", global.reports.len()));
+    egui::ScrollArea::vertical().id_salt("reports").max_height(90.0).show(ui, |ui| {
+        for r in global.reports.iter().rev() {
+            let ((x0, y0), (x1, y1)) = ((r.frame.0.x, r.frame.0.y), (r.frame.1.x - 1, r.frame.1.y - 1));
+            ui.label(format!("step {}: agent {}, frame ({x0}, {y0}) – ({x1}, {y1})", r.step, r.agent));
         }
     });
 }

@@ -16,7 +16,8 @@ use image::{Rgba, RgbaImage};
 use crate::agent::{Agent, Led, Pose};
 use crate::error::{Error, Result};
 use crate::field::{CellKind, Discovered, Field, FieldMap, Pos, Victim};
-use crate::strategy::teslisma::{FillerState, Role, Teslisma};
+use crate::mother::Topology;
+use crate::strategy::teslisma::{FillerState, Role, Route, Teslisma};
 use palette::Rgba as Colour;
 
 /// What is drawn over the field, each a switch (`--overlays`).
@@ -33,10 +34,14 @@ pub enum Overlay {
     Mother,
     /// Visit counts as a heat map over the explored cells.
     Visits,
+    /// The mother's topological map (§6.2.5, Fig 6.12) once she has made one: its regions
+    /// tinted apart, the skeleton, the critical lines, and the route each re-dispatched
+    /// agent follows from door to door.
+    Topology,
 }
 
 impl Overlay {
-    pub const ALL: [Overlay; 5] = [Self::Chain, Self::Frames, Self::Pebbles, Self::Mother, Self::Visits];
+    pub const ALL: [Overlay; 6] = [Self::Chain, Self::Frames, Self::Pebbles, Self::Mother, Self::Visits, Self::Topology];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -45,6 +50,7 @@ impl Overlay {
             Self::Pebbles => "pebbles",
             Self::Mother => "mother",
             Self::Visits => "visits",
+            Self::Topology => "topology",
         }
     }
 }
@@ -88,6 +94,7 @@ pub fn cell_colours(world: &mut World, map: &FieldMap, overlays: &Overlays) -> V
     let found: Vec<(Pos, bool)> = world.query::<(&Victim, &Discovered)>().iter(world).map(|(v, d)| (v.pos, d.0.is_some())).collect();
     let leds: Vec<(u16, Led)> = world.query::<(&Agent, &Led)>().iter(world).map(|(a, l)| (a.id, *l)).collect();
     let mother = overlays.has(Overlay::Mother).then(|| crate::mother::team_map(world)).flatten();
+    let topology = overlays.has(Overlay::Topology).then(|| world.get_resource::<Topology>()).flatten();
     let field = world.resource::<Field>();
     let max_visits = (0..map.cell_count()).map(|i| field.visits(map.pos(i))).max().unwrap_or(1).max(1);
     let (w, h) = (map.width() as i32, map.height() as i32);
@@ -111,6 +118,9 @@ pub fn cell_colours(world: &mut World, map: &FieldMap, overlays: &Overlays) -> V
                     Some(false) if map.kind(p) == Some(CellKind::Free) => colour = palette::BELIEVED_RUBBLE,
                     _ => {}
                 }
+            }
+            if let Some(n) = topology.and_then(|t| t.region_of(p)) {
+                colour = palette::mix(colour, palette::REGIONS[n.index() % palette::REGIONS.len()], 0.45);
             }
             if let Some(id) = field.code(p).agent_id() {
                 colour = palette::led_colour(leds.iter().find(|(a, _)| *a == id).map_or(Led::Off, |l| l.1));
@@ -173,12 +183,40 @@ pub fn paint_with(world: &mut World, map: &FieldMap, overlays: &Overlays, scale:
             }
         }
     }
+    if overlays.has(Overlay::Topology) {
+        draw_topology(world, &canvas, &mut img);
+    }
     // The mother, on the entrance's west side (outside the field when it is on the edge).
     let m = map.entrance() - IVec2::new(1, 0);
     if m.x >= 0 {
         canvas.fill(&mut img, m, palette::MOTHER);
     }
     img
+}
+
+/// The skeleton as a dot in each of its cells, each critical line's cells outlined, and the
+/// route of every agent the mother sent in again, from where it stands through the doors
+/// still to pass.
+fn draw_topology(world: &mut World, canvas: &Canvas, img: &mut RgbaImage) {
+    let routes: Vec<(Pos, Vec<Pos>)> =
+        world.query::<(&Pose, &Route)>().iter(world).filter(|(_, r)| !r.0.is_empty()).map(|(p, r)| (p.0, r.0.clone())).collect();
+    let Some(topology) = world.get_resource::<Topology>() else { return };
+    for &p in &topology.skeleton {
+        canvas.dot(img, p, palette::SKELETON);
+    }
+    for door in topology.graph.edge_weights() {
+        for &p in &door.line {
+            canvas.border(img, p, p, palette::CRITICAL_LINE);
+        }
+    }
+    for (at, doors) in routes {
+        // The next door is last.
+        let mut from = at;
+        for &door in doors.iter().rev() {
+            canvas.line(img, from, door, palette::ROUTE);
+            from = door;
+        }
+    }
 }
 
 /// Cells to pixels: a cell is `scale` pixels square, rows counted from the north.
@@ -197,6 +235,17 @@ impl Canvas {
     fn put(img: &mut RgbaImage, x: i64, y: i64, c: Colour) {
         if x >= 0 && y >= 0 && (x as u32) < img.width() && (y as u32) < img.height() {
             img.put_pixel(x as u32, y as u32, Rgba(c));
+        }
+    }
+
+    /// A square a third of the cell's side at its centre (one pixel at least).
+    fn dot(&self, img: &mut RgbaImage, p: Pos, c: Colour) {
+        let (cx, cy) = self.centre(p);
+        let r = (self.scale as i64 / 6).max(0);
+        for dy in -r..=r {
+            for dx in -r..=r {
+                Self::put(img, cx + dx, cy + dy, c);
+            }
         }
     }
 

@@ -24,6 +24,21 @@ pub const FILLER_FRAME: Rgba = [0, 160, 160, 255];
 /// The ring round a Pebble (§6.3.2).
 pub const PEBBLE_RING: Rgba = [0, 0, 0, 255];
 
+/// The mother's topological map: its skeleton, critical lines and a re-dispatched agent's
+/// route (§6.2.5, Fig 6.12).
+pub const SKELETON: Rgba = [20, 120, 40, 255];
+pub const CRITICAL_LINE: Rgba = [230, 90, 0, 255];
+pub const ROUTE: Rgba = [0, 90, 200, 255];
+/// The tints that tell the topological map's regions apart.
+pub const REGIONS: [Rgba; 6] =
+    [[120, 200, 255, 255], [255, 200, 120, 255], [160, 255, 160, 255], [255, 150, 200, 255], [200, 170, 255, 255], [255, 255, 140, 255]];
+
+/// `a` moved a share `t` (0 to 1) of the way to `b`.
+pub fn mix(a: Rgba, b: Rgba, t: f64) -> Rgba {
+    let m = |x: u8, y: u8| (x as f64 + (y as f64 - x as f64) * t).round() as u8;
+    [m(a[0], b[0]), m(a[1], b[1]), m(a[2], b[2]), 255]
+}
+
 /// The colour an agent shows: its LED (Table 6.1), or orange while its strategy uses none.
 pub fn led_colour(led: Led) -> Rgba {
     match led {
