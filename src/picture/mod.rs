@@ -16,6 +16,7 @@ use image::{Rgba, RgbaImage};
 use crate::agent::{Agent, Led, Pose};
 use crate::error::{Error, Result};
 use crate::field::{CellKind, Discovered, Field, FieldMap, Pos, Victim};
+use crate::memory::{Memories, MemorySlot, OCCUPIED, UNKNOWN};
 use crate::mother::Topology;
 use crate::strategy::teslisma::{FillerState, Role, Route, Teslisma};
 use palette::Rgba as Colour;
@@ -25,7 +26,8 @@ use palette::Rgba as Colour;
 pub enum Overlay {
     /// TeSLiSMA's chains: a link from each member to the one it follows, the Head ringed (§6.2.1).
     Chain,
-    /// Each Filler's M′×M′ local frame (§6.2.3), its border.
+    /// Each Filler's M′×M′ local frame (§6.2.3), its border, and the cells its memory has
+    /// filled in behind a virtual wall (0.75, Fig 6.11), dotted.
     Frames,
     /// Pebbles, ringed (§6.3.2).
     Pebbles,
@@ -150,21 +152,32 @@ pub fn paint_with(world: &mut World, map: &FieldMap, overlays: &Overlays, scale:
         Rgba(cells[(y * w + x) as usize])
     });
     let canvas = Canvas { h, scale };
-    let mut members: Vec<(u16, Pos, Teslisma, Option<FillerState>)> = world
-        .query::<(&Agent, &Pose, &Teslisma, Option<&FillerState>)>()
+    let mut members: Vec<(u16, Pos, Teslisma, Option<FillerState>, Option<usize>)> = world
+        .query::<(&Agent, &Pose, &Teslisma, Option<&FillerState>, Option<&MemorySlot>)>()
         .iter(world)
-        .map(|(a, p, t, f)| (a.id, p.0, t.clone(), f.copied()))
+        .map(|(a, p, t, f, m)| (a.id, p.0, t.clone(), f.copied(), m.map(|m| m.0)))
         .collect();
     members.sort_by_key(|m| m.0);
     if overlays.has(Overlay::Frames) {
-        for (_, _, t, filler) in &members {
+        let memories = world.get_resource::<Memories>();
+        for (_, _, t, filler, slot) in &members {
             if let (Role::Filler, Some((first, past))) = (t.role, filler.and_then(|f| f.frame)) {
                 canvas.border(&mut img, first, past - IVec2::ONE, palette::FILLER_FRAME);
+                let Some(memory) = slot.and_then(|s| memories?.0.get(s)) else { continue };
+                for y in first.y..past.y {
+                    for x in first.x..past.x {
+                        let p = IVec2::new(x, y);
+                        // A filled-in guess: more likely rubble than not, never sensed.
+                        if (UNKNOWN + 0.01..OCCUPIED).contains(&memory.occupancy(p)) {
+                            canvas.dot(&mut img, p, palette::FILLER_FRAME);
+                        }
+                    }
+                }
             }
         }
     }
     if overlays.has(Overlay::Chain) {
-        for (_, at, t, _) in &members {
+        for (_, at, t, _, _) in &members {
             if !t.role.in_chain() {
                 continue;
             }
@@ -177,7 +190,7 @@ pub fn paint_with(world: &mut World, map: &FieldMap, overlays: &Overlays, scale:
         }
     }
     if overlays.has(Overlay::Pebbles) {
-        for (_, at, t, _) in &members {
+        for (_, at, t, _, _) in &members {
             if t.role == Role::Pebble {
                 canvas.border(&mut img, *at, *at, palette::PEBBLE_RING);
             }
