@@ -1,0 +1,73 @@
+//! The overlays section: what is drawn over the field, the roles' legend and the reports
+//! the mother has received.
+
+use bevy::prelude::*;
+use bevy_egui::egui::{self, Ui};
+
+use super::super::live::Live;
+use crate::mother::GlobalMap;
+use crate::picture::{Overlay, palette};
+use crate::strategy::Algorithm;
+use crate::strategy::teslisma::Role;
+
+pub(super) fn overlay_section(ui: &mut Ui, live: &mut Live) {
+    egui::CollapsingHeader::new("Overlays").default_open(false).show(ui, |ui| {
+        for (overlay, label) in [
+            (Overlay::Chain, "TeSLiSMA's chains (links, the Head ringed)"),
+            (Overlay::Frames, "Fillers' local frames"),
+            (Overlay::Pebbles, "Pebbles"),
+            (Overlay::Mother, "the mother's map (eq 6.6)"),
+            (Overlay::Visits, "visit heat map"),
+            (Overlay::Topology, "the mother's topological map and routes"),
+        ] {
+            let mut on = live.overlays.has(overlay);
+            if ui.checkbox(&mut on, label).changed() {
+                live.overlays.0.retain(|&o| o != overlay);
+                if on {
+                    live.overlays.0.push(overlay);
+                }
+            }
+        }
+        ui.checkbox(&mut live.memory_overlay, "selected agent's memory");
+        ui.checkbox(&mut live.belief_overlay, "selected EDAEA agent's belief over its pose");
+        if live.settings.team.algorithm == Algorithm::Teslisma {
+            reports_list(ui, live);
+            ui.label("roles (Table 6.1 LEDs):");
+            for role in [Role::Head, Role::Follower, Role::Tail, Role::Lost, Role::Idle, Role::Filler, Role::Pebble] {
+                ui.horizontal(|ui| {
+                    let [r, g, b, _] = palette::led_colour(role.led());
+                    let (rect, _) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
+                    ui.painter().rect_filled(rect, 0.0, egui::Color32::from_rgb(r, g, b));
+                    ui.label(role_name(role));
+                });
+            }
+        }
+    });
+}
+
+/// The grids the mother has received (§6.2.5): who delivered, when, and the frame it covered,
+/// the latest first.
+pub(super) fn reports_list(ui: &mut Ui, live: &Live) {
+    let Some(global) = live.sim.world().get_resource::<GlobalMap>() else { return };
+    ui.label(format!("the mother's reports: {}", global.reports.len()));
+    egui::ScrollArea::vertical().id_salt("reports").max_height(90.0).show(ui, |ui| {
+        for r in global.reports.iter().rev() {
+            let ((x0, y0), (x1, y1)) = ((r.frame.0.x, r.frame.0.y), (r.frame.1.x - 1, r.frame.1.y - 1));
+            ui.label(format!("step {}: agent {}, frame ({x0}, {y0}) – ({x1}, {y1})", r.step, r.agent));
+        }
+    });
+}
+
+pub(super) fn role_name(role: Role) -> &'static str {
+    match role {
+        Role::Head => "Head",
+        Role::Follower => "Follower",
+        Role::Tail => "Tail (and joining)",
+        Role::Lost => "Lost (and reversing)",
+        Role::Idle => "Idle",
+        Role::Filler => "Filler",
+        Role::Pebble => "Pebble",
+        Role::Joining => "Joining",
+        Role::Reversing => "Reversing",
+    }
+}
