@@ -3,7 +3,24 @@
 //! and the side panel. `scripts/test` installs Xvfb and Mesa on a fresh machine.
 #![cfg(feature = "gui")]
 
+use std::path::Path;
 use std::process::Command;
+
+/// Runs `usar gui ARGS --screenshot PATH` under Xvfb (1280×800): its stdout and the picture.
+fn screenshot(args: &[&str], path: &Path) -> (String, image::RgbImage) {
+    let out = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1280x800x24"])
+        .arg(env!("CARGO_BIN_EXE_usar"))
+        .arg("gui")
+        .args(args)
+        .arg("--screenshot")
+        .arg(path)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("xvfb-run is installed (scripts/test installs it: Debian packages xvfb, mesa-vulkan-drivers)");
+    assert!(out.status.success(), "the app failed under Xvfb ({args:?}):\n{}", String::from_utf8_lossy(&out.stderr));
+    (String::from_utf8_lossy(&out.stdout).into_owned(), image::open(path).expect("a screenshot").to_rgb8())
+}
 
 /// Pixels of `img` within `x0..x1` equal to `rgb` (within a small tolerance).
 fn count(img: &image::RgbImage, x0: u32, x1: u32, rgb: [u8; 3]) -> usize {
@@ -14,21 +31,10 @@ fn count(img: &image::RgbImage, x0: u32, x1: u32, rgb: [u8; 3]) -> usize {
 fn the_app_draws_the_field_an_agent_and_the_side_panel() {
     let dir = std::env::temp_dir().join(format!("usar-gui-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let shot = dir.join("shot.png");
-    let out = Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1280x800x24"])
-        .arg(env!("CARGO_BIN_EXE_usar"))
-        .args(["gui", "scenes/quickstart.ron", "--steps", "60", "--frames", "40", "--screenshot"])
-        .arg(&shot)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("xvfb-run is installed (scripts/test installs it: Debian packages xvfb, mesa-vulkan-drivers)");
-    assert!(out.status.success(), "the app failed under Xvfb:\n{}", String::from_utf8_lossy(&out.stderr));
+    let (stdout, img) = screenshot(&["scenes/quickstart.ron", "--steps", "60", "--frames", "40"], &dir.join("shot.png"));
     // 60 steps played before the first frame and none after (not playing): the picture is
     // of step 60 whatever the machine's speed.
-    let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains(", step 60)"), "the frame report names step 60: {stdout}");
-    let img = image::open(&shot).expect("a screenshot").to_rgb8();
     let (w, h) = img.dimensions();
     assert!(w >= 1000 && h >= 600, "screenshot {w}x{h}");
     let panel_end = 330;
@@ -72,19 +78,8 @@ fn each_overlay_shows_in_the_window_only_when_it_is_on() {
     .unwrap();
     let shot = |overlays: &str| {
         let path = dir.join(format!("{}.png", overlays.replace(',', "-")));
-        let out = Command::new("xvfb-run")
-            .args(["-a", "-s", "-screen 0 1280x800x24"])
-            .arg(env!("CARGO_BIN_EXE_usar"))
-            .arg("gui")
-            .arg(&scene)
-            .args(["--steps", "240", "--frames", "10", "--overlays", overlays, "--screenshot"])
-            .arg(&path)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .expect("xvfb-run is installed");
-        assert!(out.status.success(), "{overlays}: {}", String::from_utf8_lossy(&out.stderr));
+        let (_, img) = screenshot(&[scene.to_str().unwrap(), "--steps", "240", "--frames", "10", "--overlays", overlays], &path);
         // Above the status bar, whose anti-aliased text has greys of every shade.
-        let img = image::open(&path).expect("a screenshot").to_rgb8();
         image::imageops::crop_imm(&img, 0, 0, img.width(), img.height() - 40).to_image()
     };
     let rgb = |c: [u8; 4]| [c[0], c[1], c[2]];
@@ -102,22 +97,12 @@ fn each_overlay_shows_in_the_window_only_when_it_is_on() {
 }
 
 /// A scenario with two teams opens side by side: TeSLiSMA and Hybrid B&M on the same field,
-/// each half of the field area drawn, the status bar naming the second team.
+/// each half of the field area drawn with the same rubble.
 #[test]
 fn a_scenario_with_two_teams_opens_side_by_side() {
     let dir = std::env::temp_dir().join(format!("usar-gui-sides-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let shot = dir.join("sides.png");
-    let out = Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1280x800x24"])
-        .arg(env!("CARGO_BIN_EXE_usar"))
-        .args(["gui", "scenes/app_teslisma_vs_hybrid.ron", "--steps", "150", "--frames", "10", "--screenshot"])
-        .arg(&shot)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("xvfb-run is installed");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let img = image::open(&shot).expect("a screenshot").to_rgb8();
+    let (_, img) = screenshot(&["scenes/app_teslisma_vs_hybrid.ron", "--steps", "150", "--frames", "10"], &dir.join("sides.png"));
     let (w, panel_end) = (img.width(), 330);
     let middle = (panel_end + w) / 2;
     let left = count(&img, panel_end, middle - 4, [48, 48, 52]);
