@@ -109,6 +109,13 @@ impl PathSearch {
                     continue;
                 }
                 self.reach(memory, q, k);
+                if is_goal && Some(q) == prefer {
+                    // The kept goal, reached: the full search would keep it too, by the same
+                    // route (the cells reached so far, and how, are the same) and without a
+                    // draw. Stopping here spares a walk over every reachable cell at every
+                    // step of a frontier episode (47 % of a TeSLiSMA step before).
+                    return Some(self.route(memory, from, q, d + 1));
+                }
                 if is_goal {
                     self.goals.push((q, d + 1));
                 }
