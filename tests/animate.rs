@@ -222,3 +222,25 @@ fn the_mothers_topological_map_is_drawn_once_she_has_one() {
         .count();
     assert!(tinted > 0, "regions tinted");
 }
+
+/// A Pebble (§6.3.2) left by the chain beside the wall is ringed with the overlay, not without.
+#[test]
+fn a_pebble_is_ringed() {
+    use usar::picture::palette::PEBBLE_RING;
+    let map = Arc::new(generate(&GeneratorParams { generators: 2, ..GeneratorParams::new(40, 40) }, 7).unwrap().field);
+    // Fig 6.16's share of Pebbles (§6.3.2: 20 % of the team).
+    let mut config = RunConfig { stop: StopRule::TeamDone, max_steps: 20_000, ..RunConfig::new(vec![Algorithm::Teslisma; 10]) };
+    config.params.teslisma.pebbles = 0.2;
+    let mut sim = Sim::new(map.clone(), config, 3).unwrap();
+    let pebble = loop {
+        sim.step();
+        if let Some((_, (at, _, _))) = members(&mut sim).into_iter().find(|(_, (_, t, _))| t.role == Role::Pebble) {
+            break at;
+        }
+        assert!(sim.stopped().is_none(), "no Pebble by step {}", sim.steps());
+    };
+    let plain = paint(sim.world_mut(), &map, &Overlays::default(), SCALE);
+    let ringed = paint(sim.world_mut(), &map, &"pebbles".parse().unwrap(), SCALE);
+    assert_eq!(pixel(&ringed, corner(&map, pebble)), PEBBLE_RING, "the Pebble at {pebble}");
+    assert_ne!(pixel(&plain, corner(&map, pebble)), PEBBLE_RING);
+}
