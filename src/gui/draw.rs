@@ -12,7 +12,6 @@ use bevy::window::PrimaryWindow;
 
 use super::live::Live;
 use super::panel::PANEL_WIDTH;
-use crate::agent::Agent;
 use crate::field::{CellKind, Field, Pos};
 use crate::memory::{Memories, MemorySlot, OCCUPIED, UNKNOWN};
 use crate::picture::palette::{BELIEVED_RUBBLE, MOTHER, Rgba, UNEXPLORED, dim, mix};
@@ -142,21 +141,12 @@ fn field_pixels(live: &mut Live) -> Vec<u8> {
     let map = live.map.clone();
     let world = live.sim.world_mut();
     let selected = live.selected;
-    let memory = live
-        .memory_overlay
-        .then(|| {
-            let e = world.query::<(Entity, &Agent)>().iter(world).find(|(_, a)| Some(a.id) == selected)?.0;
-            let slot = world.get::<MemorySlot>(e)?;
-            world.get_resource::<Memories>()?.0.get(slot.0).cloned()
-        })
-        .flatten();
-    let belief = live
-        .belief_overlay
-        .then(|| {
-            let e = world.query::<(Entity, &Agent)>().iter(world).find(|(_, a)| Some(a.id) == selected)?.0;
-            world.get::<Edaea>(e).map(|x| x.belief.clone())
-        })
-        .flatten();
+    let chosen = selected.and_then(|id| world.resource::<Field>().agent_entity(id));
+    // Copied out: the picture is painted from the world mutably.
+    let memory = chosen
+        .filter(|_| live.memory_overlay)
+        .and_then(|e| world.get_resource::<Memories>()?.0.get(world.get::<MemorySlot>(e)?.0).cloned());
+    let belief = chosen.filter(|_| live.belief_overlay).and_then(|e| world.get::<Edaea>(e).map(|x| x.belief.clone()));
     let field = world.resource::<Field>();
     let occupants: Vec<Option<u16>> = (0..map.cell_count()).map(|i| field.code(map.pos(i)).agent_id()).collect();
     let tint = |p: Pos, colour| {
@@ -210,6 +200,7 @@ pub fn select(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::agent::Agent;
     use crate::gui::live::Settings;
     use crate::metrics::StopRule;
     use crate::scenario::Team;

@@ -215,23 +215,11 @@ impl Live {
 
     /// One step of each team still running, in lockstep.
     pub fn step(&mut self) {
-        if self.sim.stopped().is_none() {
-            self.sim.step();
-            let step = self.sim.steps();
-            // Keep the traces a few thousand points long, however long the run.
-            if step.is_multiple_of((step / 2000).max(1)) {
-                self.trace.push(sample(&mut self.sim, &self.map));
-                self.sample_selected();
-            }
+        if step_and_sample(&mut self.sim, &mut self.trace, &self.map) {
+            self.sample_selected();
         }
-        if let Some(rival) = &mut self.rival
-            && rival.sim.stopped().is_none()
-        {
-            rival.sim.step();
-            let step = rival.sim.steps();
-            if step.is_multiple_of((step / 2000).max(1)) {
-                rival.trace.push(sample(&mut rival.sim, &self.map));
-            }
+        if let Some(rival) = &mut self.rival {
+            step_and_sample(&mut rival.sim, &mut rival.trace, &self.map);
         }
     }
 
@@ -271,6 +259,21 @@ impl Live {
             rival.trace.push(sample(&mut rival.sim, &self.map));
         }
     }
+}
+
+/// One step of `sim` if it is still running, sampled into `trace` every so often (the traces
+/// stay a few thousand points long, however long the run); whether it sampled.
+fn step_and_sample(sim: &mut Sim, trace: &mut Vec<Sample>, map: &FieldMap) -> bool {
+    if sim.stopped().is_some() {
+        return false;
+    }
+    sim.step();
+    let step = sim.steps();
+    let due = step.is_multiple_of((step / 2000).max(1));
+    if due {
+        trace.push(sample(sim, map));
+    }
+    due
 }
 
 /// A run's point of the charts now.

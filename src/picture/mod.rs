@@ -152,16 +152,17 @@ pub fn paint_with(world: &mut World, map: &FieldMap, overlays: &Overlays, scale:
         Rgba(cells[(y * w + x) as usize])
     });
     let canvas = Canvas { h, scale };
-    let mut members: Vec<(u16, Pos, Teslisma, Option<FillerState>, Option<usize>)> = world
+    // Each TeSLiSMA agent: id, pose, role, the one it follows, its frame, its memory.
+    let mut members: Vec<(u16, Pos, Role, Option<u16>, Option<(Pos, Pos)>, Option<usize>)> = world
         .query::<(&Agent, &Pose, &Teslisma, Option<&FillerState>, Option<&MemorySlot>)>()
         .iter(world)
-        .map(|(a, p, t, f, m)| (a.id, p.0, t.clone(), f.copied(), m.map(|m| m.0)))
+        .map(|(a, p, t, f, m)| (a.id, p.0, t.role, t.ahead, f.and_then(|f| f.frame), m.map(|m| m.0)))
         .collect();
     members.sort_by_key(|m| m.0);
     if overlays.has(Overlay::Frames) {
         let memories = world.get_resource::<Memories>();
-        for (_, _, t, filler, slot) in &members {
-            if let (Role::Filler, Some((first, past))) = (t.role, filler.and_then(|f| f.frame)) {
+        for &(_, _, role, _, frame, slot) in &members {
+            if let (Role::Filler, Some((first, past))) = (role, frame) {
                 canvas.border(&mut img, first, past - IVec2::ONE, palette::FILLER_FRAME);
                 let Some(memory) = slot.and_then(|s| memories?.0.get(s)) else { continue };
                 for y in first.y..past.y {
@@ -177,22 +178,22 @@ pub fn paint_with(world: &mut World, map: &FieldMap, overlays: &Overlays, scale:
         }
     }
     if overlays.has(Overlay::Chain) {
-        for (_, at, t, _, _) in &members {
-            if !t.role.in_chain() {
+        for &(_, at, role, ahead, _, _) in &members {
+            if !role.in_chain() {
                 continue;
             }
-            if let Some(ahead) = t.ahead.and_then(|id| members.iter().find(|m| m.0 == id)) {
-                canvas.line(&mut img, *at, ahead.1, palette::CHAIN_LINK);
+            if let Some(ahead) = ahead.and_then(|id| members.iter().find(|m| m.0 == id)) {
+                canvas.line(&mut img, at, ahead.1, palette::CHAIN_LINK);
             }
-            if t.role == Role::Head {
-                canvas.border(&mut img, *at, *at, palette::HEAD_RING);
+            if role == Role::Head {
+                canvas.border(&mut img, at, at, palette::HEAD_RING);
             }
         }
     }
     if overlays.has(Overlay::Pebbles) {
-        for (_, at, t, _, _) in &members {
-            if t.role == Role::Pebble {
-                canvas.border(&mut img, *at, *at, palette::PEBBLE_RING);
+        for &(_, at, role, _, _, _) in &members {
+            if role == Role::Pebble {
+                canvas.border(&mut img, at, at, palette::PEBBLE_RING);
             }
         }
     }
