@@ -15,8 +15,11 @@ use usar::{RunConfig, Sim};
 use super::sim::SimSetup;
 
 /// Frames beyond which an animation is refused (as they are drawn, so a run that stops
-/// early is never refused): 2000 frames of 600×600 pixels are 2.9 GB of RGBA.
+/// early is never refused): 2000 frames of 600×600 pixels are 2.9 GB of RGBA, and larger
+/// frames allow fewer (`MAX_PIXELS`).
 const MAX_FRAMES: u64 = 2000;
+/// Pixels of all frames together, held until they are encoded: 2.9 GB of RGBA.
+const MAX_PIXELS: u64 = MAX_FRAMES * 600 * 600;
 /// Pixels a frame may have (a side of about 1400).
 const MAX_FRAME_PIXELS: u64 = 2_000_000;
 
@@ -80,6 +83,7 @@ pub fn animate(args: &AnimateArgs) -> Result<()> {
     if scale == 0 || pixels > MAX_FRAME_PIXELS {
         return Err(Error::input(format!("--scale {scale}: frames of {pixels} pixels; between 1 and {MAX_FRAME_PIXELS}")));
     }
+    let max_frames = (MAX_PIXELS / pixels).min(MAX_FRAMES);
     let mut sim = Sim::new(map.clone(), config, seed)?;
     let mut animation = Animation { frames: Vec::new(), delay_ms: args.delay_ms };
     let draw = |sim: &mut Sim| picture::paint(sim.world_mut(), &map, &overlays, scale);
@@ -96,9 +100,9 @@ pub fn animate(args: &AnimateArgs) -> Result<()> {
         while sim.stopped().is_none() {
             sim.step();
             if sim.steps().is_multiple_of(args.every) || sim.stopped().is_some() {
-                if animation.frames.len() as u64 >= MAX_FRAMES {
+                if animation.frames.len() as u64 >= max_frames {
                     return Err(Error::input(format!(
-                        "more than {MAX_FRAMES} frames: a larger --every, or a lower --max-steps (the run is at step {})",
+                        "more than {max_frames} frames of {pixels} pixels: a larger --every, a lower --max-steps or --scale (the run is at step {})",
                         sim.steps()
                     )));
                 }
