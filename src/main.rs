@@ -67,6 +67,11 @@ enum Command {
         /// mother, visits, topology (the panel switches them).
         #[arg(long, default_value = "none")]
         overlays: String,
+        /// Print the status bar (`status: …`) and where each named control is drawn
+        /// (`control NAME x y w h`, window pixels) on stdout as they change: for scripts that
+        /// drive the window with synthetic input.
+        #[arg(long)]
+        trace: bool,
         #[command(flatten)]
         readings: cli::readings::ReadingArgs,
     },
@@ -228,7 +233,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
     match command {
         None => default_command(),
         #[cfg(feature = "gui")]
-        Some(Command::Gui { scenario, screenshot, frames, play, steps, overlays, readings }) => {
+        Some(Command::Gui { scenario, screenshot, frames, play, steps, overlays, trace, readings }) => {
             let file = quickstart_or(scenario.as_deref())?.picking(&readings.choices())?;
             let overlays = overlays.parse()?;
             check_display()?;
@@ -238,6 +243,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
                 steps: steps.unwrap_or(0),
                 overlays,
                 scene: Some(file.path.clone()),
+                trace,
             };
             usar::gui::run(usar::gui::Settings::from_scenario(&file), options)
         }

@@ -129,7 +129,10 @@ pub struct Rival {
 /// The run in the window.
 #[derive(Resource)]
 pub struct Live {
+    /// The settings the panel edits; they apply at the next Regenerate or Apply.
     pub settings: Settings,
+    /// The settings of the run on screen (the status bar, the inspector and Reset use these).
+    pub running: Settings,
     pub map: Arc<FieldMap>,
     pub sim: Sim,
     pub rival: Option<Rival>,
@@ -153,6 +156,10 @@ pub struct Live {
     pub scene: Option<PathBuf>,
     /// The last error (bad settings, a file that did not load), shown in the panel.
     pub message: Option<String>,
+    /// Where each named control of the panel was drawn this frame (`usar gui --trace`).
+    pub controls: super::panel::Controls,
+    /// Print the status bar and the controls' places on stdout as they change (`--trace`).
+    pub trace_out: bool,
     owed: f32,
 }
 
@@ -165,6 +172,7 @@ impl Live {
             None => None,
         };
         let mut live = Self {
+            running: settings.clone(),
             settings,
             map,
             sim,
@@ -180,6 +188,8 @@ impl Live {
             traced: None,
             scene: None,
             message: None,
+            controls: Default::default(),
+            trace_out: false,
             owed: 0.0,
         };
         live.sample();
@@ -194,6 +204,7 @@ impl Live {
                 (fresh.speed, fresh.memory_overlay, fresh.belief_overlay) = (self.speed, self.memory_overlay, self.belief_overlay);
                 fresh.overlays = std::mem::take(&mut self.overlays);
                 fresh.scene = self.scene.take();
+                fresh.trace_out = self.trace_out;
                 *self = fresh;
             }
             Err(e) => self.message = Some(e.to_string()),
@@ -202,11 +213,11 @@ impl Live {
 
     /// Back to step 0 with the same field and seed.
     pub fn reset(&mut self) {
-        self.sim.reset(self.settings.seed);
+        self.sim.reset(self.running.seed);
         self.trace.clear();
         self.agent_trace.clear();
         if let Some(rival) = &mut self.rival {
-            rival.sim.reset(self.settings.seed);
+            rival.sim.reset(self.running.seed);
             rival.trace.clear();
         }
         self.selected = None;

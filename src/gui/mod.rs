@@ -30,6 +30,8 @@ pub struct GuiOptions {
     pub overlays: crate::picture::Overlays,
     /// The scene file the settings came from.
     pub scene: Option<PathBuf>,
+    /// Print the status bar and the controls' places as they change (`--trace`).
+    pub trace: bool,
 }
 
 /// Opens the app on `settings`; returns when the window closes (or the screenshot is saved).
@@ -41,6 +43,7 @@ pub fn run(settings: Settings, options: GuiOptions) -> Result<()> {
     live.playing = options.play;
     live.overlays = options.overlays;
     live.scene = options.scene;
+    live.trace_out = options.trace;
     let mut app = App::new();
     app.add_plugins(DefaultPlugins.set(WindowPlugin {
         primary_window: Some(Window {
@@ -101,7 +104,7 @@ fn screenshot(mut commands: Commands, mut after: ResMut<ScreenshotAfter>, mut cl
             clock.frames - 5,
             live.map.width(),
             live.map.height(),
-            live.settings.team.agents,
+            live.running.team.agents,
             live.sim.steps()
         );
     }

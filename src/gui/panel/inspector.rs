@@ -29,7 +29,7 @@ pub(super) fn inspector(ui: &mut Ui, live: &mut Live) {
         ) else {
             return;
         };
-        let strategy = live.settings.team.algorithm;
+        let strategy = live.running.team.algorithm;
         let mut rows = vec![
             ("agent", id.to_string()),
             ("strategy", strategy.name().to_string()),
@@ -86,8 +86,8 @@ pub(super) fn charts(ui: &mut Ui, live: &Live) {
             if reset { plot.reset() } else { plot }
         };
         // The second team's curves beside the first's, on the same charts.
-        let mut teams = vec![(live.settings.team.label(), &live.trace)];
-        if let (Some(rival), Some(team)) = (&live.rival, &live.settings.rival) {
+        let mut teams = vec![(live.running.team.label(), &live.trace)];
+        if let (Some(rival), Some(team)) = (&live.rival, &live.running.rival) {
             teams.push((team.label(), &rival.trace));
         }
         let curves = |f: fn(&crate::gui::live::Sample) -> f64| -> Vec<(String, PlotPoints)> {

@@ -6,6 +6,7 @@ mod overlays;
 mod readings;
 #[cfg(test)]
 mod tests;
+mod trace;
 
 use std::path::PathBuf;
 
@@ -16,19 +17,27 @@ use bevy_egui::egui::{self, LayerId, Ui, UiBuilder};
 use super::live::Live;
 use crate::memory::{MemoryMode, Odometry};
 use crate::metrics::StopRule;
-use crate::metrics::{RunMetrics, STEP_SECONDS};
 use crate::scenario::{ScenarioFile, Team};
 use crate::strategy::Algorithm;
 
 use inspector::{charts, inspector};
 use overlays::overlay_section;
 use readings::readings_section;
+pub use trace::Controls;
 
 /// Width of the side panel in logical pixels.
 pub const PANEL_WIDTH: f32 = 330.0;
 
-pub fn panel(mut contexts: EguiContexts, mut live: ResMut<Live>) -> Result {
-    draw(contexts.ctx_mut()?, &mut live);
+/// Height of the strategy lists: all eleven at once, no scrolling.
+const STRATEGY_LIST: f32 = 300.0;
+
+pub fn panel(mut contexts: EguiContexts, mut live: ResMut<Live>, mut printed: Local<trace::Printed>) -> Result {
+    let ctx = contexts.ctx_mut()?;
+    live.controls = Controls::default();
+    draw(ctx, &mut live);
+    if live.trace_out {
+        trace::print_changes(ctx, &live, &mut printed);
+    }
     Ok(())
 }
 
@@ -42,35 +51,13 @@ fn draw(ctx: &egui::Context, live: &mut Live) {
 }
 
 fn status_bar(ui: &mut Ui, live: &Live) {
-    let metrics = live.sim.world().resource::<RunMetrics>();
-    let step = live.sim.steps();
-    let reachable = live.map.reachable_cells().max(1);
-    let state = match live.sim.stopped() {
-        Some(reason) => format!("stopped: {}", reason.name()),
-        None if live.playing => "playing".into(),
-        None => "paused".into(),
-    };
     ui.horizontal(|ui| {
-        ui.label(format!("step {step}"));
-        ui.separator();
-        ui.label(format!("{:.2} h robot time", step as f64 * STEP_SECONDS / 3600.0));
-        ui.separator();
-        ui.label(format!("coverage {:.1} %", 100.0 * metrics.covered as f64 / reachable as f64));
-        ui.separator();
-        ui.label(format!("victims found {} of {}", metrics.discovered, live.map.victims().len()));
-        if let Some(rival) = &live.rival {
-            let m = rival.sim.world().resource::<RunMetrics>();
-            ui.separator();
-            let name = live.settings.rival.as_ref().map_or(String::new(), |t| t.label());
-            let stopped = rival.sim.stopped().map_or(String::new(), |r| format!(", stopped: {}", r.name()));
-            ui.label(format!(
-                "right, {name}: coverage {:.1} %, victims {}{stopped}",
-                100.0 * m.covered as f64 / reachable as f64,
-                m.discovered
-            ));
+        for (i, part) in trace::status_parts(live).into_iter().enumerate() {
+            if i > 0 {
+                ui.separator();
+            }
+            ui.label(part);
         }
-        ui.separator();
-        ui.label(state);
     });
 }
 
@@ -171,7 +158,7 @@ fn field_section(ui: &mut Ui, live: &mut Live) {
             ui.add(egui::DragValue::new(&mut s.generators).range(1..=20));
             ui.end_row();
             ui.label("seed");
-            ui.add(egui::DragValue::new(&mut s.seed));
+            live.controls.note("seed", ui.add(egui::DragValue::new(&mut s.seed)));
             ui.end_row();
             ui.label("FDP band");
             ui.horizontal(|ui| {
@@ -194,7 +181,7 @@ fn field_section(ui: &mut Ui, live: &mut Live) {
             }
         });
         ui.data_mut(|d| d.insert_temp(id, file));
-        if ui.button("Regenerate").clicked() {
+        if live.controls.note("regenerate", ui.button("Regenerate")).clicked() {
             live.rebuild();
         }
     });
@@ -202,14 +189,16 @@ fn field_section(ui: &mut Ui, live: &mut Live) {
 
 fn team_section(ui: &mut Ui, live: &mut Live) {
     egui::CollapsingHeader::new("Team and errors").default_open(true).show(ui, |ui| {
-        let s = &mut live.settings;
+        let (s, controls) = (&mut live.settings, &mut live.controls);
         egui::Grid::new("team").num_columns(2).show(ui, |ui| {
             ui.label("strategy");
-            egui::ComboBox::from_id_salt("strategy").selected_text(s.team.algorithm.name()).show_ui(ui, |ui| {
+            let list = egui::ComboBox::from_id_salt("strategy").height(STRATEGY_LIST).selected_text(s.team.algorithm.name());
+            let combo = list.show_ui(ui, |ui| {
                 for a in Algorithm::all() {
-                    ui.selectable_value(&mut s.team.algorithm, a, a.name());
+                    controls.note(format!("strategy={}", a.name()), ui.selectable_value(&mut s.team.algorithm, a, a.name()));
                 }
             });
+            controls.note("strategy", combo.response);
             ui.end_row();
             ui.label("agents");
             ui.add(egui::DragValue::new(&mut s.team.agents).range(1..=100));
@@ -220,7 +209,7 @@ fn team_section(ui: &mut Ui, live: &mut Live) {
                 ui.checkbox(&mut on, "");
                 let mut rival = s.rival.clone().unwrap_or(Team { algorithm: Algorithm::HybridBrickMortar, ..s.team.clone() });
                 ui.add_enabled_ui(on, |ui| {
-                    egui::ComboBox::from_id_salt("rival").selected_text(rival.algorithm.name()).show_ui(ui, |ui| {
+                    egui::ComboBox::from_id_salt("rival").height(STRATEGY_LIST).selected_text(rival.algorithm.name()).show_ui(ui, |ui| {
                         for a in Algorithm::all() {
                             ui.selectable_value(&mut rival.algorithm, a, a.name());
                         }
@@ -263,7 +252,7 @@ fn team_section(ui: &mut Ui, live: &mut Live) {
             });
             ui.end_row();
         });
-        if ui.button("Apply (new run)").clicked() {
+        if live.controls.note("apply", ui.button("Apply (new run)")).clicked() {
             live.rebuild();
         }
     });
@@ -283,17 +272,18 @@ fn run_section(ui: &mut Ui, live: &mut Live) {
     egui::CollapsingHeader::new("Run").default_open(true).show(ui, |ui| {
         ui.horizontal(|ui| {
             let label = if live.playing { "⏸ Pause" } else { "▶ Play" };
-            if ui.button(label).on_hover_text("space").clicked() {
+            if live.controls.note("play", ui.button(label).on_hover_text("space")).clicked() {
                 live.playing = !live.playing;
             }
-            if ui.button("Step").on_hover_text("→").clicked() {
+            if live.controls.note("step", ui.button("Step").on_hover_text("→")).clicked() {
                 live.playing = false;
                 live.step();
             }
-            if ui.button("Reset").on_hover_text("R").clicked() {
+            if live.controls.note("reset", ui.button("Reset").on_hover_text("R")).clicked() {
                 live.reset();
             }
-            if ui.button("To the stop").on_hover_text("as fast as possible until the stop rule").clicked() {
+            let to_stop = ui.button("To the stop").on_hover_text("as fast as possible until the stop rule");
+            if live.controls.note("to-the-stop", to_stop).clicked() {
                 live.speed = None;
                 live.playing = true;
             }

@@ -30,7 +30,7 @@ pub(super) fn overlay_section(ui: &mut Ui, live: &mut Live) {
         }
         ui.checkbox(&mut live.memory_overlay, "selected agent's memory");
         ui.checkbox(&mut live.belief_overlay, "selected EDAEA agent's belief over its pose");
-        if live.settings.team.algorithm == Algorithm::Teslisma {
+        if live.running.team.algorithm == Algorithm::Teslisma {
             reports_list(ui, live);
             ui.label("roles (Table 6.1 LEDs):");
             for role in [Role::Head, Role::Follower, Role::Tail, Role::Lost, Role::Idle, Role::Filler, Role::Pebble] {

@@ -7,6 +7,7 @@ use super::*;
 use crate::agent::{Pose, StepsTaken};
 use crate::field::Field;
 use crate::gui::live::Settings;
+use crate::metrics::RunMetrics;
 use crate::strategy::teslisma::Teslisma;
 
 /// BRW on a generated 20×20 field with one victim, stopped only by the step budget.
@@ -146,4 +147,28 @@ fn the_inspector_shows_a_teslisma_agents_role() {
     let texts = frame(&ctx, &mut live, Vec::new());
     assert!(shows(&texts, "TeSLiSMA role") && shows(&texts, role_name(role)), "{role:?}: {texts:?}");
     assert!(shows(&texts, &format!("agent {}", ahead.unwrap())), "{texts:?}");
+}
+
+/// The status bar names the run on screen: a seed or strategy edited in the panel shows once
+/// Regenerate or Apply builds it, and Reset replays the run on screen, not the edited seed.
+#[test]
+fn the_status_bar_names_the_run_on_screen_until_the_edits_are_applied() {
+    let mut live = small_run();
+    let seed = live.running.seed;
+    for _ in 0..30 {
+        live.step();
+    }
+    let before = live.sim.world().resource::<RunMetrics>().covered;
+    live.settings.seed = seed + 1;
+    live.settings.team.algorithm = Algorithm::Ant;
+    let status = trace::status_parts(&live).join(" | ");
+    assert!(status.contains(&format!("brw ×3, seed {seed}")), "{status}");
+    live.reset();
+    for _ in 0..30 {
+        live.step();
+    }
+    assert_eq!(live.sim.world().resource::<RunMetrics>().covered, before, "Reset replays the same run");
+    live.rebuild();
+    let status = trace::status_parts(&live).join(" | ");
+    assert!(status.starts_with("step 0 |") && status.contains(&format!("ant ×3, seed {}", seed + 1)), "{status}");
 }
