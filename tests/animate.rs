@@ -244,3 +244,36 @@ fn a_pebble_is_ringed() {
     assert_eq!(pixel(&ringed, corner(&map, pebble)), PEBBLE_RING, "the Pebble at {pebble}");
     assert_ne!(pixel(&plain, corner(&map, pebble)), PEBBLE_RING);
 }
+
+/// The mother's map shows eq 6.6's probabilities: an undecided cell the readings lean
+/// towards rubble (a Filler's virtual walls, 0.75) is drawn dimmed and bluer than one with no
+/// reading at all.
+#[test]
+fn the_mothers_undecided_cells_are_bluer_the_likelier_eq_6_6_holds_them_occupied() {
+    let map = Arc::new(generate(&GeneratorParams { generators: 2, ..GeneratorParams::new(40, 40) }, 7).unwrap().field);
+    let config = RunConfig { stop: StopRule::MaxSteps, max_steps: 3000, ..RunConfig::new(vec![Algorithm::Teslisma; 8]) };
+    let mut sim = Sim::new(map.clone(), config, 3).unwrap();
+    let leaning = |sim: &mut Sim| {
+        let world = sim.world_mut();
+        let global = usar::mother::team_map(world)?;
+        let field = world.resource::<Field>();
+        (0..map.cell_count()).map(|i| map.pos(i)).find(|&p| {
+            map.kind(p) == Some(CellKind::Free)
+                && field.code(p).agent_id().is_none()
+                && field.visits(p) == 0
+                && global.belief(p).is_none()
+                && global.probability(p) > 0.6
+        })
+    };
+    let p = loop {
+        sim.step();
+        if let Some(p) = leaning(&mut sim) {
+            break p;
+        }
+        assert!(sim.stopped().is_none(), "no undecided cell leaning to rubble by step {}", sim.steps());
+    };
+    let mother = paint(sim.world_mut(), &map, &"mother".parse::<Overlays>().unwrap(), SCALE);
+    let [r, g, b, _] = pixel(&mother, centre(&map, p));
+    let plain = palette::dim(palette::UNEXPLORED);
+    assert!(b > r && b > g && r < plain[0], "{p} drawn {:?}, against {plain:?} for no reading", [r, g, b]);
+}

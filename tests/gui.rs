@@ -56,7 +56,7 @@ fn the_app_draws_the_field_an_agent_and_the_side_panel() {
     let (fill, n) = colours.iter().max_by_key(|(_, n)| **n).map(|(c, n)| (*c, *n)).unwrap();
     assert!(n > (panel_end as usize - 10) * h as usize / 2, "a uniform panel fill {fill:?} over the left strip");
     assert!(colours.len() > 20, "text and widgets on the panel ({} colours)", colours.len());
-    assert_ne!(fill, [30, 30, 36], "the panel is not the window's clear colour");
+    assert_ne!(fill, [31, 31, 36], "the panel is not the window's clear colour (0.12, 0.12, 0.14)");
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -108,6 +108,11 @@ fn a_scenario_with_two_teams_opens_side_by_side() {
     let left = count(&img, panel_end, middle - 4, [48, 48, 52]);
     let right = count(&img, middle + 4, w, [48, 48, 52]);
     assert!(left > 5_000 && right > 5_000, "rubble in both views: {left} and {right} px");
+    // Two views, apart: the window's clear colour down the middle, no field there (one
+    // field centred in the window would cover it).
+    let gap = count(&img, middle - 2, middle + 2, [31, 31, 36]);
+    let field = count(&img, middle - 2, middle + 2, [48, 48, 52]) + count(&img, middle - 2, middle + 2, [255, 255, 255]);
+    assert!(gap > 4 * 500 && field == 0, "a gap between the views: {gap} px of the clear colour, {field} px of field");
     // The same field: each view's rubble within a few per cent of the other's.
     assert!(left.abs_diff(right) * 20 < left, "the same field twice: {left} against {right} px");
     std::fs::remove_dir_all(&dir).ok();

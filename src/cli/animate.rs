@@ -28,13 +28,13 @@ const MAX_FRAME_PIXELS: u64 = 2_000_000;
     agents in their Table 6.1 LED colours (Head red, Follower green, Tail yellow, Lost or reversing blue, Idle purple, \
     Pebble white, Filler and the classic strategies orange), the mother purple beside the entrance. Overlays: chain \
     (magenta links to the member ahead, the Head ringed dark red), frames (each Filler's local frame, teal), pebbles \
-    (ringed black), mother (her eq 6.6 map: undecided cells dimmed, free cells she holds as rubble blue), visits (a heat map), topology (the mother's topological map: regions tinted apart, the skeleton green, critical lines orange, re-dispatched agents' routes blue).")]
+    (ringed black), mother (her eq 6.6 map: undecided cells dimmed, bluer the likelier eq 6.6 holds them occupied; free cells she holds as rubble blue), visits (a heat map), topology (the mother's topological map: regions tinted apart, the skeleton green, critical lines orange, re-dispatched agents' routes blue).")]
 pub struct AnimateArgs {
     /// The run's field, team, error and stop options, as `usar sim` takes them.
     #[command(flatten)]
     pub setup: SimSetup,
     /// Draw a run of this scenario instead (its field --scene-field, team --scene-team, run --scene-run).
-    #[arg(long, conflicts_with_all = ["field", "size"])]
+    #[arg(long, conflicts_with_all = ["field", "size", "victims", "generators", "algorithm", "agents", "seed", "stop", "max_steps", "battery"])]
     pub scenario: Option<PathBuf>,
     /// The scenario's field, by index (with --scenario).
     #[arg(long, default_value_t = 0, requires = "scenario")]
@@ -81,7 +81,12 @@ pub fn animate(args: &AnimateArgs) -> Result<()> {
     let scale = args.scale.unwrap_or_else(|| (600 / map.width().max(map.height())).max(2));
     let pixels = (map.width() as u64 * scale as u64) * (map.height() as u64 * scale as u64);
     if scale == 0 || pixels > MAX_FRAME_PIXELS {
-        return Err(Error::input(format!("--scale {scale}: frames of {pixels} pixels; between 1 and {MAX_FRAME_PIXELS}")));
+        let chosen = if args.scale.is_some() {
+            format!("--scale {scale}")
+        } else {
+            format!("a {}x{} field at the least scale, {scale},", map.width(), map.height())
+        };
+        return Err(Error::input(format!("{chosen} gives frames of {pixels} pixels; at most {MAX_FRAME_PIXELS}")));
     }
     let max_frames = (MAX_PIXELS / pixels).min(MAX_FRAMES);
     let mut sim = Sim::new(map.clone(), config, seed)?;

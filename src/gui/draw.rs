@@ -193,6 +193,10 @@ pub fn select(
     let Ok(world) = camera.viewport_to_world_2d(at, cursor) else { return };
     let (w, h) = (live.map.width(), live.map.height());
     let p = Layout::of(&window, w, h, if live.rival.is_some() { 2 } else { 1 }).cell_at(0, w, h, world);
+    // The inspector follows the left (first) team: a click beyond its view changes nothing.
+    if p.x < 0 || p.y < 0 || p.x >= w as i32 || p.y >= h as i32 {
+        return;
+    }
     let selected = live.sim.world().resource::<Field>().occupant(p);
     live.selected = selected;
 }

@@ -154,6 +154,8 @@ pub struct Live {
     pub traced: Option<u16>,
     /// The scene file the run came from, if any (the panel's scene box shows it).
     pub scene: Option<PathBuf>,
+    /// The run on screen was built from settings edited since the scene was opened.
+    pub edited: bool,
     /// The last error (bad settings, a file that did not load), shown in the panel.
     pub message: Option<String>,
     /// Where each named control of the panel was drawn this frame (`usar gui --trace`).
@@ -187,6 +189,7 @@ impl Live {
             agent_trace: Vec::new(),
             traced: None,
             scene: None,
+            edited: false,
             message: None,
             controls: Default::default(),
             trace_out: false,
@@ -199,16 +202,23 @@ impl Live {
     /// Builds the run anew from the settings (a new field if they changed it); on bad
     /// settings the old run stays and the message says why.
     pub fn rebuild(&mut self) {
-        match Live::new(self.settings.clone()) {
-            Ok(mut fresh) => {
-                (fresh.speed, fresh.memory_overlay, fresh.belief_overlay) = (self.speed, self.memory_overlay, self.belief_overlay);
-                fresh.overlays = std::mem::take(&mut self.overlays);
-                fresh.scene = self.scene.take();
-                fresh.trace_out = self.trace_out;
-                *self = fresh;
-            }
+        let edited = self.edited || self.settings != self.running;
+        match self.build(self.settings.clone()) {
+            Ok(()) => self.edited = edited,
             Err(e) => self.message = Some(e.to_string()),
         }
+    }
+
+    /// Replaces the run by one of `settings`, the view's choices kept; on an error nothing
+    /// changes.
+    pub fn build(&mut self, settings: Settings) -> Result<()> {
+        let mut fresh = Live::new(settings)?;
+        (fresh.speed, fresh.memory_overlay, fresh.belief_overlay) = (self.speed, self.memory_overlay, self.belief_overlay);
+        fresh.overlays = std::mem::take(&mut self.overlays);
+        fresh.scene = self.scene.take();
+        fresh.trace_out = self.trace_out;
+        *self = fresh;
+        Ok(())
     }
 
     /// Back to step 0 with the same field and seed.

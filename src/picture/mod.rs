@@ -116,7 +116,11 @@ pub fn cell_colours(world: &mut World, map: &FieldMap, overlays: &Overlays) -> V
             };
             if let Some(global) = &mother {
                 match global.belief(p) {
-                    None => colour = palette::dim(colour),
+                    // Undecided: dimmed, and bluer the more eq 6.6 holds it occupied (a
+                    // Filler's virtual walls, 0.75, lean so without deciding).
+                    None => {
+                        colour = palette::dim(palette::mix(colour, palette::BELIEVED_RUBBLE, (2.0 * global.probability(p) - 1.0).max(0.0)))
+                    }
                     Some(false) if map.kind(p) == Some(CellKind::Free) => colour = palette::BELIEVED_RUBBLE,
                     _ => {}
                 }

@@ -88,6 +88,7 @@ fn scenario_section(ui: &mut Ui, live: &mut Live) {
         let mut scenes = scenes;
         scenes.sort();
         let open = live.scene.as_ref().and_then(|p| p.file_stem()).map_or("a generated field".into(), |s| s.to_string_lossy().into_owned());
+        let open = if live.edited { format!("{open} (edited)") } else { open };
         egui::ComboBox::from_label("scene").selected_text(open).show_ui(ui, |ui| {
             for path in &scenes {
                 let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
@@ -96,7 +97,8 @@ fn scenario_section(ui: &mut Ui, live: &mut Live) {
                 }
             }
         });
-        let id = ui.id().with("path");
+        // The path box starts from the scene open (afresh when another is opened).
+        let id = ui.id().with("path").with(&live.scene);
         let shown = live.scene.as_ref().map_or("scenes/quickstart.ron".into(), |p| p.display().to_string());
         let mut path: String = ui.data_mut(|d| d.get_temp::<String>(id).unwrap_or(shown));
         ui.horizontal(|ui| {
@@ -123,12 +125,12 @@ fn scenario_section(ui: &mut Ui, live: &mut Live) {
     });
 }
 
+/// Opens the scene at `path`; if it does not load or build, the run on screen stays.
 fn open_scenario(live: &mut Live, path: &std::path::Path) {
-    match ScenarioFile::load(path) {
-        Ok(file) => {
-            live.settings = super::live::Settings::from_scenario(&file);
-            live.rebuild();
+    match ScenarioFile::load(path).and_then(|file| live.build(super::live::Settings::from_scenario(&file))) {
+        Ok(()) => {
             live.scene = Some(path.to_path_buf());
+            live.edited = false;
         }
         Err(e) => live.message = Some(e.to_string()),
     }
@@ -207,7 +209,7 @@ fn team_section(ui: &mut Ui, live: &mut Live) {
             ui.horizontal(|ui| {
                 let mut on = s.rival.is_some();
                 ui.checkbox(&mut on, "");
-                let mut rival = s.rival.clone().unwrap_or(Team { algorithm: Algorithm::HybridBrickMortar, ..s.team.clone() });
+                let mut rival = s.rival.clone().unwrap_or(Team { algorithm: Algorithm::HybridBrickMortar, name: None, ..s.team.clone() });
                 ui.add_enabled_ui(on, |ui| {
                     egui::ComboBox::from_id_salt("rival").height(STRATEGY_LIST).selected_text(rival.algorithm.name()).show_ui(ui, |ui| {
                         for a in Algorithm::all() {

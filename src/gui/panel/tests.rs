@@ -172,3 +172,15 @@ fn the_status_bar_names_the_run_on_screen_until_the_edits_are_applied() {
     let status = trace::status_parts(&live).join(" | ");
     assert!(status.starts_with("step 0 |") && status.contains(&format!("ant ×3, seed {}", seed + 1)), "{status}");
 }
+
+/// A scene that does not load leaves the run, its settings and the scene box as they were.
+#[test]
+fn a_scene_that_does_not_load_changes_nothing_but_the_message() {
+    let mut live = small_run();
+    live.scene = Some("scenes/quickstart.ron".into());
+    let (settings, seed) = (live.settings.clone(), live.running.seed);
+    open_scenario(&mut live, std::path::Path::new("scenes/no-such-scene.ron"));
+    assert_eq!((live.settings == settings, live.running.seed), (true, seed));
+    assert_eq!(live.scene.as_deref(), Some(std::path::Path::new("scenes/quickstart.ron")));
+    assert!(live.message.as_deref().is_some_and(|m| m.contains("no-such-scene")), "{:?}", live.message);
+}
