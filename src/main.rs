@@ -205,7 +205,23 @@ fn write_stderr(args: std::fmt::Arguments) {
     let _ = std::io::Write::write_fmt(&mut std::io::stderr(), args);
 }
 
+/// Serves every allocation of 1 MiB or more from fresh pages (mmap) and returns it to the
+/// OS when freed. glibc otherwise raises that threshold to the size of the largest block
+/// freed, and then hands a large memory grid (16 MB a field of 2048×2048) from its heap,
+/// written zero in full: every agent's memory would be backed over the whole field at each
+/// run, where fresh zeroed pages are backed only where the agent records something
+/// (crate::memory::ZEROED_ANEW; docs/performance.md, "Growth with the work").
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+fn large_allocations_fresh() {
+    // SAFETY: mallopt only sets a tunable of the allocator, before any thread is started.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 1 << 20);
+    }
+}
+
 fn main() -> ExitCode {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    large_allocations_fresh();
     let cli = Cli::parse();
     let result = dispatch(cli.command);
     if let Err(e) = std::io::Write::flush(&mut std::io::stdout()) {

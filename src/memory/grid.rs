@@ -13,6 +13,24 @@ pub const FREE: f32 = 0.0;
 /// Occupancy of a cell sensed closed: rubble, a victim's part, or beyond the border.
 pub const OCCUPIED: f32 = 1.0;
 
+/// Grids of at least this many cells are cleared by allocating them anew, zeroed, rather than
+/// by writing every cell: the OS backs zeroed memory only where it is written, so a cleared
+/// large grid costs nothing until an agent records something (2048×2048: 4 M cells).
+pub const ZEROED_ANEW: usize = 1 << 20;
+
+/// An occupancy as stored: its bits XOR those of [`UNKNOWN`], so that an unknown cell is a
+/// zero word and a fresh grid is zeroed memory. Exact for every value.
+#[inline]
+fn encode(v: f32) -> u32 {
+    v.to_bits() ^ UNKNOWN.to_bits()
+}
+
+/// The occupancy a stored word holds (see [`encode`]).
+#[inline]
+fn decode(c: u32) -> f32 {
+    f32::from_bits(c ^ UNKNOWN.to_bits())
+}
+
 /// One occupancy grid memory: what an agent (or a team sharing it) believes of its frame.
 ///
 /// Besides the occupancy probabilities it keeps the visit counter of every cell (C[Nr] of
@@ -21,18 +39,23 @@ pub const OCCUPIED: f32 = 1.0;
 /// free and either never visited or next to an unknown cell. The memory is complete when
 /// none is left — every pathway the agent can know of has been stood on, and standing on a
 /// cell senses all eight around it, so nothing reachable remains unknown.
+///
+/// Every array of a fresh grid is zeroed memory — an unknown cell's occupancy is stored as
+/// zero ([`encode`]), and the unknown neighbours as their shortfall from an empty memory's —
+/// so the OS backs the pages an agent writes and no others: its memory grows with what it
+/// has seen, not with the field (100 ANT agents on 2048×2048, docs/performance.md).
 #[derive(Debug, Clone, PartialEq)]
 pub struct MemoryGrid {
     width: i32,
     height: i32,
-    occupancy: Vec<f32>,
+    /// Occupancy probabilities, [`encode`]d.
+    occupancy: Vec<u32>,
     visits: Vec<u32>,
     walls: Vec<bool>,
-    /// Per cell, how many of its in-frame 8-neighbours are still unknown: frontier tests and
+    /// Per cell, how many of its in-frame 8-neighbours are known, stored as the empty grid's
+    /// unknown count ([`Self::around_empty`]) less the unknown count now: frontier tests and
     /// the unresolved count stay O(1) per cell (they run for every cell a step senses anew).
-    unknown_around: Vec<u8>,
-    /// `unknown_around` of the empty memory, to start again from at a reset.
-    unknown_around_empty: Vec<u8>,
+    known_around: Vec<u8>,
     unresolved: u32,
     /// Bounding box of the visited cells (min, max), to scan only where error cells can be.
     visited_box: Option<(Pos, Pos)>,
@@ -49,21 +72,13 @@ impl MemoryGrid {
     pub fn new(width: u32, height: u32) -> Self {
         let cells = width as usize * height as usize;
         let (w, h) = (width as i32, height as i32);
-        let inside = |p: Pos| p.x >= 0 && p.y >= 0 && p.x < w && p.y < h;
-        let unknown_around: Vec<u8> = (0..cells)
-            .map(|i| {
-                let p = Pos::new((i % width as usize) as i32, (i / width as usize) as i32);
-                NEIGHBOURS_8.iter().filter(|&&d| inside(p + d)).count() as u8
-            })
-            .collect();
         Self {
             width: w,
             height: h,
-            occupancy: vec![UNKNOWN; cells],
+            occupancy: vec![0; cells],
             visits: vec![0; cells],
             walls: vec![false; cells],
-            unknown_around_empty: unknown_around.clone(),
-            unknown_around,
+            known_around: vec![0; cells],
             unresolved: 0,
             visited_box: None,
             lo: Pos::ZERO,
@@ -71,12 +86,17 @@ impl MemoryGrid {
         }
     }
 
-    /// Forgets everything, keeping the allocation.
+    /// Forgets everything: a small grid keeps its allocation, a large one is allocated anew
+    /// ([`ZEROED_ANEW`]).
     pub fn clear(&mut self) {
-        self.occupancy.fill(UNKNOWN);
+        if self.occupancy.len() >= ZEROED_ANEW {
+            *self = Self::new(self.width(), self.height());
+            return;
+        }
+        self.occupancy.fill(0);
         self.visits.fill(0);
         self.walls.fill(false);
-        self.unknown_around.copy_from_slice(&self.unknown_around_empty);
+        self.known_around.fill(0);
         self.unresolved = 0;
         self.visited_box = None;
         (self.lo, self.end) = (Pos::ZERO, Pos::new(self.width, self.height));
@@ -94,6 +114,19 @@ impl MemoryGrid {
     fn index(&self, p: Pos) -> Option<usize> {
         (p.x >= self.lo.x && p.y >= self.lo.y && p.x < self.end.x && p.y < self.end.y)
             .then(|| p.y as usize * self.width as usize + p.x as usize)
+    }
+
+    /// How many of `p`'s 8-neighbours are in the grid: the unknown count of an empty memory.
+    #[inline]
+    fn around_empty(&self, p: Pos) -> u8 {
+        let span = |v: i32, n: i32| 1 + (v > 0) as u8 + (v < n - 1) as u8;
+        span(p.x, self.width) * span(p.y, self.height) - 1
+    }
+
+    /// How many of the in-frame 8-neighbours of `p` (at index `i`) are unknown.
+    #[inline]
+    fn unknown_around(&self, i: usize, p: Pos) -> u8 {
+        self.around_empty(p).wrapping_sub(self.known_around[i])
     }
 
     /// All eight neighbours of `p` are in the frame: they sit at fixed offsets from its index.
@@ -114,7 +147,7 @@ impl MemoryGrid {
     /// Occupancy probability; beyond the frame a cell is known closed.
     #[inline]
     pub fn occupancy(&self, p: Pos) -> f32 {
-        self.index(p).map_or(OCCUPIED, |i| self.occupancy[i])
+        self.index(p).map_or(OCCUPIED, |i| decode(self.occupancy[i]))
     }
 
     /// Known free (SPEC §5: probability 0).
@@ -154,7 +187,7 @@ impl MemoryGrid {
     /// for Brick & Mortar's marking rule on every agent-step.
     #[inline]
     pub fn accessible_around(&self, p: Pos) -> u8 {
-        let open = |i: usize| (self.occupancy[i] == FREE && !self.walls[i]) as u8;
+        let open = |i: usize| (decode(self.occupancy[i]) == FREE && !self.walls[i]) as u8;
         if self.is_interior(p) {
             let (base, w) = (p.y as isize * self.width as isize + p.x as isize, self.width as isize);
             NEIGHBOURS_8.iter().enumerate().fold(0, |ring, (k, d)| ring | open((base + d.y as isize * w + d.x as isize) as usize) << k)
@@ -172,12 +205,12 @@ impl MemoryGrid {
     /// Known free, not walled: a cell Brick & Mortar may still enter.
     #[inline]
     pub fn is_accessible(&self, p: Pos) -> bool {
-        self.index(p).is_some_and(|i| self.occupancy[i] == FREE && !self.walls[i])
+        self.index(p).is_some_and(|i| decode(self.occupancy[i]) == FREE && !self.walls[i])
     }
 
     /// Known free and next to an unknown cell of the frame: Yamauchi's frontier (§5.2).
     pub fn is_frontier(&self, p: Pos) -> bool {
-        self.index(p).is_some_and(|i| self.occupancy[i] == FREE && self.unknown_around[i] > 0)
+        self.index(p).is_some_and(|i| decode(self.occupancy[i]) == FREE && self.unknown_around(i, p) > 0)
     }
 
     /// Cells still to resolve before the memory is complete (see the type's docs).
@@ -200,17 +233,17 @@ impl MemoryGrid {
     pub fn recorded(&self, p: Pos) -> Option<(f32, u32)> {
         (p.x >= 0 && p.y >= 0 && p.x < self.width && p.y < self.height).then(|| {
             let i = p.y as usize * self.width as usize + p.x as usize;
-            (self.occupancy[i], self.visits[i])
+            (decode(self.occupancy[i]), self.visits[i])
         })
     }
 
     /// The occupancy recorded of the cells `xs` of row `y`, whatever the frame, if they are
     /// all in the grid: EDAEA's filter reads the square around its window row by row.
-    pub fn recorded_row(&self, y: i32, xs: std::ops::Range<i32>) -> Option<&[f32]> {
+    pub fn recorded_row(&self, y: i32, xs: std::ops::Range<i32>) -> Option<impl Iterator<Item = f32> + '_> {
         let inside = y >= 0 && y < self.height && xs.start >= 0 && xs.end <= self.width;
         inside.then(|| {
             let row = y as usize * self.width as usize;
-            &self.occupancy[row + xs.start as usize..row + xs.end as usize]
+            self.occupancy[row + xs.start as usize..row + xs.end as usize].iter().map(|&c| decode(c))
         })
     }
 
@@ -254,8 +287,13 @@ impl MemoryGrid {
         let mut unresolved = 0;
         for p in self.frame_cells() {
             let i = self.index(p).expect("in the frame");
-            self.unknown_around[i] = NEIGHBOURS_8.iter().filter(|&&d| self.is_unknown(p + d)).count() as u8;
-            unresolved += self.unresolved_at(i);
+            let unknown = NEIGHBOURS_8.iter().filter(|&&d| self.is_unknown(p + d)).count() as u8;
+            let known = self.around_empty(p).wrapping_sub(unknown);
+            // Unchanged cells are not written: their pages stay unbacked if never touched.
+            if self.known_around[i] != known {
+                self.known_around[i] = known;
+            }
+            unresolved += self.unresolved_at(i, p);
         }
         self.unresolved = unresolved;
     }
@@ -269,7 +307,10 @@ impl MemoryGrid {
                 let p = Pos::new(x, y);
                 let i = self.index(p).expect("in the grid");
                 let (occupancy, visited) = cell(p);
-                self.occupancy[i] = occupancy;
+                // An unknown cell stays a zero word, its page unwritten.
+                if encode(occupancy) != 0 {
+                    self.occupancy[i] = encode(occupancy);
+                }
                 if visited {
                     self.visits[i] = 1;
                     self.visited_box = Some(self.visited_box.map_or((p, p), |(lo, hi)| (lo.min(p), hi.max(p))));
@@ -309,7 +350,7 @@ impl MemoryGrid {
             for p in group {
                 for d in NEIGHBOURS_8 {
                     let wall = p + d;
-                    if self.index(wall).is_none_or(|j| self.occupancy[j] != OCCUPIED) {
+                    if self.index(wall).is_none_or(|j| decode(self.occupancy[j]) != OCCUPIED) {
                         continue;
                     }
                     walk.extend(NEIGHBOURS_8.iter().map(|&e| wall + e).filter(|&q| self.is_free(q)));
@@ -339,12 +380,12 @@ impl MemoryGrid {
                 for d in NEIGHBOURS_8 {
                     let q = p + d;
                     match self.index(q) {
-                        Some(j) if self.occupancy[j] == UNKNOWN && !seen[j] => {
+                        Some(j) if decode(self.occupancy[j]) == UNKNOWN && !seen[j] => {
                             seen[j] = true;
                             stack.push(q);
                         }
                         // A pathway the agent could not reach inside its frame leads in.
-                        Some(j) => behind_virtual |= self.occupancy[j] == FREE,
+                        Some(j) => behind_virtual |= decode(self.occupancy[j]) == FREE,
                         None => behind_virtual |= q.cmpge(grid.0).all() && q.cmplt(grid.1).all(),
                     }
                 }
@@ -357,22 +398,22 @@ impl MemoryGrid {
     /// Known free and never visited or next to an unknown cell: still to be stood on or
     /// looked past before the memory is complete.
     pub fn is_unresolved(&self, p: Pos) -> bool {
-        self.index(p).is_some_and(|i| self.occupancy[i] == FREE && (self.visits[i] == 0 || self.unknown_around[i] > 0))
+        self.index(p).is_some_and(|i| self.unresolved_at(i, p) == 1)
     }
 
-    /// The unresolved status of cell `i` (see [`Self::is_unresolved`]).
+    /// The unresolved status of cell `p`, at index `i` (see [`Self::is_unresolved`]).
     #[inline]
-    fn unresolved_at(&self, i: usize) -> u32 {
-        (self.occupancy[i] == FREE && (self.visits[i] == 0 || self.unknown_around[i] > 0)) as u32
+    fn unresolved_at(&self, i: usize, p: Pos) -> u32 {
+        (decode(self.occupancy[i]) == FREE && (self.visits[i] == 0 || self.unknown_around(i, p) > 0)) as u32
     }
 
-    /// Sets cell `i`'s visit count and keeps the unresolved count: visits touch that cell's
-    /// status alone.
+    /// Sets the visit count of cell `p`, at index `i`, and keeps the unresolved count: visits
+    /// touch that cell's status alone.
     #[inline]
-    fn set_visits(&mut self, i: usize, visits: u32) {
-        let before = self.unresolved_at(i);
+    fn set_visits(&mut self, i: usize, p: Pos, visits: u32) {
+        let before = self.unresolved_at(i, p);
         self.visits[i] = visits;
-        self.unresolved = self.unresolved + self.unresolved_at(i) - before;
+        self.unresolved = self.unresolved + self.unresolved_at(i, p) - before;
     }
 
     /// Sets the occupancy of `p` and keeps the unresolved count. It touches the cell's own
@@ -389,31 +430,31 @@ impl MemoryGrid {
     /// [`Self::set_occupancy`] of the cell `p` of the frame, at index `i`.
     #[inline]
     fn set_occupancy_at(&mut self, i: usize, p: Pos, value: f32) {
-        let old = self.occupancy[i];
+        let old = decode(self.occupancy[i]);
         if old == value {
             return;
         }
-        let before = self.unresolved_at(i);
-        self.occupancy[i] = value;
-        self.unresolved = self.unresolved + self.unresolved_at(i) - before;
+        let before = self.unresolved_at(i, p);
+        self.occupancy[i] = encode(value);
+        self.unresolved = self.unresolved + self.unresolved_at(i, p) - before;
         if old != UNKNOWN {
             return;
         }
-        let leave_unknown = |m: &mut Self, j: usize| {
-            m.unknown_around[j] -= 1;
-            if m.unknown_around[j] == 0 && m.occupancy[j] == FREE && m.visits[j] > 0 {
+        let leave_unknown = |m: &mut Self, j: usize, q: Pos| {
+            m.known_around[j] += 1;
+            if m.unknown_around(j, q) == 0 && decode(m.occupancy[j]) == FREE && m.visits[j] > 0 {
                 m.unresolved -= 1;
             }
         };
         if self.is_interior(p) {
             let w = self.width as isize;
             for d in NEIGHBOURS_8 {
-                leave_unknown(self, (i as isize + d.y as isize * w + d.x as isize) as usize);
+                leave_unknown(self, (i as isize + d.y as isize * w + d.x as isize) as usize, p + d);
             }
         } else {
             for d in NEIGHBOURS_8 {
                 if let Some(j) = self.index(p + d) {
-                    leave_unknown(self, j);
+                    leave_unknown(self, j, p + d);
                 }
             }
         }
@@ -432,8 +473,8 @@ impl MemoryGrid {
             let base = at.y as isize * self.width as isize + at.x as isize;
             let w = self.width as isize;
             let index = |d: Pos| (base + d.y as isize * w + d.x as isize) as usize;
-            let same =
-                self.occupancy[base as usize] == FREE && NEIGHBOURS_8.iter().zip(&sensed).all(|(&d, &v)| self.occupancy[index(d)] == v);
+            let at_index = |i: usize| decode(self.occupancy[i]);
+            let same = at_index(base as usize) == FREE && NEIGHBOURS_8.iter().zip(&sensed).all(|(&d, &v)| at_index(index(d)) == v);
             if !same {
                 self.set_occupancy_at(base as usize, at, FREE);
                 for (&d, &value) in NEIGHBOURS_8.iter().zip(&sensed) {
@@ -454,7 +495,7 @@ impl MemoryGrid {
         let first = self.visits[i] == 0;
         if first {
             self.visited_box = Some(self.visited_box.map_or((p, p), |(lo, hi)| (lo.min(p), hi.max(p))));
-            self.set_visits(i, 1);
+            self.set_visits(i, p, 1);
         } else {
             self.visits[i] += 1;
         }
@@ -466,7 +507,7 @@ impl MemoryGrid {
         let Some(i) = self.index(p) else { return };
         match self.visits[i] {
             0 => {}
-            1 => self.set_visits(i, 0),
+            1 => self.set_visits(i, p, 0),
             _ => self.visits[i] -= 1,
         }
     }
@@ -664,5 +705,60 @@ mod tests {
         let mut b = grid([0.75, 0.9, UNKNOWN, UNKNOWN, UNKNOWN, UNKNOWN]);
         b.merge_from(&grid([0.9, 0.75, UNKNOWN, UNKNOWN, UNKNOWN, UNKNOWN]));
         assert_eq!((b.occupancy(Pos::new(0, 0)), b.occupancy(Pos::new(1, 0))), (0.9, 0.9));
+    }
+
+    /// Stored as zero words, every occupancy reads back exactly as written (−0, subnormals,
+    /// the mother's probabilities), and the unknown counts hold at the grid's edges and a
+    /// frame's: random senses, visits and frames on a small grid keep the incremental
+    /// unresolved count and the frontier equal to their recomputation from scratch.
+    #[test]
+    fn the_zeroed_encoding_reads_back_exactly_and_keeps_the_counts_at_every_edge() {
+        for v in [FREE, UNKNOWN, OCCUPIED, 0.75, -0.0, 1e-40, 0.123_456_79, 0.999_999_9] {
+            assert_eq!(decode(encode(v)).to_bits(), v.to_bits(), "{v}");
+        }
+        assert_eq!(encode(UNKNOWN), 0, "unknown is the zero word");
+        let (w, h) = (9, 7);
+        let mut m = MemoryGrid::new(w, h);
+        let mut seed = 12345u64;
+        let mut next = |n: u64| {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 33) % n
+        };
+        for round in 0..3000 {
+            let at = Pos::new(next(w as u64) as i32, next(h as u64) as i32);
+            let mut window = all_free();
+            for k in 0..8 {
+                if next(3) == 0 {
+                    window.0[k] = CellCode::OBSTACLE;
+                }
+            }
+            match next(40) {
+                0 => {
+                    let lo = Pos::new(next(4) as i32, next(3) as i32);
+                    m.set_frame(Some((lo, lo + Pos::new(2 + next(6) as i32, 2 + next(5) as i32))));
+                }
+                1 => m.set_frame(None),
+                2 => m.unvisit(at),
+                3..=12 => {
+                    m.visit(at);
+                }
+                _ => m.sense(at, &window),
+            }
+            let (lo, end) = m.frame();
+            let frame_count = (lo.y..end.y)
+                .flat_map(|y| (lo.x..end.x).map(move |x| Pos::new(x, y)))
+                .filter(|&p| m.is_free(p) && (m.visits(p) == 0 || NEIGHBOURS_8.iter().any(|&d| m.is_unknown(p + d))))
+                .count() as u32;
+            assert_eq!(m.unresolved(), frame_count, "round {round}");
+            for p in m.frame_cells() {
+                let frontier = m.is_free(p) && NEIGHBOURS_8.iter().any(|&d| m.is_unknown(p + d));
+                assert_eq!(m.is_frontier(p), frontier, "round {round}, {p}");
+                let unresolved = m.is_free(p) && (m.visits(p) == 0 || frontier);
+                assert_eq!(m.is_unresolved(p), unresolved, "round {round}, {p}");
+            }
+        }
+        let mut cleared = m.clone();
+        cleared.clear();
+        assert_eq!(cleared, MemoryGrid::new(w, h), "a cleared grid is a new one");
     }
 }

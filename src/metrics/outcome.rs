@@ -92,7 +92,13 @@ impl RunOutcome {
                 AgentEnd {
                     id: a.id,
                     steps: s.0,
-                    performance: p.clone(),
+                    // What the outcome needs of the account, not a copy of it: its visit
+                    // counts are a value per cell of the field.
+                    histogram: p.visit_histogram(),
+                    trace: p.trace.clone(),
+                    earned: p.earned,
+                    coverage: p.coverage,
+                    max_visits: p.max_visits,
                     pose_error: d.x.max(d.y) as u32,
                     reach: e.map(|e| (e.episodes, e.reached)),
                 }
@@ -103,13 +109,13 @@ impl RunOutcome {
         agent_steps.resize(tna, 0);
         let mut visit_histogram: Vec<u32> = Vec::new();
         for a in &agents {
-            let h = a.performance.visit_histogram();
+            let h = &a.histogram;
             visit_histogram.resize(visit_histogram.len().max(h.len()), 0);
-            visit_histogram.iter_mut().zip(&h).for_each(|(t, x)| *t += x);
+            visit_histogram.iter_mut().zip(h).for_each(|(t, x)| *t += x);
         }
         let frontier_reach = agents.iter().filter_map(|a| a.reach).reduce(|x, y| (x.0 + y.0, x.1 + y.1));
         let performance_trace = {
-            let mut t: Vec<_> = agents.iter().flat_map(|a| a.performance.trace.iter().map(|&(s, u, r)| (s, a.id, u, r))).collect();
+            let mut t: Vec<_> = agents.iter().flat_map(|a| a.trace.iter().map(|&(s, u, r)| (s, a.id, u, r))).collect();
             t.sort_unstable_by_key(|x| (x.0, x.1));
             t
         };
@@ -145,10 +151,10 @@ impl RunOutcome {
             r_sc_m2_per_hour: r_sc,
             pmf: metrics.pmf_with_open_slot(),
             coverage_trace: metrics.coverage_trace,
-            reward: agents.iter().map(|a| a.performance.earned).collect(),
-            effectiveness: agents.iter().map(|a| a.performance.coverage).collect(),
+            reward: agents.iter().map(|a| a.earned).collect(),
+            effectiveness: agents.iter().map(|a| a.coverage).collect(),
             pose_error: agents.iter().map(|a| a.pose_error).collect(),
-            max_visits: agents.iter().map(|a| a.performance.max_visits as u32).max().unwrap_or(0),
+            max_visits: agents.iter().map(|a| a.max_visits as u32).max().unwrap_or(0),
             visit_histogram,
             frontier_reach,
             performance_trace,
@@ -162,7 +168,12 @@ impl RunOutcome {
 struct AgentEnd {
     id: u16,
     steps: u32,
-    performance: Performance,
+    /// How many cells it stood on k times (k ≥ 1), and its eq 4.9 / 5.1 account.
+    histogram: Vec<u32>,
+    trace: Vec<(u64, f32, f32)>,
+    earned: f64,
+    coverage: f64,
+    max_visits: u16,
     /// Chebyshev distance between the believed and the true pose.
     pose_error: u32,
     /// EDAEA's information episodes and those that reached new ground.

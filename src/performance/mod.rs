@@ -38,7 +38,13 @@ fn keep_frames(mut spare: ResMut<SpareFrames>, mut agents: Query<&mut Performanc
 fn hand_out_frames(mut spare: ResMut<SpareFrames>, mut agents: Query<&mut Performance, Added<Performance>>) {
     for mut p in &mut agents {
         if let Some(mut frame) = spare.0.pop() {
-            frame.values.fill(0);
+            // A large frame is allocated anew, zeroed: its pages are backed only where the
+            // agent goes (crate::memory::ZEROED_ANEW).
+            if frame.values.len() >= crate::memory::ZEROED_ANEW {
+                frame.values = vec![0; frame.values.len()];
+            } else {
+                frame.values.fill(0);
+            }
             p.counts = frame;
         }
     }

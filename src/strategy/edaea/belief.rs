@@ -173,7 +173,7 @@ impl Belief {
             let y = self.centre.y + y;
             let xs = self.centre.x - r..self.centre.x + r + 1;
             match memory.recorded_row(y, xs.clone()) {
-                Some(row) => self.recorded.extend(row.iter().map(|&o| Recorded::of(o))),
+                Some(row) => self.recorded.extend(row.map(Recorded::of)),
                 None => self.recorded.extend(xs.map(|x| Recorded::of(memory.recorded_occupancy(Pos::new(x, y))))),
             }
         }
