@@ -24,9 +24,6 @@ MODELS = ["brw", "ant", "teslisma"]
 FIELD = {33: (1, 2), 100: (7, 3), 512: (7, 8), 2048: (7, 20)}
 # Agent-steps each configuration runs: enough to time, short enough for the whole table.
 BUDGET = {"brw": 4_000_000, "ant": 2_000_000, "teslisma": 200_000}
-# A memory-based agent holds an occupancy grid of the field (11 bytes a cell) and more:
-# configurations estimated beyond this are not run.
-MEMORY_LIMIT = 16e9
 
 
 def field(usar, out, size):
@@ -56,34 +53,39 @@ def measure(usar, path, model, agents, steps):
 
 
 def svg(rows, path):
-    """Agent-steps/s against team size, one panel per model, a line per field size."""
-    w, h, pad = 300, 240, 50
+    """Agent-steps/s (top) and peak memory (bottom) against team size, a panel per model, a
+    line per field size, both axes logarithmic."""
+    w, h, pad = 300, 200, 50
     colours = {33: "#1b9e77", 100: "#d95f02", 512: "#7570b3", 2048: "#e7298a"}
-    parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{3 * w}" height="{h + 40}" font-family="sans-serif" font-size="11">']
-    rate = [r["agent_steps_per_s"] for r in rows if r["agent_steps_per_s"]]
-    if not rate:
-        return
-    lo, hi = math.floor(math.log10(min(rate))), math.ceil(math.log10(max(rate)))
-    for m, model in enumerate(MODELS):
-        x0 = m * w
-        sx = lambda a: x0 + pad + (w - pad - 10) * math.log10(a) / 3
-        sy = lambda v: 10 + (h - pad) * (hi - math.log10(v)) / (hi - lo)
-        parts.append(f'<text x="{x0 + w / 2}" y="{h + 30}" text-anchor="middle">{model}: agents (log)</text>')
-        parts.append(f'<rect x="{x0 + pad}" y="10" width="{w - pad - 10}" height="{h - pad}" fill="none" stroke="#888"/>')
-        for a in TEAMS:
-            parts.append(f'<text x="{sx(a)}" y="{h - pad + 24}" text-anchor="middle">{a}</text>')
-        for e in range(lo, hi + 1):
-            parts.append(f'<text x="{x0 + pad - 4}" y="{sy(10 ** e) + 4}" text-anchor="end">1e{e}</text>')
-        for size in SIZES:
-            pts = [(sx(r["agents"]), sy(r["agent_steps_per_s"])) for r in rows
-                   if r["model"] == model and r["size"] == size and r["agent_steps_per_s"]]
-            if pts:
-                d = " ".join(f"{x:.1f},{y:.1f}" for x, y in pts)
-                parts.append(f'<polyline points="{d}" fill="none" stroke="{colours[size]}" stroke-width="2"/>')
-                parts.extend(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="3" fill="{colours[size]}"/>' for x, y in pts)
+    metrics = [("agent_steps_per_s", "agent-steps/s"), ("peak_mb", "peak MB")]
+    parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{3 * w + 80}" height="{2 * (h + 30) + 20}" '
+             'font-family="sans-serif" font-size="11">', f'<rect width="100%" height="100%" fill="white"/>']
+    for row, (key, label) in enumerate(metrics):
+        values = [r[key] for r in rows if r.get(key)]
+        if not values:
+            continue
+        lo, hi = math.floor(math.log10(min(values))), math.ceil(math.log10(max(values)))
+        hi = max(hi, lo + 1)
+        y0 = row * (h + 30)
+        parts.append(f'<text x="12" y="{y0 + h / 2}" transform="rotate(-90 12 {y0 + h / 2})" text-anchor="middle">{label}</text>')
+        for m, model in enumerate(MODELS):
+            x0 = m * w
+            sx = lambda a: x0 + pad + (w - pad - 10) * math.log10(a) / 3
+            sy = lambda v: y0 + 10 + (h - pad) * (hi - math.log10(v)) / (hi - lo)
+            parts.append(f'<rect x="{x0 + pad}" y="{y0 + 10}" width="{w - pad - 10}" height="{h - pad}" fill="none" stroke="#888"/>')
+            parts.append(f'<text x="{x0 + pad + (w - pad) / 2}" y="{y0 + h - 6}" text-anchor="middle">{model}: agents</text>')
+            for a in TEAMS:
+                parts.append(f'<text x="{sx(a)}" y="{y0 + h - pad + 24}" text-anchor="middle">{a}</text>')
+            for e in range(lo, hi + 1):
+                parts.append(f'<text x="{x0 + pad - 4}" y="{sy(10 ** e) + 4}" text-anchor="end">1e{e}</text>')
+            for size in SIZES:
+                pts = [(sx(r["agents"]), sy(r[key])) for r in rows if r["model"] == model and r["size"] == size and r.get(key)]
+                if pts:
+                    d = " ".join(f"{x:.1f},{y:.1f}" for x, y in pts)
+                    parts.append(f'<polyline points="{d}" fill="none" stroke="{colours[size]}" stroke-width="2"/>')
+                    parts.extend(f'<circle cx="{x:.1f}" cy="{y:.1f}" r="3" fill="{colours[size]}"/>' for x, y in pts)
     for i, size in enumerate(SIZES):
-        parts.append(f'<text x="{3 * w - 90}" y="{24 + 14 * i}" fill="{colours[size]}">{size}×{size}</text>')
-    parts.append(f'<text x="10" y="{h / 2}" transform="rotate(-90 10 {h / 2})" text-anchor="middle">agent-steps/s</text>')
+        parts.append(f'<text x="{3 * w + 10}" y="{24 + 14 * i}" fill="{colours[size]}">{size}×{size}</text>')
     parts.append("</svg>")
     with open(path, "w") as f:
         f.write("\n".join(parts) + "\n")
@@ -104,14 +106,9 @@ def main():
         for model in args.models:
             for agents in args.teams:
                 steps = max(20, min(100_000, BUDGET[model] // agents))
-                estimate = agents * size * size * 11 if model != "brw" else 0
                 row = {"model": model, "size": size, "agents": agents, "steps": steps, "agent_steps_per_s": None, "peak_mb": None}
-                if estimate > MEMORY_LIMIT:
-                    row["note"] = f"not run: the grids alone {estimate / 1e9:.0f} GB"
-                else:
-                    print(f"{model} x{agents} on {size}x{size}, {steps} steps", file=sys.stderr, flush=True)
-                    got = measure(args.usar, path, model, agents, steps)
-                    row.update(got)
+                print(f"{model} x{agents} on {size}x{size}, {steps} steps", file=sys.stderr, flush=True)
+                row.update(measure(args.usar, path, model, agents, steps))
                 rows.append(row)
     with open(os.path.join(args.out, "growth.csv"), "w", newline="") as f:
         out = csv.DictWriter(f, ["model", "size", "agents", "steps", "agent_steps", "agent_steps_per_s", "peak_mb", "note"])
