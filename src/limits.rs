@@ -16,6 +16,11 @@ pub const MAX_SIDE: u64 = 1 << 16;
 pub const MAX_VICTIMS: u64 = 64;
 /// Agents of one team.
 pub const MAX_AGENTS: u64 = 1024;
+/// Not a cap but how large memories are cleared: per-cell arrays of at least this many cells
+/// (a grid memory, the eq 4.9 visit counts) are allocated anew, zeroed, rather than written
+/// cell by cell — the OS backs zeroed memory only where it is written, so a cleared large
+/// memory costs nothing until its agent records something (2048×2048: 4 M cells).
+pub const ZEROED_ANEW: usize = 1 << 20;
 /// Agents × cells of one run: every agent may keep a memory of the whole field.
 pub const MAX_AGENT_CELLS: u64 = 1 << 28;
 /// Runs of one campaign (fields × goals × runs × teams).

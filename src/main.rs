@@ -210,7 +210,7 @@ fn write_stderr(args: std::fmt::Arguments) {
 /// freed, and then hands a large memory grid (16 MB a field of 2048×2048) from its heap,
 /// written zero in full: every agent's memory would be backed over the whole field at each
 /// run, where fresh zeroed pages are backed only where the agent records something
-/// (crate::memory::ZEROED_ANEW; docs/performance.md, "Growth with the work").
+/// (usar::limits::ZEROED_ANEW; docs/performance.md, "Growth with the work").
 #[cfg(all(target_os = "linux", target_env = "gnu"))]
 fn large_allocations_fresh() {
     // SAFETY: mallopt only sets a tunable of the allocator, before any thread is started.

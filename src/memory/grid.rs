@@ -13,10 +13,7 @@ pub const FREE: f32 = 0.0;
 /// Occupancy of a cell sensed closed: rubble, a victim's part, or beyond the border.
 pub const OCCUPIED: f32 = 1.0;
 
-/// Grids of at least this many cells are cleared by allocating them anew, zeroed, rather than
-/// by writing every cell: the OS backs zeroed memory only where it is written, so a cleared
-/// large grid costs nothing until an agent records something (2048×2048: 4 M cells).
-pub const ZEROED_ANEW: usize = 1 << 20;
+use crate::limits::ZEROED_ANEW;
 
 /// An occupancy as stored: its bits XOR those of [`UNKNOWN`], so that an unknown cell is a
 /// zero word and a fresh grid is zeroed memory. Exact for every value.

@@ -18,7 +18,7 @@ use bevy::prelude::*;
 use serde::{Deserialize, Serialize};
 
 pub use errors::{ErrorModels, Kidnap, KidnapDraw, KidnapLog, Odometry};
-pub use grid::{FREE, MemoryGrid, OCCUPIED, UNKNOWN, ZEROED_ANEW};
+pub use grid::{FREE, MemoryGrid, OCCUPIED, UNKNOWN};
 pub use path::{PathSearch, Route};
 
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Window};

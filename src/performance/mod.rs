@@ -39,8 +39,8 @@ fn hand_out_frames(mut spare: ResMut<SpareFrames>, mut agents: Query<&mut Perfor
     for mut p in &mut agents {
         if let Some(mut frame) = spare.0.pop() {
             // A large frame is allocated anew, zeroed: its pages are backed only where the
-            // agent goes (crate::memory::ZEROED_ANEW).
-            if frame.values.len() >= crate::memory::ZEROED_ANEW {
+            // agent goes (crate::limits::ZEROED_ANEW).
+            if frame.values.len() >= crate::limits::ZEROED_ANEW {
                 frame.values = vec![0; frame.values.len()];
             } else {
                 frame.values.fill(0);
