@@ -60,10 +60,12 @@ fn the_app_draws_the_field_an_agent_and_the_side_panel() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
-/// `usar gui … --overlays`: on a TeSLiSMA team of 12 at step 240 (the README's animation:
-/// its chain on the wall, Fillers in their frames), each overlay's colour is in the field
-/// only with the overlay on — the chain's magenta links and the Head's dark-red ring, the
-/// Fillers' teal frame borders, the mother's dimmed undecided cells.
+/// `usar gui … --overlays all`: on a TeSLiSMA team of 12 at step 240 (the README's
+/// animation: its chain on the wall, Fillers in their frames), each overlay's colour is in
+/// the field only with the overlays on — the chain's magenta links and the Head's dark-red
+/// ring, the Fillers' teal frame borders, the mother's dimmed undecided cells. (This run has
+/// no Pebble and no topological map yet at step 240: `tests/animate.rs` checks those, and
+/// every overlay at its exact pixels, through the same drawing.)
 #[test]
 fn each_overlay_shows_in_the_window_only_when_it_is_on() {
     use usar::picture::palette::{CHAIN_LINK, FILLER_FRAME, HEAD_RING, UNEXPLORED, dim};
@@ -83,7 +85,7 @@ fn each_overlay_shows_in_the_window_only_when_it_is_on() {
         image::imageops::crop_imm(&img, 0, 0, img.width(), img.height() - 40).to_image()
     };
     let rgb = |c: [u8; 4]| [c[0], c[1], c[2]];
-    let (none, all) = (shot("none"), shot("chain,frames,mother"));
+    let (none, all) = (shot("none"), shot("all"));
     let panel_end = 330;
     let w = all.width();
     for (what, colour) in
