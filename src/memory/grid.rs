@@ -15,6 +15,43 @@ pub const OCCUPIED: f32 = 1.0;
 
 use crate::limits::ZEROED_ANEW;
 
+/// Which state of which grid's occupancies and frame a reader saw: a grid's own number
+/// (unique among all grids made, clones included) and how many changes it has had since.
+/// Two equal revisions are the same occupancies and frame, so a search through memory may
+/// keep what it found until the revision moves ([`super::PathSearch::toward`]).
+///
+/// A clone takes a new number (the clones diverge), and revisions are not part of a grid's
+/// equality.
+#[derive(Debug)]
+pub struct Revision {
+    grid: u64,
+    changes: u64,
+}
+
+impl Revision {
+    fn fresh() -> Self {
+        static GRIDS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+        Self { grid: GRIDS.fetch_add(1, std::sync::atomic::Ordering::Relaxed), changes: 0 }
+    }
+
+    /// The grid and change this revision is, for a cache to compare.
+    pub fn key(&self) -> (u64, u64) {
+        (self.grid, self.changes)
+    }
+}
+
+impl Clone for Revision {
+    fn clone(&self) -> Self {
+        Self::fresh()
+    }
+}
+
+impl PartialEq for Revision {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
 /// An occupancy as stored: its bits XOR those of [`UNKNOWN`], so that an unknown cell is a
 /// zero word and a fresh grid is zeroed memory. Exact for every value.
 #[inline]
@@ -62,6 +99,8 @@ pub struct MemoryGrid {
     /// frame costs nothing on the hot path.
     lo: Pos,
     end: Pos,
+    /// Moves with every change of an occupancy or of the frame.
+    revision: Revision,
 }
 
 impl MemoryGrid {
@@ -80,7 +119,13 @@ impl MemoryGrid {
             visited_box: None,
             lo: Pos::ZERO,
             end: Pos::new(w, h),
+            revision: Revision::fresh(),
         }
+    }
+
+    /// The state of the occupancies and frame (see [`Revision`]).
+    pub fn revision(&self) -> &Revision {
+        &self.revision
     }
 
     /// Forgets everything: a small grid keeps its allocation, a large one is allocated anew
@@ -97,6 +142,7 @@ impl MemoryGrid {
         self.unresolved = 0;
         self.visited_box = None;
         (self.lo, self.end) = (Pos::ZERO, Pos::new(self.width, self.height));
+        self.revision.changes += 1;
     }
 
     pub fn width(&self) -> u32 {
@@ -276,6 +322,7 @@ impl MemoryGrid {
         let full = self.whole();
         let (lo, end) = frame.map_or(full, |(lo, end)| (lo.max(full.0), end.min(full.1)));
         (self.lo, self.end) = (lo, end.max(lo + Pos::ONE));
+        self.revision.changes += 1;
         self.recount();
     }
 
@@ -307,6 +354,7 @@ impl MemoryGrid {
                 // An unknown cell stays a zero word, its page unwritten.
                 if encode(occupancy) != 0 {
                     self.occupancy[i] = encode(occupancy);
+                    self.revision.changes += 1;
                 }
                 if visited {
                     self.visits[i] = 1;
@@ -433,6 +481,7 @@ impl MemoryGrid {
         }
         let before = self.unresolved_at(i, p);
         self.occupancy[i] = encode(value);
+        self.revision.changes += 1;
         self.unresolved = self.unresolved + self.unresolved_at(i, p) - before;
         if old != UNKNOWN {
             return;

@@ -41,11 +41,7 @@ fn walk_home(
         }
         let memory = &memories.0[a.slot.0];
         let here = a.believed.0;
-        let route = (here != entrance)
-            .then(|| {
-                search.nearest(memory, here, moves, |p| memory.is_free(p), |p| p == entrance && memory.is_free(p), None, &mut a.rng.rng)
-            })
-            .flatten();
+        let route = (here != entrance).then(|| search.toward(memory, here, moves, entrance, true)).flatten();
         match route {
             Some(route) => {
                 a.head(route.first, moves, params, |_| true);

@@ -99,9 +99,7 @@ pub(super) fn act(
                     doors.0.pop();
                 }
                 let goal = doors.0.last().copied().unwrap_or(target);
-                let route = (here != goal)
-                    .then(|| search.nearest(memory, here, params.moves(), |p| memory.is_free(p), |p| p == goal, None, &mut a.rng.rng))
-                    .flatten();
+                let route = (here != goal).then(|| search.toward(memory, here, params.moves(), goal, false)).flatten();
                 // A walk in longer than any way in — a drifted belief turning the way round
                 // as it goes — is no way on: it starts where it is (as the walk home ends,
                 // `pebble::walk_lost`).
