@@ -68,7 +68,12 @@ pub(crate) fn route_to_goal(
     let passable = |p| memory.is_free(p);
     match params.frontier_goal {
         FrontierGoal::Nearest => search.nearest(memory, from, params.moves(), passable, goal, target, rng),
-        FrontierGoal::Random => search.random(memory, from, params.moves(), passable, goal, target, rng),
+        // A kept target still a goal is where the draw over all goals stops, by a shortest
+        // path to it and without a draw: the path `toward` keeps while memory is unchanged.
+        FrontierGoal::Random => target
+            .filter(|&t| goal(t))
+            .and_then(|t| search.toward(memory, from, params.moves(), t, false))
+            .or_else(|| search.random(memory, from, params.moves(), passable, goal, target, rng)),
     }
 }
 
