@@ -296,17 +296,7 @@ fn thin(mask: &Mask) -> Mask {
 /// closer than the neighbourhood the narrowest (then the first) is kept.
 fn critical_points(mask: &Mask, skeleton: &Mask, clearance: &[f32]) -> Vec<Pos> {
     let clear = |p: Pos| clearance[mask.index(p).unwrap()];
-    let mut candidates: Vec<Pos> = skeleton
-        .positions()
-        .filter(|&c| skeleton.get(c))
-        .filter(|&c| {
-            let sides = sides(skeleton, c);
-            let here = clear(c);
-            sides.len() >= 2
-                && sides.iter().all(|side| side.iter().all(|&p| clear(p) >= here))
-                && sides.iter().any(|side| side.iter().any(|&p| clear(p) > here))
-        })
-        .collect();
+    let mut candidates: Vec<Pos> = skeleton.positions().filter(|&c| skeleton.get(c) && narrowing(skeleton, c, clear)).collect();
     candidates.sort_by(|&a, &b| clear(a).total_cmp(&clear(b)));
     let mut kept: Vec<Pos> = Vec::new();
     for c in candidates {
@@ -317,36 +307,61 @@ fn critical_points(mask: &Mask, skeleton: &Mask, clearance: &[f32]) -> Vec<Pos> 
     kept
 }
 
-/// The skeleton cells within [`NEIGHBOURHOOD`] steps of `c` along the skeleton, not through
-/// `c`, grouped by the side they lie on.
-fn sides(skeleton: &Mask, c: Pos) -> Vec<Vec<Pos>> {
-    let mut seen = vec![c];
-    let mut groups = Vec::new();
+/// Whether the skeleton cell `c` is a narrowing: the skeleton cells within [`NEIGHBOURHOOD`]
+/// steps of it along the skeleton, not through `c`, lie on at least two sides of it (the
+/// sides grown one after another from its skeleton neighbours, in direction order, none
+/// entering a cell an earlier one holds), none is narrower than `c` and one is wider.
+///
+/// Every cell reached lies within `NEIGHBOURHOOD` of `c` in both axes, so what was reached
+/// is a fixed box around `c` and the sides are walked in fixed arrays: this runs for every
+/// skeleton cell each time the mother's map is extracted, and allocating the sides was a
+/// sixth of a TeSLiSMA step.
+fn narrowing(skeleton: &Mask, c: Pos, clear: impl Fn(Pos) -> f32) -> bool {
+    const REACH: i32 = NEIGHBOURHOOD as i32;
+    const SPAN: usize = 2 * NEIGHBOURHOOD + 1;
+    let slot = |q: Pos| ((q.y - c.y + REACH) as usize) * SPAN + (q.x - c.x + REACH) as usize;
+    let mut seen = [false; SPAN * SPAN];
+    seen[slot(c)] = true;
+    let here = clear(c);
+    let (mut sides, mut wider) = (0, false);
+    let (mut frontier, mut next) = ([Pos::ZERO; SPAN * SPAN], [Pos::ZERO; SPAN * SPAN]);
     for d in NEIGHBOURS_8 {
         let start = c + d;
-        if !skeleton.get(start) || seen.contains(&start) {
+        if !skeleton.get(start) || seen[slot(start)] {
             continue;
         }
-        seen.push(start);
-        let mut group = vec![start];
-        let mut frontier = vec![start];
+        seen[slot(start)] = true;
+        sides += 1;
+        let mut reached = |q: Pos| {
+            let v = clear(q);
+            wider |= v > here;
+            v >= here
+        };
+        if !reached(start) {
+            return false;
+        }
+        frontier[0] = start;
+        let mut len = 1;
         for _ in 1..NEIGHBOURHOOD {
-            let mut next = Vec::new();
-            for p in frontier {
+            let mut grown = 0;
+            for &p in &frontier[..len] {
                 for e in NEIGHBOURS_8 {
                     let q = p + e;
-                    if skeleton.get(q) && !seen.contains(&q) && (q - c).abs().max_element() <= NEIGHBOURHOOD as i32 {
-                        seen.push(q);
-                        group.push(q);
-                        next.push(q);
+                    if (q - c).abs().max_element() <= REACH && skeleton.get(q) && !seen[slot(q)] {
+                        seen[slot(q)] = true;
+                        if !reached(q) {
+                            return false;
+                        }
+                        next[grown] = q;
+                        grown += 1;
                     }
                 }
             }
-            frontier = next;
+            std::mem::swap(&mut frontier, &mut next);
+            len = grown;
         }
-        groups.push(group);
     }
-    groups
+    sides >= 2 && wider
 }
 
 /// The free cells from the critical point `c` to its nearest obstacle `basis` and to the
@@ -385,6 +400,62 @@ fn cells_between(a: Pos, b: Pos) -> Vec<Pos> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// [`narrowing`] as [TB96]'s rule reads, the sides grown as lists: the reference the
+    /// fixed-array walk must agree with.
+    fn narrowing_as_lists(skeleton: &Mask, c: Pos, clear: impl Fn(Pos) -> f32) -> bool {
+        let mut seen = vec![c];
+        let mut sides: Vec<Vec<Pos>> = Vec::new();
+        for d in NEIGHBOURS_8 {
+            let start = c + d;
+            if !skeleton.get(start) || seen.contains(&start) {
+                continue;
+            }
+            seen.push(start);
+            let (mut side, mut frontier) = (vec![start], vec![start]);
+            for _ in 1..NEIGHBOURHOOD {
+                let mut next = Vec::new();
+                for p in frontier {
+                    for e in NEIGHBOURS_8 {
+                        let q = p + e;
+                        if skeleton.get(q) && !seen.contains(&q) && (q - c).abs().max_element() <= NEIGHBOURHOOD as i32 {
+                            seen.push(q);
+                            side.push(q);
+                            next.push(q);
+                        }
+                    }
+                }
+                frontier = next;
+            }
+            sides.push(side);
+        }
+        let here = clear(c);
+        sides.len() >= 2
+            && sides.iter().all(|side| side.iter().all(|&p| clear(p) >= here))
+            && sides.iter().any(|side| side.iter().any(|&p| clear(p) > here))
+    }
+
+    /// On the skeletons of random maps, with their clearances, every cell is a narrowing by
+    /// the fixed-array walk exactly when it is one by the lists.
+    #[test]
+    fn the_narrowing_walk_agrees_with_the_rule() {
+        use rand::RngExt;
+        let (mut cells, mut narrowings) = (0, 0);
+        for seed in 0..30 {
+            let mut rng = crate::rng::rng_from(seed);
+            let free: Vec<bool> = (0..40 * 30).map(|_| rng.random_bool(0.75)).collect();
+            let mask = Mask { width: 40, height: 30, cells: free };
+            let (clearance, _) = clearance(&mask);
+            let skeleton = thin(&mask);
+            let clear = |p: Pos| clearance[mask.index(p).unwrap()];
+            for c in skeleton.positions().filter(|&c| skeleton.get(c)) {
+                let fast = narrowing(&skeleton, c, clear);
+                assert_eq!(fast, narrowing_as_lists(&skeleton, c, clear), "seed {seed}, cell {c}");
+                (cells, narrowings) = (cells + 1, narrowings + fast as u32);
+            }
+        }
+        assert!(cells > 10_000 && narrowings > 100, "{cells} skeleton cells, {narrowings} narrowings");
+    }
 
     /// A grid from rows of text, the first row the highest y: '.' free, '#' blocked.
     fn grid(rows: &[&str]) -> (u32, u32, impl Fn(Pos) -> bool) {
