@@ -239,6 +239,23 @@ impl MemoryGrid {
         }
     }
 
+    /// Which of the eight cells around `p` are in the frame, and which are known free: bit k
+    /// for direction k of [`NEIGHBOURS_8`]. One index and eight fixed offsets inside the
+    /// frame, for the searches through memory ([`super::PathSearch`]), which ask it of every
+    /// cell they reach.
+    #[inline]
+    pub fn around(&self, p: Pos) -> (u8, u8) {
+        if self.is_interior(p) {
+            let (base, w) = (p.y as isize * self.width as isize + p.x as isize, self.width as isize);
+            let free = |d: &Pos| (decode(self.occupancy[(base + d.y as isize * w + d.x as isize) as usize]) == FREE) as u8;
+            (u8::MAX, NEIGHBOURS_8.iter().enumerate().fold(0, |ring, (k, d)| ring | free(d) << k))
+        } else {
+            NEIGHBOURS_8.iter().enumerate().fold((0, 0), |(inside, free), (k, &d)| {
+                (inside | (self.contains(p + d) as u8) << k, free | (self.is_free(p + d) as u8) << k)
+            })
+        }
+    }
+
     /// A Brick & Mortar virtual wall (§5.3).
     #[inline]
     pub fn is_wall(&self, p: Pos) -> bool {

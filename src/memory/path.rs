@@ -112,8 +112,7 @@ impl PathSearch {
             if found.is_some_and(|(_, fd)| d >= fd) {
                 break;
             }
-            for k in moves.directions() {
-                let Some(q) = self.unreached(memory, p, k, moves) else { continue };
+            for (k, q) in self.unreached(memory, p, moves) {
                 let is_goal = goal(q);
                 if !is_goal && !passable(q) {
                     continue;
@@ -149,8 +148,7 @@ impl PathSearch {
         let from = self.start(memory, from);
         self.goals.clear();
         while let Some((p, d)) = self.frontier.pop_front() {
-            for k in moves.directions() {
-                let Some(q) = self.unreached(memory, p, k, moves) else { continue };
+            for (k, q) in self.unreached(memory, p, moves) {
                 let (is_goal, through) = (goal(q), passable(q));
                 if !is_goal && !through {
                     continue;
@@ -180,13 +178,30 @@ impl PathSearch {
         Some(self.route(memory, from, target, length))
     }
 
-    /// The neighbour of `p` in direction `k` the search may step to and has not reached:
-    /// inside memory, its corner checked against known-free memory.
+    /// The neighbours of `p` the search may step to and has not reached, with their
+    /// directions, in [`Moves::directions`]' order: inside memory, by `moves`, a diagonal's
+    /// corners known free ([`Moves::corner_ok`] read on [`MemoryGrid::around`]'s bits). Read
+    /// all at once: reaching one of them stamps no other.
     #[inline]
-    fn unreached(&self, memory: &MemoryGrid, p: Pos, k: usize, moves: Moves) -> Option<Pos> {
-        let q = p + NEIGHBOURS_8[k];
-        let fresh = memory.contains(q) && self.stamp[q.y as usize * memory.width() as usize + q.x as usize] != self.generation;
-        (fresh && moves.corner_ok(k, |j| memory.is_free(p + NEIGHBOURS_8[j]))).then_some(q)
+    fn unreached(&self, memory: &MemoryGrid, p: Pos, moves: Moves) -> impl Iterator<Item = (usize, Pos)> + use<> {
+        const ORTHOGONAL: u8 = 0b0101_0101;
+        let (inside, free) = memory.around(p);
+        let mut open = if moves.eight { inside } else { inside & ORTHOGONAL };
+        if !moves.corner_cutting {
+            // Diagonal k needs directions k − 1 and k + 1 free.
+            open &= ORTHOGONAL | (free.rotate_left(1) & free.rotate_right(1));
+        }
+        let width = memory.width() as usize;
+        for (k, d) in NEIGHBOURS_8.iter().enumerate() {
+            let q = p + *d;
+            if open >> k & 1 == 1 && self.stamp[q.y as usize * width + q.x as usize] == self.generation {
+                open &= !(1 << k);
+            }
+        }
+        std::iter::successors(Some(open), |&bits| Some(bits & bits.wrapping_sub(1))).take_while(|&bits| bits != 0).map(move |bits| {
+            let k = bits.trailing_zeros() as usize;
+            (k, p + NEIGHBOURS_8[k])
+        })
     }
 
     /// The search reached `q` by a step in direction `k`.
