@@ -184,16 +184,23 @@ impl Situation<'_> {
         let mut best = None;
         let mut choice = None;
         let mut passed = Passed { here: self.here, cells: [None; 81] };
+        // The least entropy on from a landing depends on its direction alone, and the actions'
+        // landings share directions (a slip lands where a neighbouring action would): each
+        // is walked once per decision.
+        let mut from_landing: [Option<f64>; 8] = [None; 8];
         for k in self.moves.directions().filter(|&k| self.moves.can_move(self.window, k)) {
             let mut reaches = false;
             let mut ee = 0.0;
             for (j, q) in self.outcomes(k).into_iter().filter(|o| o.1 > 0.0) {
-                let mut least = f64::INFINITY;
-                let (at, report) = (self.here + NEIGHBOURS_8[j], &mut |h: f64| least = least.min(h));
-                match self.sequence_end {
-                    EdaeaSequenceEnd::FixedEndpoints => self.to_endpoint(&mut passed, at, j, 1, 0.0, false, report),
-                    EdaeaSequenceEnd::FirstNewCell => self.sequences(&mut passed, at, j, 1, 0.0, report),
-                }
+                let least = *from_landing[j].get_or_insert_with(|| {
+                    let mut least = f64::INFINITY;
+                    let (at, report) = (self.here + NEIGHBOURS_8[j], &mut |h: f64| least = least.min(h));
+                    match self.sequence_end {
+                        EdaeaSequenceEnd::FixedEndpoints => self.to_endpoint(&mut passed, at, j, 1, 0.0, false, report),
+                        EdaeaSequenceEnd::FirstNewCell => self.sequences(&mut passed, at, j, 1, 0.0, report),
+                    }
+                    least
+                });
                 reaches |= j == k && least.is_finite();
                 ee += q * if least.is_finite() { least } else { UNREACHED };
             }
