@@ -346,9 +346,17 @@ impl MemoryGrid {
     /// Rebuilds the unknown counts and the unresolved count from the cells.
     fn recount(&mut self) {
         let mut unresolved = 0;
+        let w = self.width as isize;
+        let offsets = NEIGHBOURS_8.map(|d| d.y as isize * w + d.x as isize);
         for p in self.frame_cells() {
             let i = self.index(p).expect("in the frame");
-            let unknown = NEIGHBOURS_8.iter().filter(|&&d| self.is_unknown(p + d)).count() as u8;
+            // Inside the frame's border the eight sit at fixed offsets (a Filler's frame is
+            // recounted each time it is set, §6.2.3).
+            let unknown = if self.is_interior(p) {
+                offsets.iter().filter(|&&o| decode(self.occupancy[(i as isize + o) as usize]) == UNKNOWN).count() as u8
+            } else {
+                NEIGHBOURS_8.iter().filter(|&&d| self.is_unknown(p + d)).count() as u8
+            };
             let known = self.around_empty(p).wrapping_sub(unknown);
             // Unchanged cells are not written: their pages stay unbacked if never touched.
             if self.known_around[i] != known {
