@@ -329,7 +329,8 @@ fn thin(mask: &Mask) -> Mask {
 /// closer than the neighbourhood the narrowest (then the first) is kept.
 fn critical_points(mask: &Mask, skeleton: &Mask, clearance: &[f32]) -> Vec<Pos> {
     let clear = |p: Pos| clearance[mask.index(p).unwrap()];
-    let mut candidates: Vec<Pos> = skeleton.positions().filter(|&c| skeleton.get(c) && narrowing(skeleton, c, clear)).collect();
+    let bordered = Bordered::new(skeleton);
+    let mut candidates: Vec<Pos> = skeleton.positions().filter(|&c| skeleton.get(c) && narrowing(&bordered, c, clear)).collect();
     candidates.sort_by(|&a, &b| clear(a).total_cmp(&clear(b)));
     let mut kept: Vec<Pos> = Vec::new();
     for c in candidates {
@@ -340,16 +341,48 @@ fn critical_points(mask: &Mask, skeleton: &Mask, clearance: &[f32]) -> Vec<Pos> 
     kept
 }
 
+/// A mask with a border of [`NEIGHBOURHOOD`] empty cells around it: every cell a
+/// [`narrowing`] test of one of its cells reaches is inside, and read without bounds checks.
+struct Bordered {
+    stride: usize,
+    cells: Vec<bool>,
+}
+
+impl Bordered {
+    const BORDER: i32 = NEIGHBOURHOOD as i32;
+
+    fn new(mask: &Mask) -> Self {
+        let stride = (mask.width + 2 * Self::BORDER) as usize;
+        let mut bordered = Self { stride, cells: vec![false; stride * (mask.height + 2 * Self::BORDER) as usize] };
+        for p in mask.positions().filter(|&p| mask.get(p)) {
+            let i = bordered.index(p);
+            bordered.cells[i] = true;
+        }
+        bordered
+    }
+
+    #[inline]
+    fn index(&self, p: Pos) -> usize {
+        (p.y + Self::BORDER) as usize * self.stride + (p.x + Self::BORDER) as usize
+    }
+
+    /// Whether `p`, within the border of the mask, is set.
+    #[inline]
+    fn get(&self, p: Pos) -> bool {
+        self.cells[self.index(p)]
+    }
+}
+
 /// Whether the skeleton cell `c` is a narrowing: the skeleton cells within [`NEIGHBOURHOOD`]
 /// steps of it along the skeleton, not through `c`, lie on at least two sides of it (the
 /// sides grown one after another from its skeleton neighbours, in direction order, none
 /// entering a cell an earlier one holds), none is narrower than `c` and one is wider.
 ///
 /// Every cell reached lies within `NEIGHBOURHOOD` of `c` in both axes, so what was reached
-/// is a fixed box around `c` and the sides are walked in fixed arrays: this runs for every
-/// skeleton cell each time the mother's map is extracted, and allocating the sides was a
-/// sixth of a TeSLiSMA step.
-fn narrowing(skeleton: &Mask, c: Pos, clear: impl Fn(Pos) -> f32) -> bool {
+/// is a fixed box around `c`, the skeleton is read inside its border, and the sides are
+/// walked in fixed arrays: this runs for every skeleton cell each time the mother's map is
+/// extracted, and allocating the sides was a sixth of a TeSLiSMA step.
+fn narrowing(skeleton: &Bordered, c: Pos, clear: impl Fn(Pos) -> f32) -> bool {
     const REACH: i32 = NEIGHBOURHOOD as i32;
     const SPAN: usize = 2 * NEIGHBOURHOOD + 1;
     let slot = |q: Pos| ((q.y - c.y + REACH) as usize) * SPAN + (q.x - c.x + REACH) as usize;
@@ -530,8 +563,9 @@ mod tests {
             let (clearance, _) = clearance(&mask);
             let skeleton = thin(&mask);
             let clear = |p: Pos| clearance[mask.index(p).unwrap()];
+            let bordered = Bordered::new(&skeleton);
             for c in skeleton.positions().filter(|&c| skeleton.get(c)) {
-                let fast = narrowing(&skeleton, c, clear);
+                let fast = narrowing(&bordered, c, clear);
                 assert_eq!(fast, narrowing_as_lists(&skeleton, c, clear), "seed {seed}, cell {c}");
                 (cells, narrowings) = (cells + 1, narrowings + fast as u32);
             }
