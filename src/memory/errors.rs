@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::{Memories, MemorySlot, Recall};
 use crate::agent::{Agent, AgentRng, AgentState, BelievedPose, Intent, Led, Moves, Pose, Slip, StepsTaken, Window, direction_of};
 use crate::error::{Error, Result};
-use crate::field::NEIGHBOURS_8;
+use crate::field::{NEIGHBOURS_8, Pos};
 use crate::rng::{derive_seed, rng_from, stream};
 use crate::schedule::{BoardSet, RecordSet, RunClock, RunSeed, SimReset, SimStep, StepSet};
 
@@ -163,6 +163,7 @@ fn odometry(
     errors: Res<ErrorModels>,
     mut memories: ResMut<Memories>,
     mut agents: Query<(&MemorySlot, &StepsTaken, &AgentState, &mut AgentRng)>,
+    mut cells: Local<Vec<Pos>>,
 ) {
     let Some(Odometry::Periodic { every }) = errors.odometry else { return };
     for (slot, steps, state, mut rng) in &mut agents {
@@ -170,23 +171,14 @@ fn odometry(
             continue;
         }
         let memory = &mut memories.0[slot.0];
-        let mut count = 0u32;
-        memory.for_each_error_cell(|_| count += 1);
-        if count == 0 {
+        // The error cells listed once, the draw among them as before.
+        cells.clear();
+        memory.for_each_error_cell(|p| cells.push(p));
+        if cells.is_empty() {
             continue;
         }
-        let pick = rng.rng.random_range(0..count);
-        let mut seen = 0u32;
-        let mut chosen = None;
-        memory.for_each_error_cell(|p| {
-            if seen == pick {
-                chosen = Some(p);
-            }
-            seen += 1;
-        });
-        if let Some(p) = chosen {
-            memory.record_false_visit(p);
-        }
+        let pick = rng.rng.random_range(0..cells.len() as u32);
+        memory.record_false_visit(cells[pick as usize]);
     }
 }
 

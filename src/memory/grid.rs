@@ -639,10 +639,24 @@ impl MemoryGrid {
         // (the box only grows: a kidnap's forgotten cells leave it as it was).
         let Some((lo, hi)) = self.visited_box else { return };
         let (lo, hi) = (self.clamp(lo - IVec2::ONE), self.clamp(hi + IVec2::ONE));
+        // An interior cell's neighbours sit at fixed offsets (the periodic error of §5.4.4
+        // scans this box every few steps of every agent: with bounds-checked reads it was most
+        // of a Fig 7.1 step).
+        let w = self.width as isize;
+        let offsets = NEIGHBOURS_8.map(|d| d.y as isize * w + d.x as isize);
         for y in lo.y..=hi.y {
             for x in lo.x..=hi.x {
                 let p = Pos::new(x, y);
-                if self.visits(p) == 0 && NEIGHBOURS_8.iter().any(|&d| self.visits(p + d) > 0) {
+                let i = y as usize * self.width as usize + x as usize;
+                if self.visits[i] != 0 {
+                    continue;
+                }
+                let beside_visited = if self.is_interior(p) {
+                    offsets.iter().any(|&o| self.visits[(i as isize + o) as usize] > 0)
+                } else {
+                    NEIGHBOURS_8.iter().any(|&d| self.visits(p + d) > 0)
+                };
+                if beside_visited {
                     each(p);
                 }
             }
