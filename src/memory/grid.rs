@@ -633,34 +633,57 @@ impl MemoryGrid {
     }
 
     /// The error cells §5.4.4 draws from: not visited, 8-adjacent to a visited cell, free,
-    /// unknown or occupied alike. Calls `each` for every one, in a fixed order.
+    /// unknown or occupied alike. Calls `each` for every one, in a fixed order (row by row).
+    ///
+    /// Every error cell touches a visited one, so it lies within one cell of their box (the
+    /// box only grows: a kidnap's forgotten cells leave it as it was). The box's rows are read
+    /// into bit sets of visited cells, and a row's error cells are the unvisited ones under
+    /// its own and its two neighbours' sets widened by a cell each way: the periodic error
+    /// scans the box every few steps of every agent, and with eight reads per cell it was most
+    /// of a Fig 7.1 step.
     pub fn for_each_error_cell(&self, mut each: impl FnMut(Pos)) {
-        // Every error cell touches a visited one, so it lies within one cell of their box
-        // (the box only grows: a kidnap's forgotten cells leave it as it was).
         let Some((lo, hi)) = self.visited_box else { return };
         let (lo, hi) = (self.clamp(lo - IVec2::ONE), self.clamp(hi + IVec2::ONE));
-        // An interior cell's neighbours sit at fixed offsets (the periodic error of §5.4.4
-        // scans this box every few steps of every agent: with bounds-checked reads it was most
-        // of a Fig 7.1 step).
-        let w = self.width as isize;
-        let offsets = NEIGHBOURS_8.map(|d| d.y as isize * w + d.x as isize);
-        for y in lo.y..=hi.y {
-            for x in lo.x..=hi.x {
-                let p = Pos::new(x, y);
-                let i = y as usize * self.width as usize + x as usize;
-                if self.visits[i] != 0 {
-                    continue;
-                }
-                let beside_visited = if self.is_interior(p) {
-                    offsets.iter().any(|&o| self.visits[(i as isize + o) as usize] > 0)
-                } else {
-                    NEIGHBOURS_8.iter().any(|&d| self.visits(p + d) > 0)
-                };
-                if beside_visited {
-                    each(p);
+        let (columns, rows) = ((hi.x - lo.x + 1) as usize, (hi.y - lo.y + 1) as usize);
+        let words = columns.div_ceil(64);
+        // Row r + 1 of `visited` is the box's row r; rows 0 and rows + 1 stay empty.
+        let mut visited = vec![0u64; (rows + 2) * words];
+        for r in 0..rows {
+            let start = (lo.y as usize + r) * self.width as usize + lo.x as usize;
+            let row = &mut visited[(r + 1) * words..(r + 2) * words];
+            for (c, &v) in self.visits[start..start + columns].iter().enumerate() {
+                row[c / 64] |= ((v > 0) as u64) << (c % 64);
+            }
+        }
+        let widened = |row: &[u64], j: usize| {
+            let (before, after) = (if j > 0 { row[j - 1] >> 63 } else { 0 }, row.get(j + 1).map_or(0, |w| w << 63));
+            row[j] | row[j] << 1 | before | row[j] >> 1 | after
+        };
+        let last = if columns.is_multiple_of(64) { u64::MAX } else { (1 << (columns % 64)) - 1 };
+        for r in 0..rows {
+            let [below, here, above] = [r, r + 1, r + 2].map(|q| &visited[q * words..(q + 1) * words]);
+            for j in 0..words {
+                let near = widened(below, j) | widened(here, j) | widened(above, j);
+                let mut errors = near & !here[j] & if j + 1 == words { last } else { u64::MAX };
+                while errors != 0 {
+                    let c = j * 64 + errors.trailing_zeros() as usize;
+                    errors &= errors - 1;
+                    each(Pos::new(lo.x + c as i32, lo.y + r as i32));
                 }
             }
         }
+    }
+
+    /// The error cells as [`Self::for_each_error_cell`] finds them, one cell at a time (the
+    /// reference of the tests).
+    #[cfg(test)]
+    fn error_cells_one_by_one(&self) -> Vec<Pos> {
+        let Some((lo, hi)) = self.visited_box else { return Vec::new() };
+        let (lo, hi) = (self.clamp(lo - IVec2::ONE), self.clamp(hi + IVec2::ONE));
+        (lo.y..=hi.y)
+            .flat_map(|y| (lo.x..=hi.x).map(move |x| Pos::new(x, y)))
+            .filter(|&p| self.visits(p) == 0 && NEIGHBOURS_8.iter().any(|&d| self.visits(p + d) > 0))
+            .collect()
     }
 
     /// Recomputes the unresolved count from the occupancies and visits alone (for tests of
@@ -677,6 +700,36 @@ impl MemoryGrid {
 mod tests {
     use super::*;
     use crate::field::CellCode;
+
+    /// The error cells read through row bit sets are those found one cell at a time, in the
+    /// same order: on grids narrower and wider than a word, sparse and dense visits, and
+    /// under a frame that leaves visited cells outside.
+    #[test]
+    fn error_cells_by_rows_are_error_cells_one_by_one() {
+        use rand::RngExt;
+        let mut found = 0;
+        for seed in 0..40u64 {
+            let mut rng = crate::rng::rng_from(seed);
+            let (w, h) = (10 + 7 * seed as u32 % 150, 5 + seed as u32 % 60);
+            let mut m = MemoryGrid::new(w, h);
+            let density = [0.01, 0.1, 0.5, 0.95][seed as usize % 4];
+            for y in 0..h as i32 {
+                for x in 0..w as i32 {
+                    if rng.random_bool(density) {
+                        m.visit(Pos::new(x, y));
+                    }
+                }
+            }
+            if seed % 3 == 0 {
+                m.set_frame(Some((Pos::new(w as i32 / 4, h as i32 / 5), Pos::new(3 * w as i32 / 4, h as i32))));
+            }
+            let mut by_rows = Vec::new();
+            m.for_each_error_cell(|p| by_rows.push(p));
+            assert_eq!(by_rows, m.error_cells_one_by_one(), "seed {seed}, {w}x{h}");
+            found += by_rows.len();
+        }
+        assert!(found > 5000, "{found} error cells");
+    }
 
     fn all_free() -> Window {
         Window([CellCode::FREE; 8])
