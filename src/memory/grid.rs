@@ -178,6 +178,14 @@ impl MemoryGrid {
         p.x > self.lo.x && p.y > self.lo.y && p.x < self.end.x - 1 && p.y < self.end.y - 1
     }
 
+    /// The indices of the eight neighbours of an [interior](Self::is_interior) cell `p`, in the
+    /// order of [`NEIGHBOURS_8`]: its own index and eight fixed offsets, no bounds checks.
+    #[inline]
+    fn ring_indices(&self, p: Pos) -> [usize; 8] {
+        let (base, w) = (p.y as isize * self.width as isize + p.x as isize, self.width as isize);
+        NEIGHBOURS_8.map(|d| (base + d.y as isize * w + d.x as isize) as usize)
+    }
+
     pub fn contains(&self, p: Pos) -> bool {
         self.index(p).is_some()
     }
@@ -232,8 +240,7 @@ impl MemoryGrid {
     pub fn accessible_around(&self, p: Pos) -> u8 {
         let open = |i: usize| (decode(self.occupancy[i]) == FREE && !self.walls[i]) as u8;
         if self.is_interior(p) {
-            let (base, w) = (p.y as isize * self.width as isize + p.x as isize, self.width as isize);
-            NEIGHBOURS_8.iter().enumerate().fold(0, |ring, (k, d)| ring | open((base + d.y as isize * w + d.x as isize) as usize) << k)
+            self.ring_indices(p).iter().enumerate().fold(0, |ring, (k, &i)| ring | open(i) << k)
         } else {
             NEIGHBOURS_8.iter().enumerate().fold(0, |ring, (k, &d)| ring | (self.is_accessible(p + d) as u8) << k)
         }
@@ -246,9 +253,8 @@ impl MemoryGrid {
     #[inline]
     pub fn around(&self, p: Pos) -> (u8, u8) {
         if self.is_interior(p) {
-            let (base, w) = (p.y as isize * self.width as isize + p.x as isize, self.width as isize);
-            let free = |d: &Pos| (decode(self.occupancy[(base + d.y as isize * w + d.x as isize) as usize]) == FREE) as u8;
-            (u8::MAX, NEIGHBOURS_8.iter().enumerate().fold(0, |ring, (k, d)| ring | free(d) << k))
+            let free = |i: usize| (decode(self.occupancy[i]) == FREE) as u8;
+            (u8::MAX, self.ring_indices(p).iter().enumerate().fold(0, |ring, (k, &i)| ring | free(i) << k))
         } else {
             NEIGHBOURS_8.iter().enumerate().fold((0, 0), |(inside, free), (k, &d)| {
                 (inside | (self.contains(p + d) as u8) << k, free | (self.is_free(p + d) as u8) << k)
@@ -346,14 +352,12 @@ impl MemoryGrid {
     /// Rebuilds the unknown counts and the unresolved count from the cells.
     fn recount(&mut self) {
         let mut unresolved = 0;
-        let w = self.width as isize;
-        let offsets = NEIGHBOURS_8.map(|d| d.y as isize * w + d.x as isize);
         for p in self.frame_cells() {
             let i = self.index(p).expect("in the frame");
             // Inside the frame's border the eight sit at fixed offsets (a Filler's frame is
             // recounted each time it is set, §6.2.3).
             let unknown = if self.is_interior(p) {
-                offsets.iter().filter(|&&o| decode(self.occupancy[(i as isize + o) as usize]) == UNKNOWN).count() as u8
+                self.ring_indices(p).iter().filter(|&&j| decode(self.occupancy[j]) == UNKNOWN).count() as u8
             } else {
                 NEIGHBOURS_8.iter().filter(|&&d| self.is_unknown(p + d)).count() as u8
             };
@@ -518,9 +522,8 @@ impl MemoryGrid {
             }
         };
         if self.is_interior(p) {
-            let w = self.width as isize;
-            for d in NEIGHBOURS_8 {
-                leave_unknown(self, (i as isize + d.y as isize * w + d.x as isize) as usize, p + d);
+            for (j, d) in self.ring_indices(p).into_iter().zip(NEIGHBOURS_8) {
+                leave_unknown(self, j, p + d);
             }
         } else {
             for d in NEIGHBOURS_8 {
@@ -541,15 +544,14 @@ impl MemoryGrid {
         // Most steps sense nothing new: an interior cell's nine values are compared in place
         // before anything is written (the hot path of every memory-based agent-step).
         if self.is_interior(at) {
-            let base = at.y as isize * self.width as isize + at.x as isize;
-            let w = self.width as isize;
-            let index = |d: Pos| (base + d.y as isize * w + d.x as isize) as usize;
+            let base = at.y as usize * self.width as usize + at.x as usize;
+            let ring = self.ring_indices(at);
             let at_index = |i: usize| decode(self.occupancy[i]);
-            let same = at_index(base as usize) == FREE && NEIGHBOURS_8.iter().zip(&sensed).all(|(&d, &v)| at_index(index(d)) == v);
+            let same = at_index(base) == FREE && ring.iter().zip(&sensed).all(|(&i, &v)| at_index(i) == v);
             if !same {
-                self.set_occupancy_at(base as usize, at, FREE);
-                for (&d, &value) in NEIGHBOURS_8.iter().zip(&sensed) {
-                    self.set_occupancy_at(index(d), at + d, value);
+                self.set_occupancy_at(base, at, FREE);
+                for ((i, d), &value) in ring.into_iter().zip(NEIGHBOURS_8).zip(&sensed) {
+                    self.set_occupancy_at(i, at + d, value);
                 }
             }
             return;
