@@ -95,6 +95,36 @@ pub fn welch(xs: &[f64], ys: &[f64]) -> Option<(f64, f64, f64)> {
     Some((t, df, p))
 }
 
+/// The two-sided confidence interval of the mean of `xs` at `level` (e.g. 0.95; Student t).
+/// `None` for an empty sample; a single value's interval is that value.
+pub fn mean_interval(xs: &[f64], level: f64) -> Option<(f64, f64)> {
+    let s = Summary::of(xs)?;
+    if s.n == 1 {
+        return Some((s.mean, s.mean));
+    }
+    let t = StudentsT::new(0.0, 1.0, (s.n - 1) as f64).expect("n > 1").inverse_cdf(0.5 + level / 2.0);
+    let half = t * s.std / (s.n as f64).sqrt();
+    Some((s.mean - half, s.mean + half))
+}
+
+/// The difference of means `mean(ys) − mean(xs)` of two independent samples with its 95 %
+/// confidence interval (Welch–Satterthwaite degrees of freedom). `None` below 2 values in
+/// either sample; without spread in both the interval is the difference itself.
+pub fn difference_ci95(xs: &[f64], ys: &[f64]) -> Option<(f64, (f64, f64))> {
+    let (a, b) = (Summary::of(xs)?, Summary::of(ys)?);
+    if a.n < 2 || b.n < 2 {
+        return None;
+    }
+    let d = b.mean - a.mean;
+    let (va, vb) = (a.std * a.std / a.n as f64, b.std * b.std / b.n as f64);
+    if va + vb == 0.0 {
+        return Some((d, (d, d)));
+    }
+    let df = (va + vb).powi(2) / (va * va / (a.n - 1) as f64 + vb * vb / (b.n - 1) as f64);
+    let half = StudentsT::new(0.0, 1.0, df).expect("df > 0").inverse_cdf(0.975) * (va + vb).sqrt();
+    Some((d, (d - half, d + half)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -111,6 +141,34 @@ mod tests {
         let far: Vec<f64> = (0..300).map(|i| 1000.0 + (i % 3) as f64).collect();
         let near: Vec<f64> = (0..300).map(|i| (i % 3) as f64).collect();
         assert_eq!(PValue(welch(&far, &near).unwrap().2).stated(), "p < 1e-300");
+    }
+
+    #[test]
+    fn the_mean_interval_at_95_percent_is_the_summarys() {
+        let xs = [2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0];
+        let (lo, hi) = mean_interval(&xs, 0.95).unwrap();
+        let s = Summary::of(&xs).unwrap();
+        assert!((lo - s.ci95.0).abs() < 1e-12 && (hi - s.ci95.1).abs() < 1e-12);
+        let (wide_lo, wide_hi) = mean_interval(&xs, 0.99).unwrap();
+        assert!(wide_lo < lo && wide_hi > hi, "a higher level is wider");
+        assert_eq!(mean_interval(&[3.0], 0.95), Some((3.0, 3.0)));
+        assert_eq!(mean_interval(&[], 0.95), None);
+    }
+
+    #[test]
+    fn the_difference_interval_matches_welch_at_its_edges() {
+        let xs = [10.0, 12.0, 14.0, 16.0];
+        let ys = [20.0, 21.0, 25.0, 30.0, 34.0];
+        let (d, (lo, hi)) = difference_ci95(&xs, &ys).unwrap();
+        assert!((d - 13.0).abs() < 1e-12);
+        // A shift of the second sample by an interval's edge makes Welch's p exactly 0.05.
+        for edge in [lo, hi] {
+            let shifted: Vec<f64> = ys.iter().map(|y| y - edge).collect();
+            let (_, _, p) = welch(&xs, &shifted).unwrap();
+            assert!((p - 0.05).abs() < 1e-9, "{p}");
+        }
+        assert_eq!(difference_ci95(&[1.0, 1.0], &[3.0, 3.0]), Some((2.0, (2.0, 2.0))));
+        assert_eq!(difference_ci95(&[1.0], &[3.0, 4.0]), None);
     }
 
     #[test]

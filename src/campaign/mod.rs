@@ -22,6 +22,7 @@ pub use estimate::{BenchmarkFit, ParamEstimate, benchmark_fit, estimate_params};
 pub use integrity::clear_outputs;
 pub use journal::{Entry, JOURNAL, Journal, JournalHeader, read_journal, read_lines};
 pub use lock::{DirLock, LOCK};
+pub(crate) use output::csv_bytes;
 pub use output::{Comparison, Results, write_results};
 pub use progress::Progress;
 

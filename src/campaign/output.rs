@@ -55,7 +55,7 @@ fn joined<T>(xs: &[T], f: impl Fn(&T) -> String) -> String {
     xs.iter().map(f).collect::<Vec<_>>().join(";")
 }
 
-fn csv_bytes(header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> Result<Vec<u8>> {
+pub(crate) fn csv_bytes(header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> Result<Vec<u8>> {
     let mut w = csv::Writer::from_writer(Vec::new());
     let fail = |e: csv::Error| Error::internal(format!("CSV: {e}"));
     w.write_record(header).map_err(fail)?;

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use usar::campaign::{Campaign, Results};
 use usar::error::{Result, write_atomically};
-use usar::report::ablation::{Variant, ablation_md};
+use usar::report::ablation::{Probe, Variant, ablation_md, disagreements};
 use usar::scenario::ScenarioFile;
 use usar::scenario::readings::{Choice, Choices, READINGS, Stage};
 
@@ -54,15 +54,91 @@ fn variants(file: &ScenarioFile) -> Vec<Choice> {
 
 /// Runs the ablation of `file` into `out` at `scale`; returns the path of ablation.md.
 pub fn ablate_file(file: &ScenarioFile, out: &Path, scale: f64, resume: bool, exec: Execution) -> Result<PathBuf> {
-    let scaled = file.scaled(scale)?;
-    let run = |f: ScenarioFile, dir: &str| -> Result<(Campaign, Results)> {
-        let args = RunArgs { scenario: f.path.clone(), out: out.join(dir), shard: None, resume, readings: ReadingArgs::default(), exec };
-        if !exec.quiet {
-            crate::note!("{}: {dir}", f.scenario.name);
+    ablate_at(file, out, out, scale, None, &[], resume, exec)
+}
+
+/// The scales `usar thesis --ablate` tries: from `start`, doubling, up to `max` (and 1).
+fn scales(start: f64, max: f64) -> Vec<f64> {
+    let (max, mut s, mut out) = (max.min(1.0), start.min(1.0), Vec::new());
+    while s < max {
+        out.push(s);
+        s *= 2.0;
+    }
+    out.push(max);
+    out
+}
+
+/// The ablation of `file` at the smallest scale of [`scales`] whose reduced copy's defaults
+/// agree with the full scene `full` ([`disagreements`]): every claim's verdict the same and
+/// every team's mean steps inside the copy's interval, 95 % jointly over the teams. At scale
+/// 1 the defaults are the full scene's own runs. Each copy tried is listed in ablation.md;
+/// one still disagreeing at `max` is marked there. Runs go to `out/scale-S/`.
+#[allow(clippy::too_many_arguments)]
+pub fn ablate_against(
+    file: &ScenarioFile,
+    full: (&Campaign, &Results),
+    out: &Path,
+    start: f64,
+    max: f64,
+    resume: bool,
+    exec: Execution,
+) -> Result<PathBuf> {
+    let mut probes = Vec::new();
+    for scale in scales(start, max) {
+        let dir = out.join(format!("scale-{scale}"));
+        if scale >= 1.0 {
+            probes.push(Probe { scale, disagreements: Vec::new() });
+            return ablate_at(file, out, &dir, scale, Some(full), &probes, resume, exec);
         }
-        run_file(f, &args)
+        let (copy, copy_results) = run_variant(file.scaled(scale)?, &dir, "defaults", resume, exec)?;
+        let disagree = disagreements((&copy, &copy_results), full);
+        let agrees = disagree.is_empty();
+        if !exec.quiet {
+            crate::note!(
+                "{}: scale {scale} {}",
+                file.scenario.name,
+                if agrees { "agrees with the full scene" } else { "disagrees with the full scene" }
+            );
+        }
+        probes.push(Probe { scale, disagreements: disagree });
+        if agrees || scale >= max {
+            return ablate_at(file, out, &dir, scale, Some((&copy, &copy_results)), &probes, resume, exec);
+        }
+    }
+    unreachable!("scales() ends at max")
+}
+
+/// One campaign of an ablation, run (or resumed) into `dir/label`.
+fn run_variant(f: ScenarioFile, dir: &Path, label: &str, resume: bool, exec: Execution) -> Result<(Campaign, Results)> {
+    let args = RunArgs { scenario: f.path.clone(), out: dir.join(label), shard: None, resume, readings: ReadingArgs::default(), exec };
+    if !exec.quiet {
+        crate::note!("{}: {label}", f.scenario.name);
+    }
+    run_file(f, &args)
+}
+
+/// Every variant of `file` at `scale` run into `dir` beside `defaults` (run there too when
+/// not given), and `out/ablation.md` over them with `probes`.
+#[allow(clippy::too_many_arguments)]
+fn ablate_at(
+    file: &ScenarioFile,
+    out: &Path,
+    dir: &Path,
+    scale: f64,
+    defaults: Option<(&Campaign, &Results)>,
+    probes: &[Probe],
+    resume: bool,
+    exec: Execution,
+) -> Result<PathBuf> {
+    let scaled = file.scaled(scale)?;
+    let ran;
+    let (base, base_results) = match defaults {
+        Some(d) => d,
+        None => {
+            ran = run_variant(scaled.clone(), dir, "defaults", resume, exec)?;
+            (&ran.0, &ran.1)
+        }
     };
-    let (base, base_results) = run(scaled.clone(), "defaults")?;
     let mut runs: Vec<(String, Campaign, Option<Results>)> = Vec::new();
     let mut failed = Vec::new();
     for choice in variants(&scaled) {
@@ -72,7 +148,7 @@ pub fn ablate_file(file: &ScenarioFile, out: &Path, scale: f64, resume: bool, ex
         let variant = if choice.reading.stage == Stage::Report {
             Campaign::prepare(picked).map(|c| (c, None))
         } else {
-            run(picked, &label).map(|(c, r)| (c, Some(r)))
+            run_variant(picked, dir, &label, resume, exec).map(|(c, r)| (c, Some(r)))
         };
         // A variant that cannot run (e.g. no field in the scene's FDP band under another box
         // counting) is reported as such; the others still are.
@@ -83,13 +159,13 @@ pub fn ablate_file(file: &ScenarioFile, out: &Path, scale: f64, resume: bool, ex
         }
     }
     let whole = if scale == 1.0 { "the whole scene".to_string() } else { format!("--scale {scale} of the scene") };
-    let mut variants = vec![Variant { label: "defaults".into(), campaign: &base, results: &base_results }];
+    let mut variants = vec![Variant { label: "defaults".into(), campaign: base, results: base_results }];
     variants.extend(runs.iter().map(|(label, c, r)| Variant {
         label: label.clone(),
         campaign: c,
-        results: r.as_ref().unwrap_or(&base_results),
+        results: r.as_ref().unwrap_or(base_results),
     }));
-    let mut md = ablation_md(&variants, &whole);
+    let mut md = ablation_md(&variants, &whole, probes);
     if !failed.is_empty() {
         md.push_str("\n## Variants that could not run\n\n");
         for (label, why) in &failed {

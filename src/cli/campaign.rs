@@ -9,6 +9,7 @@ use usar::campaign::{
     read_journal, write_results,
 };
 use usar::error::{Error, Result, write_atomically};
+use usar::report::{RULE, tally};
 use usar::scenario::ScenarioFile;
 use usar::scenario::readings::Choices;
 
@@ -200,9 +201,15 @@ pub struct ThesisArgs {
     /// and link each from the report.
     #[arg(long)]
     pub ablate: bool,
-    /// The share of each field group, of the goal placements and of the runs the ablations keep.
+    /// The share of each field group, of the goal placements and of the runs the ablations
+    /// start from: a reduced copy is kept only where its defaults agree with the full scene
+    /// (every claim's verdict, every team's mean steps inside the copy's interval, 95 % jointly
+    /// over the teams), and the share doubles until they do.
     #[arg(long, default_value_t = 0.25, requires = "ablate")]
     pub ablate_scale: f64,
+    /// The largest share the ablations may reach; a copy still disagreeing there is marked.
+    #[arg(long, default_value_t = 1.0, requires = "ablate")]
+    pub ablate_max_scale: f64,
     #[command(flatten)]
     pub readings: ReadingArgs,
     #[command(flatten)]
@@ -280,11 +287,12 @@ pub fn thesis(args: &ThesisArgs) -> Result<()> {
 Every experiment of the dissertation that usar runs (SPEC §9), each at the dissertation's sample size. Each scene's own report has its figures, tables and tests.
 
 ", list.name);
-    let mut timings = String::from("scene,runs,wall_seconds\n");
+    let mut timings = String::from("scene,runs,wall_seconds,ablation_seconds\n");
     let mut claims = String::new();
+    let mut verdicts = Vec::new();
     let mut ablations = Vec::new();
     let _ = writeln!(index, "{}\n", readings_summary(&args.readings.choices()));
-    let _ = writeln!(index, "| scene | runs | wall time (s) | report |\n| --- | --- | --- | --- |");
+    let _ = writeln!(index, "| scene | runs | wall time (s) | ablation (s) | report |\n| --- | --- | --- | --- | --- |");
     let started = std::time::Instant::now();
     let mut total = 0.0;
     for scene in &list.scenes {
@@ -326,18 +334,33 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
         let seconds = if done_before { results.wall_seconds } else { t.elapsed().as_secs_f64() };
         total += seconds;
         usar::report::write_report(&campaign, &results, &out)?;
-        if args.ablate && super::ablate::listed(&campaign.file) {
+        let mut ablation_seconds = None;
+        if args.ablate && (usar::report::has_claims(&campaign.file.scenario.name) || super::ablate::listed(&campaign.file)) {
             drop(_lock);
-            super::ablate::ablate_file(&campaign.file, &out.join("ablation"), args.ablate_scale, args.resume, args.exec)?;
+            let t = std::time::Instant::now();
+            let (start, max) = (args.ablate_scale, args.ablate_max_scale);
+            super::ablate::ablate_against(
+                &campaign.file,
+                (&campaign, &results),
+                &out.join("ablation"),
+                start,
+                max,
+                args.resume,
+                args.exec,
+            )?;
+            ablation_seconds = Some(t.elapsed().as_secs_f64());
         }
         // An ablation in DIR, run now or by `usar ablate` before, is linked as it is.
         if out.join("ablation/ablation.md").is_file() {
             ablations.push(format!("- [{stem}]({stem}/ablation/ablation.md)"));
         }
-        let _ = writeln!(index, "| `{}` | {} | {:.1} | [{stem}]({stem}/report.md) |", scene.display(), results.runs.len(), seconds);
-        let _ = writeln!(timings, "{stem},{},{seconds:.1}", results.runs.len());
+        let ablated = ablation_seconds.map_or(String::new(), |a| format!("{a:.1}"));
+        let _ =
+            writeln!(index, "| `{}` | {} | {:.1} | {ablated} | [{stem}]({stem}/report.md) |", scene.display(), results.runs.len(), seconds);
+        let _ = writeln!(timings, "{stem},{},{seconds:.1},{ablated}", results.runs.len());
         for c in usar::report::claims(&campaign, &results) {
-            let _ = writeln!(claims, "| {stem} | {} | {} | {} | {} |", c.what, c.dissertation, c.ours, c.difference);
+            let _ = writeln!(claims, "| {stem} | {} | {} | {} | {} | {} |", c.what, c.dissertation, c.ours, c.difference, c.verdict);
+            verdicts.push(c.verdict);
         }
     }
     let _ = writeln!(
@@ -349,7 +372,7 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
     if !claims.is_empty() {
         let _ = writeln!(
             index,
-            "## Beside the dissertation\n\n| scene | claim | dissertation | usar | difference |\n| --- | --- | --- | --- | --- |\n{claims}"
+            "## Beside the dissertation\n\n{RULE}\n\n| scene | claim | dissertation | usar | difference | verdict |\n| --- | --- | --- | --- | --- | --- |\n{claims}"
         );
     }
     if !ablations.is_empty() {
@@ -360,6 +383,8 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
         );
     }
     write_atomically(&args.out.join("timings.csv"), timings.as_bytes())?;
+    // The report opens with the tally of every claim's verdict.
+    let index = format!("{}\n\n{index}", tally(verdicts));
     write_atomically(&args.out.join("report.md"), index.as_bytes())?;
     println!("wrote {}", args.out.join("report.md").display());
     Ok(())

@@ -2,8 +2,9 @@
 //! pathways predicts BRW's discovery time, y = w0 + w1 / P(f).
 //!
 //! P(f) = K f^−(2H+1) (eq 4.11), with f = N_f / N_a the share of free cells, K = 0.1 and the
-//! Hurst exponent H = 2 − fd, fd the pathways' fractal dimension in the 2D convention (SPEC
-//! §8). The dissertation fitted W = (64, 42) on 100 fields by least squares (eq 4.15, which it
+//! Hurst exponent H = 2 − fd, fd the pathways' fractal dimension: FDP, FracLac's convention,
+//! by default (SPEC §8; reading `benchmark-h`, whose alternative is the planar fdp_2d). The
+//! dissertation fitted W = (64, 42) on 100 fields by least squares (eq 4.15, which it
 //! calls ridge regression); `fit` re-estimates W from our own runs, with an optional ridge
 //! penalty on w1.
 

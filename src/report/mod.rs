@@ -11,7 +11,8 @@ mod figures;
 use std::fmt::Write as _;
 use std::path::Path;
 
-pub use claims::{Claim, claims};
+pub use claims::verdict::{RULE, tally};
+pub use claims::{Claim, Verdict, claims, claims_csv, has_claims};
 pub use figures::{Figure, Series, Style, draw};
 
 use crate::campaign::{Campaign, Results};
@@ -132,11 +133,16 @@ pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Resul
     let _ = writeln!(md, "{}\n", readings_line(&campaign.file.readings()));
     let claims = claims(campaign, results);
     if !claims.is_empty() {
-        let _ = writeln!(md, "## Beside the dissertation\n\n| claim | dissertation | usar | difference |\n| --- | --- | --- | --- |");
+        let _ = writeln!(
+            md,
+            "## Beside the dissertation\n\n{}\n\n{RULE}\n\n| claim | dissertation | usar | difference | verdict |\n| --- | --- | --- | --- | --- |",
+            tally(claims.iter().map(|c| c.verdict))
+        );
         for c in &claims {
-            let _ = writeln!(md, "| {} | {} | {} | {} |", c.what, c.dissertation, c.ours, c.difference);
+            let _ = writeln!(md, "| {} | {} | {} | {} | {} |", c.what, c.dissertation, c.ours, c.difference, c.verdict);
         }
         md.push('\n');
+        write_atomically(&dir.join("claims.csv"), &claims_csv(&claims)?)?;
     }
     let _ = writeln!(
         md,

@@ -1,11 +1,11 @@
 //! The kinds of claim the dissertation makes, each with what it states and how ours is measured.
-//! A team is named by its algorithm (the scenario's first team of it) or, where the claim is
-//! about team sizes, by its algorithm and agent count.
+//! A team is picked by its algorithm (the scenario's first team of it) or by its algorithm and
+//! agent count ([`Pick`]).
 
 use crate::metrics::RunOutcome;
 use crate::strategy::Algorithm;
 
-/// A measure of one run, averaged over a team's runs.
+/// A measure of one run, averaged over the runs of a team that reached it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) enum Metric {
     /// Steps to the first victim (Fig 3.5, 5.1, 7.1).
@@ -20,6 +20,9 @@ pub(super) enum Metric {
     Completed,
     /// The share of EDAEA's information episodes that reached new ground (§5.4.2).
     FrontierReach,
+    /// The reward per step by eq 5.1 over the team (Fig 5.2; the summed reward grows with a
+    /// run's length, so a figure of "earned rewards" across teams can only mean the rate).
+    Reward,
 }
 
 impl Metric {
@@ -31,57 +34,124 @@ impl Metric {
             Self::NinetyFivePercent => o.coverage_steps[3].map(|s| s as f64),
             Self::Completed => Some((o.coverage >= 1.0) as u32 as f64),
             Self::FrontierReach => o.frontier_reach_share(),
+            Self::Reward => o.reward_per_step(),
+        }
+    }
+
+    /// What a run that this metric counts did, for "found the victim in 0 of 400 runs".
+    pub(super) fn event(self) -> &'static str {
+        match self {
+            Self::Discovery => "found the victim",
+            Self::FullCoverage => "covered every cell",
+            Self::SixtyPercent => "reached 60 % coverage",
+            Self::NinetyFivePercent => "reached 95 % coverage",
+            Self::Completed => "ended",
+            Self::FrontierReach => "had an information episode",
+            Self::Reward => "took a step",
         }
     }
 }
 
-/// A team of `agents` agents of an algorithm, with the name the claim gives it.
-pub(super) type SizedTeam = (Algorithm, u32, &'static str);
+/// A team a claim reads: the scenario's first team of `algorithm`, or its team of `agents`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Pick {
+    pub algorithm: Algorithm,
+    pub agents: Option<u32>,
+    /// The name the claim gives it ("TeSLiSMA"); a sized pick prints as "TeSLiSMA-12".
+    pub name: &'static str,
+}
+
+/// The first team of `algorithm`, named `name`.
+pub(super) const fn first(algorithm: Algorithm, name: &'static str) -> Pick {
+    Pick { algorithm, agents: None, name }
+}
+
+/// The team of `agents` agents of `algorithm`, named `name`.
+pub(super) const fn sized(algorithm: Algorithm, agents: u32, name: &'static str) -> Pick {
+    Pick { algorithm, agents: Some(agents), name }
+}
+
+impl Pick {
+    pub(super) fn label(self) -> String {
+        match self.agents {
+            Some(n) => format!("{}-{n}", self.name),
+            None => self.name.to_string(),
+        }
+    }
+}
+
+/// The fields a claim reads.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Fields {
+    All,
+    /// The scenario's field group (its `fields` entry).
+    Group(usize),
+    /// The fields whose FDP is above the bound ("for FDP > 2.65").
+    FdpAbove(f64),
+}
+
+/// What a claim states of one quantity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Expect {
+    /// A stated number, and the precision the text gives it (0 for 15 % alone).
+    Near { value: f64, precision: f64 },
+    /// A direction: below the bound.
+    Below(f64),
+    /// A direction: above the bound.
+    Above(f64),
+    /// A direction: at least the bound (100 % for "every run").
+    AtLeast(f64),
+}
+
+/// How two teams' times are stated to relate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Relation {
+    /// `a` faster than `b`, significantly.
+    Faster,
+    /// `a` "very close" to `b`: within 15 % of its time.
+    Close,
+}
 
 /// One stated result and how ours is computed. `what` and `stated` are the claim's first two
-/// columns as the report prints them.
+/// columns as the report prints them; `stated` ends with the section and the seed line.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) enum ClaimSpec {
     /// Pearson r of the team's per-field mean discovery against `against` (`"fdp"` or
     /// `"fdo"`), expected positive or not, significant at 5 %.
     Correlation { algorithm: Algorithm, against: &'static str, stated: &'static str, positive: bool },
-    /// The fastest team to the first victim but the Oracle is `algorithm`'s, stated as `stated`.
-    FastestIs { what: &'static str, stated: &'static str, algorithm: Algorithm },
-    /// The fastest team to the first victim but the Oracle, beside `algorithm`'s (named `name`).
-    FastestAgainst { what: &'static str, stated: &'static str, algorithm: Algorithm, name: &'static str },
-    /// Mean discovery of `a` as a multiple of `b`'s (`of`, e.g. "the Oracle's time"), and
-    /// how many steps more.
-    CloseTo { what: &'static str, stated: &'static str, a: Algorithm, b: Algorithm, of: &'static str },
-    /// Mean discovery of `a` as a multiple of `b`'s (`of`), the significance left to `difference`.
-    FasterThan { what: &'static str, stated: &'static str, a: Algorithm, b: Algorithm, of: &'static str, difference: &'static str },
-    /// Two teams' mean discovery side by side, `a`'s as a multiple of `b`'s (`b_short` its
-    /// short name).
-    Pair { what: &'static str, stated: &'static str, a: (Algorithm, &'static str), b: (Algorithm, &'static str), b_short: &'static str },
-    /// Claims the dissertation makes together: all of them, or none when one cannot be made.
-    Together(&'static [ClaimSpec]),
-    /// The team's mean of a 0–1 metric as a percentage, against `percent` when one is stated.
-    Share { what: &'static str, stated: &'static str, algorithm: Algorithm, metric: Metric, percent: Option<f64> },
-    /// The share of the team's runs covering every cell, stated to be all; 0 % without runs.
-    EveryRunCovers { what: &'static str, stated: &'static str, algorithm: Algorithm, agents: u32 },
-    /// A single agent's mean of `metric` against teams', the last team's as a multiple of it.
-    OneAgainstTeams { what: &'static str, stated: &'static str, one: SizedTeam, teams: &'static [SizedTeam], metric: Metric },
-    /// A lone agent's mean discovery against other teams', theirs as multiples of it.
-    Lone { what: &'static str, stated: &'static str, one: (Algorithm, &'static str), others: &'static [(Algorithm, &'static str)] },
-    /// Every run's kidnap recovery (§5.7): the mean against `mean`, the longest against `longest`.
-    KidnapRecovery { stated_mean: &'static str, mean: f64, stated_longest: &'static str, longest: f64 },
-    /// The team's mean of a step `metric` in hours (36 s a step, §3.1) against `hours`.
-    Hours { what: &'static str, stated: &'static str, algorithm: Algorithm, agents: u32, metric: Metric, hours: f64 },
-    /// The team's mean of `metric` within each field group of `groups`.
-    GroupMeans {
+    /// The best team but the Oracle is `team`'s — the lowest mean of `metric` on `fields`, or the
+    /// highest where `highest` — significantly ahead of the next.
+    Best { what: &'static str, stated: &'static str, team: Pick, metric: Metric, fields: Fields, highest: bool },
+    /// The longest (`max`) or shortest run's `metric` on `fields`, in steps or `in_hours`,
+    /// against `expect`.
+    Extreme {
         what: &'static str,
         stated: &'static str,
-        algorithm: Algorithm,
-        agents: u32,
-        groups: std::ops::Range<usize>,
+        team: Pick,
         metric: Metric,
+        fields: Fields,
+        max: bool,
+        in_hours: bool,
+        expect: Expect,
     },
-    /// Tables 6.3–6.4: Q_EE and R_SC of two teams of `agents` on field group `group`, the
-    /// ratio of their Q_EE against the stated values' (`stated_q`).
+    /// Two teams' means of `metric`, `a`'s as a multiple of `b`'s, against the `relation`.
+    Compare { what: &'static str, stated: &'static str, a: Pick, b: Pick, metric: Metric, relation: Relation },
+    /// The team's mean of a 0–1 metric as a percentage, against `expect` (in percent).
+    Share { what: &'static str, stated: &'static str, team: Pick, metric: Metric, expect: Expect },
+    /// A single agent's mean of `metric` against teams', each team stated to be faster.
+    OneAgainstTeams { what: &'static str, stated: &'static str, one: Pick, teams: &'static [Pick], metric: Metric },
+    /// A lone agent's mean discovery far below other teams': a sanity check.
+    Lone { what: &'static str, stated: &'static str, one: Pick, others: &'static [Pick] },
+    /// The recovery of every kidnap at step `from` or later (§5.7): the mean against `mean`,
+    /// the longest against `longest`.
+    KidnapRecovery { stated_mean: &'static str, mean: f64, stated_longest: &'static str, longest: f64, from: u64 },
+    /// The team's mean of a step `metric` in hours (36 s a step, §3.1) on `fields`, against
+    /// `expect` (in hours).
+    Hours { what: &'static str, stated: &'static str, team: Pick, metric: Metric, fields: Fields, expect: Expect },
+    /// The team's mean of `metric` within each field group of `groups`, each against `expect`.
+    GroupMeans { what: &'static str, stated: &'static str, team: Pick, groups: std::ops::Range<usize>, metric: Metric, expect: Expect },
+    /// Tables 6.3–6.4: Q_EE and R_SC of two teams of `agents` on field group `group`; `a`
+    /// stated the more efficient, with Q_EE `stated_q`.
     Efficiency {
         what: &'static str,
         stated: &'static str,
@@ -91,8 +161,12 @@ pub(super) enum ClaimSpec {
         b: (Algorithm, &'static str),
         stated_q: (f64, f64),
     },
-    /// One algorithm's mean of `metric` with `small` and with `large` agents.
-    TeamSize { what: &'static str, stated: &'static str, algorithm: Algorithm, small: u32, large: u32, metric: Metric },
+    /// `algorithm`'s change of `metric` from `small` to `large` agents is among the
+    /// `among` largest of the scenario's algorithms (the relative change, significant).
+    TeamSize { what: &'static str, stated: &'static str, algorithm: Algorithm, small: u32, large: u32, among: usize, metric: Metric },
+    /// `algorithm`'s `metric` over team `sizes`: falling up to `turn` agents, rising after it,
+    /// each step significant.
+    SizeCurve { what: &'static str, stated: &'static str, algorithm: Algorithm, sizes: &'static [u32], turn: u32, metric: Metric },
     /// Welch's test of `b` against `a` within each field group (the scenario's two teams),
     /// beside the p-value stated for that level.
     WelchPerGroup { a: &'static str, a_short: &'static str, b: &'static str, stated_p: &'static [&'static str], section: &'static str },
