@@ -177,6 +177,17 @@ fn ablate_at(
     Ok(path)
 }
 
+/// The seconds an ablation in `dir` has taken: `now` (this call's), added to those the calls
+/// before it recorded in `dir/ablation.json` where this one resumed them; recorded anew.
+pub fn spent(dir: &Path, now: f64, resume: bool) -> Result<f64> {
+    let path = dir.join("ablation.json");
+    let before =
+        || -> Option<f64> { serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(&path).ok()?).ok()?["seconds"].as_f64() };
+    let seconds = if resume { before().unwrap_or(0.0) + now } else { now };
+    write_atomically(&path, serde_json::json!({ "seconds": seconds }).to_string().as_bytes())?;
+    Ok(seconds)
+}
+
 /// `usar ablate`.
 pub fn ablate(args: &AblateArgs) -> Result<()> {
     let file = ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices())?;

@@ -338,17 +338,9 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
         if args.ablate && (usar::report::has_claims(&campaign.file.scenario.name) || super::ablate::listed(&campaign.file)) {
             drop(_lock);
             let t = std::time::Instant::now();
-            let (start, max) = (args.ablate_scale, args.ablate_max_scale);
-            super::ablate::ablate_against(
-                &campaign.file,
-                (&campaign, &results),
-                &out.join("ablation"),
-                start,
-                max,
-                args.resume,
-                args.exec,
-            )?;
-            ablation_seconds = Some(t.elapsed().as_secs_f64());
+            let (start, max, dir) = (args.ablate_scale, args.ablate_max_scale, out.join("ablation"));
+            super::ablate::ablate_against(&campaign.file, (&campaign, &results), &dir, start, max, args.resume, args.exec)?;
+            ablation_seconds = Some(super::ablate::spent(&dir, t.elapsed().as_secs_f64(), args.resume)?);
         }
         // An ablation in DIR, run now or by `usar ablate` before, is linked as it is.
         if out.join("ablation/ablation.md").is_file() {

@@ -103,7 +103,7 @@ const FIG3_8: &[ClaimSpec] = &[
 const FIG5_1: &[ClaimSpec] = &[
     Best {
         what: "fastest team after the Oracle",
-        stated: "B&M, \"the best performance among all other 5 strategies\" (§5.3, l.1338)",
+        stated: "B&M, \"the best performance among all other 5 strategies\" (§5.3, l.1338; the Oracle, \"our optimum search\", set apart)",
         team: first(Algorithm::BrickMortar, "B&M"),
         metric: Metric::Discovery,
         fields: Fields::All,
@@ -115,6 +115,7 @@ const FIG5_1: &[ClaimSpec] = &[
         a: first(Algorithm::BrickMortar, "B&M"),
         b: first(Algorithm::Oracle, "Oracle"),
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Close,
     },
     Compare {
@@ -123,14 +124,16 @@ const FIG5_1: &[ClaimSpec] = &[
         a: first(Algorithm::Daea, "DAEA"),
         b: first(Algorithm::Oracle, "Oracle"),
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Close,
     },
     Compare {
-        what: "DAEA against BRW",
-        stated: "significantly faster, p < 0.008 (§5.3, l.1385)",
+        what: "DAEA against BRW on the fields of FDP > 2.6",
+        stated: "significantly faster \"for complex environments\", p < 0.008 (§5.3, l.1385; complex read as Fig 5.2's FDP > 2.6, l.1383)",
         a: first(Algorithm::Daea, "DAEA"),
         b: first(Algorithm::Brw, "BRW"),
         metric: Metric::Discovery,
+        fields: Fields::FdpAbove(2.6),
         relation: Relation::Faster,
     },
     Compare {
@@ -139,6 +142,7 @@ const FIG5_1: &[ClaimSpec] = &[
         a: first(Algorithm::Daea, "DAEA"),
         b: first(Algorithm::Ant, "ANT"),
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Faster,
     },
     Compare {
@@ -147,6 +151,7 @@ const FIG5_1: &[ClaimSpec] = &[
         a: first(Algorithm::Daea, "DAEA"),
         b: first(Algorithm::Tree, "TREE"),
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Faster,
     },
 ];
@@ -166,7 +171,7 @@ const FIG5_2: &[ClaimSpec] = &[Best {
 const SEC5_3: &[ClaimSpec] = &[
     Share {
         what: "B&M runs covering every cell under the 6.6 % error",
-        stated: "17 of 100 (17 %) (§5.3, l.1338)",
+        stated: "17 of 100 search fields (17 %; read as a share of runs) (§5.3, l.1338)",
         team: first(Algorithm::BrickMortar, "B&M"),
         metric: Metric::Completed,
         expect: Expect::Near { value: 17.0, precision: 0.5 },
@@ -180,7 +185,7 @@ const SEC5_3: &[ClaimSpec] = &[
     },
     Share {
         what: "Hybrid B&M runs covering every cell, against §8.1.2's failures",
-        stated: "failed \"in more than %40 of the tests\": below 60 % (§8.1.2, l.2295)",
+        stated: "failed \"in more than %40 of the tests\": below 60 % (§8.1.2, l.2295; read on §5.3's single agent, the one Hybrid B&M scene under the error)",
         team: first(Algorithm::HybridBrickMortar, "Hybrid B&M"),
         metric: Metric::Completed,
         expect: Expect::Below(60.0),
@@ -194,11 +199,12 @@ const FIG5_4: &[ClaimSpec] = &[Compare {
     a: first(Algorithm::Edaea, "EDAEA"),
     b: first(Algorithm::HybridBrickMortar, "Hybrid B&M"),
     metric: Metric::Discovery,
+    fields: Fields::All,
     relation: Relation::Faster,
 }];
 
-/// §5.5, Fig 5.5: more EDAEA agents without collaboration gain little (read as: within 15 %
-/// of one agent's coverage time, docs/interpretations.md).
+/// §5.5, Fig 5.5: more EDAEA agents without collaboration gain little (read as: no more than
+/// 15 % faster than one agent, docs/interpretations.md).
 const FIG5_5: &[ClaimSpec] = &[
     Compare {
         what: "full-coverage time, 4 EDAEA agents against 1",
@@ -206,7 +212,8 @@ const FIG5_5: &[ClaimSpec] = &[
         a: sized(Algorithm::Edaea, 4, "EDAEA"),
         b: sized(Algorithm::Edaea, 1, "EDAEA"),
         metric: Metric::FullCoverage,
-        relation: Relation::Close,
+        fields: Fields::All,
+        relation: Relation::SmallGain,
     },
     Compare {
         what: "full-coverage time, 8 EDAEA agents against 1",
@@ -214,7 +221,8 @@ const FIG5_5: &[ClaimSpec] = &[
         a: sized(Algorithm::Edaea, 8, "EDAEA"),
         b: sized(Algorithm::Edaea, 1, "EDAEA"),
         metric: Metric::FullCoverage,
-        relation: Relation::Close,
+        fields: Fields::All,
+        relation: Relation::SmallGain,
     },
 ];
 
@@ -223,21 +231,14 @@ const FIG5_5: &[ClaimSpec] = &[
 const FIG6_13_14: &[ClaimSpec] = &[
     OneAgainstTeams {
         what: "full-coverage time, one EDAEA agent against TeSLiSMA teams of 4 and 12 (50x50)",
-        stated: "the teams faster than the single agent (§6.2.6, Fig 6.13–6.14, l.1905)",
+        stated: "the teams faster than the single agent: read off Fig 6.13–6.14 (§6.2.6, l.1905 sets them side by side; the text states no comparison)",
         one: sized(Algorithm::Edaea, 1, "EDAEA"),
         teams: &[sized(Algorithm::Teslisma, 4, "TeSLiSMA"), sized(Algorithm::Teslisma, 12, "TeSLiSMA")],
         metric: Metric::FullCoverage,
     },
-    OneAgainstTeams {
-        what: "95 %-coverage time, the same teams",
-        stated: "the teams faster (§6.2.6, l.1905), read at §6.6's 95 %",
-        one: sized(Algorithm::Edaea, 1, "EDAEA"),
-        teams: &[sized(Algorithm::Teslisma, 4, "TeSLiSMA"), sized(Algorithm::Teslisma, 12, "TeSLiSMA")],
-        metric: Metric::NinetyFivePercent,
-    },
     Share {
         what: "TeSLiSMA-12 runs reaching full coverage",
-        stated: "every run (Fig 6.13–6.14, l.1905)",
+        stated: "every run: TeSLiSMA \"able to cover large environments completely\" (§8.1.2, l.2279)",
         team: sized(Algorithm::Teslisma, 12, "TeSLiSMA"),
         metric: Metric::Completed,
         expect: Expect::AtLeast(100.0),
@@ -245,31 +246,21 @@ const FIG6_13_14: &[ClaimSpec] = &[
 ];
 
 /// §6.3, Fig 6.15: 30 agents cover 100×100 in about 12 hours.
-const FIG6_15: &[ClaimSpec] = &[
-    Hours {
-        what: "full-coverage time of 30 agents on 100x100",
-        stated: "about 12 hours (§6.3, l.1913)",
-        team: sized(Algorithm::Teslisma, 30, "TeSLiSMA"),
-        metric: Metric::FullCoverage,
-        fields: Fields::All,
-        expect: hours(12.0),
-    },
-    Hours {
-        what: "95 %-coverage time of 30 agents on 100x100, against the full-coverage claim",
-        stated: "about 12 hours to full coverage (§6.3, l.1913; §6.6's 95 %)",
-        team: sized(Algorithm::Teslisma, 30, "TeSLiSMA"),
-        metric: Metric::NinetyFivePercent,
-        fields: Fields::All,
-        expect: hours(12.0),
-    },
-];
+const FIG6_15: &[ClaimSpec] = &[Hours {
+    what: "full-coverage time of 30 agents on 100x100",
+    stated: "about 12 hours (§6.3, l.1913)",
+    team: sized(Algorithm::Teslisma, 30, "TeSLiSMA"),
+    metric: Metric::FullCoverage,
+    fields: Fields::All,
+    expect: hours(12.0),
+}];
 
 /// §6.3.2, Fig 6.16: a kidnapped agent recovers in 47 steps on average once the team has
-/// spread (time limits of 125 and more), 54 at most.
+/// spread (time limits of 125 and more); none takes more than 54.
 const FIG6_16: &[ClaimSpec] = &[KidnapRecovery {
     stated_mean: "47 steps for time limits of 125 and more (§6.3.2, l.1939)",
     mean: 47.0,
-    stated_longest: "54 steps (§6.3.2, l.1939)",
+    stated_longest: "54 steps, the longest of the experiment (§6.3.2, l.1939)",
     longest: 54.0,
     from: 125,
 }];
@@ -299,7 +290,7 @@ const FIG6_17_18: &[ClaimSpec] = &[
 const TABLE6_3_6_4: &[ClaimSpec] = &[
     Efficiency {
         what: "Q_EE, 24 agents",
-        stated: "TeSLiSMA 2.48, TREE 1.37 \"m²/hour\" (Table 6.3, l.1968)",
+        stated: "TeSLiSMA 2.48, TREE 1.37 \"m²/hour\" (Table 6.3, l.1968–1969)",
         agents: 24,
         group: 0,
         a: (Algorithm::Teslisma, "TeSLiSMA"),
@@ -308,7 +299,7 @@ const TABLE6_3_6_4: &[ClaimSpec] = &[
     },
     Efficiency {
         what: "Q_EE, 8 agents",
-        stated: "TeSLiSMA 2.61, TREE 1.24 \"m²/hour\" (Table 6.4, l.1976)",
+        stated: "TeSLiSMA 2.61, TREE 1.24 \"m²/hour\" (Table 6.4, l.1976–1977)",
         agents: 8,
         group: 1,
         a: (Algorithm::Teslisma, "TeSLiSMA"),
@@ -417,6 +408,7 @@ const FIG7_2: &[ClaimSpec] = &[
         a: sized(Algorithm::Brw, 10, "BRW"),
         b: sized(Algorithm::Brw, 5, "BRW"),
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Faster,
     },
     Compare {
@@ -425,6 +417,7 @@ const FIG7_2: &[ClaimSpec] = &[
         a: sized(Algorithm::Tree, 10, "TREE"),
         b: sized(Algorithm::Tree, 5, "TREE"),
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Faster,
     },
     Compare {
@@ -433,6 +426,7 @@ const FIG7_2: &[ClaimSpec] = &[
         a: sized(Algorithm::Ant, 10, "ANT"),
         b: sized(Algorithm::Ant, 5, "ANT"),
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Faster,
     },
     Compare {
@@ -441,6 +435,7 @@ const FIG7_2: &[ClaimSpec] = &[
         a: sized(Algorithm::Brw, 20, "BRW"),
         b: sized(Algorithm::Brw, 10, "BRW"),
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Close,
     },
     Compare {
@@ -449,6 +444,7 @@ const FIG7_2: &[ClaimSpec] = &[
         a: sized(Algorithm::Tree, 20, "TREE"),
         b: sized(Algorithm::Tree, 10, "TREE"),
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Close,
     },
     Compare {
@@ -457,17 +453,17 @@ const FIG7_2: &[ClaimSpec] = &[
         a: sized(Algorithm::Ant, 20, "ANT"),
         b: sized(Algorithm::Ant, 10, "ANT"),
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Close,
     },
 ];
 
 /// §8.1.1: TeSLiSMA faster than Hybrid B&M at each complexity level.
 const SEC8_1_1: &[ClaimSpec] = &[WelchPerGroup {
-    a: "Hybrid B&M",
-    a_short: "Hybrid",
-    b: "TeSLiSMA",
-    stated_p: &["< 0.2", "< 0.023", "< 0.042"],
-    section: "§8.1.1, l.2273",
+    a: first(Algorithm::HybridBrickMortar, "Hybrid B&M"),
+    b: first(Algorithm::Teslisma, "TeSLiSMA"),
+    stated_p: &[0.2, 0.023, 0.042],
+    section: "§8.1.1, l.2273–2275",
 }];
 
 /// §7.1, Fig 7.1: TeSLiSMA the fastest of 10 agents under the 6.6 % odometry error; EANT
@@ -475,7 +471,7 @@ const SEC8_1_1: &[ClaimSpec] = &[WelchPerGroup {
 const FIG7_1: &[ClaimSpec] = &[
     Best {
         what: "fastest team to the first victim, 10 agents, 6.6 % odometry error",
-        stated: "TeSLiSMA, \"superior\" to ANT, EANT, Hybrid B&M and TREE (§7.1, Fig 7.1, l.2047)",
+        stated: "TeSLiSMA, \"superior\" to ANT, EANT, Hybrid B&M and TREE (§7.1, Fig 7.1, l.2045–2047)",
         team: first(Algorithm::Teslisma, "TeSLiSMA"),
         metric: Metric::Discovery,
         fields: Fields::All,
@@ -487,6 +483,7 @@ const FIG7_1: &[ClaimSpec] = &[
         a: first(Algorithm::Eant, "EANT"),
         b: first(Algorithm::HybridBrickMortar, "Hybrid B&M"),
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Close,
     },
     Hours {

@@ -14,8 +14,6 @@ pub(super) enum Metric {
     FullCoverage,
     /// Steps to 60 % coverage (§6.4).
     SixtyPercent,
-    /// Steps to 95 % coverage (§6.6: "if less than 95 % … is explored", more agents are sent).
-    NinetyFivePercent,
     /// 1 for a run that stood on every reachable cell, else 0 (§5.3).
     Completed,
     /// The share of EDAEA's information episodes that reached new ground (§5.4.2).
@@ -31,7 +29,6 @@ impl Metric {
             Self::Discovery => o.first_discovery_step.map(|s| s as f64),
             Self::FullCoverage => o.coverage_steps[4].map(|s| s as f64),
             Self::SixtyPercent => o.coverage_steps[1].map(|s| s as f64),
-            Self::NinetyFivePercent => o.coverage_steps[3].map(|s| s as f64),
             Self::Completed => Some((o.coverage >= 1.0) as u32 as f64),
             Self::FrontierReach => o.frontier_reach_share(),
             Self::Reward => o.reward_per_step(),
@@ -44,7 +41,6 @@ impl Metric {
             Self::Discovery => "found the victim",
             Self::FullCoverage => "covered every cell",
             Self::SixtyPercent => "reached 60 % coverage",
-            Self::NinetyFivePercent => "reached 95 % coverage",
             Self::Completed => "ended",
             Self::FrontierReach => "had an information episode",
             Self::Reward => "took a step",
@@ -110,6 +106,8 @@ pub(super) enum Relation {
     Faster,
     /// `a` "very close" to `b`: within 15 % of its time.
     Close,
+    /// `a`'s gain over `b` "small": its time at least 85 % of `b`'s (no gain at all is small).
+    SmallGain,
 }
 
 /// One stated result and how ours is computed. `what` and `stated` are the claim's first two
@@ -134,16 +132,18 @@ pub(super) enum ClaimSpec {
         in_hours: bool,
         expect: Expect,
     },
-    /// Two teams' means of `metric`, `a`'s as a multiple of `b`'s, against the `relation`.
-    Compare { what: &'static str, stated: &'static str, a: Pick, b: Pick, metric: Metric, relation: Relation },
+    /// Two teams' means of `metric` on `fields`, `a`'s as a multiple of `b`'s, against the
+    /// `relation`.
+    Compare { what: &'static str, stated: &'static str, a: Pick, b: Pick, metric: Metric, fields: Fields, relation: Relation },
     /// The team's mean of a 0–1 metric as a percentage, against `expect` (in percent).
     Share { what: &'static str, stated: &'static str, team: Pick, metric: Metric, expect: Expect },
     /// A single agent's mean of `metric` against teams', each team stated to be faster.
     OneAgainstTeams { what: &'static str, stated: &'static str, one: Pick, teams: &'static [Pick], metric: Metric },
     /// A lone agent's mean discovery far below other teams': a sanity check.
     Lone { what: &'static str, stated: &'static str, one: Pick, others: &'static [Pick] },
-    /// The recovery of every kidnap at step `from` or later (§5.7): the mean against `mean`,
-    /// the longest against `longest`.
+    /// Kidnap recovery (§6.3.2): the mean over the kidnaps at step `from` or later against
+    /// `mean`; the longest of every kidnap against `longest`, a kidnap never recovered
+    /// counting as longer than any.
     KidnapRecovery { stated_mean: &'static str, mean: f64, stated_longest: &'static str, longest: f64, from: u64 },
     /// The team's mean of a step `metric` in hours (36 s a step, §3.1) on `fields`, against
     /// `expect` (in hours).
@@ -167,9 +167,10 @@ pub(super) enum ClaimSpec {
     /// `algorithm`'s `metric` over team `sizes`: falling up to `turn` agents, rising after it,
     /// each step significant.
     SizeCurve { what: &'static str, stated: &'static str, algorithm: Algorithm, sizes: &'static [u32], turn: u32, metric: Metric },
-    /// Welch's test of `b` against `a` within each field group (the scenario's two teams),
-    /// beside the p-value stated for that level.
-    WelchPerGroup { a: &'static str, a_short: &'static str, b: &'static str, stated_p: &'static [&'static str], section: &'static str },
+    /// Welch's test of `b` against `a` within each field group, `b` stated faster at the
+    /// p-value stated for that level: significant at 5 %, or at the stated bound where the
+    /// text itself claims less (§8.1.1's level 1, p < 0.2).
+    WelchPerGroup { a: Pick, b: Pick, stated_p: &'static [f64], section: &'static str },
     /// Mean discovery against the benchmark's prediction with the dissertation's W (Alg 5)
     /// averaged over the fields; `measured` says which team it is.
     Prediction { what: &'static str, algorithm: Algorithm, measured: &'static str },

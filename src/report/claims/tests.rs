@@ -120,7 +120,7 @@ fn four_teams() -> (Campaign, Results) {
         });
         o.steps = o.first_discovery_step.unwrap();
         o.coverage = if k.team == 3 && k.run == 0 { 1.0 } else { 0.5 };
-        o.coverage_steps[4] = (k.team == 3).then_some([1000, 1200][k.run]);
+        o.coverage_steps[4] = Some(if k.team == 3 { [1000, 1200][k.run] } else { 5000 });
         o.coverage_steps[1] = (k.team == 3).then_some(400 + 100 * f);
         o.kidnap = (k.team == 3).then_some(([130, 20][k.run], Some([30, 60][k.run])));
         // Q_EE and R_SC: BRW 3.0 ± and 0.5, ANT-1 1.5 and 0.25 on group 1; 100 on group 0.
@@ -186,7 +186,8 @@ fn the_team_claims_read_the_hand_set_means_and_judge_them() {
     );
     assert_eq!(c.runs, "ant-3 12/12; ant-1 12/12");
 
-    let compare = |a, b, relation| ClaimSpec::Compare { what: "", stated: "", a, b, metric: Metric::Discovery, relation };
+    let compare =
+        |a, b, relation| ClaimSpec::Compare { what: "", stated: "", a, b, metric: Metric::Discovery, fields: Fields::All, relation };
     let (ant, brw_pick) = (first(Algorithm::Ant, "ANT"), first(Algorithm::Brw, "BRW"));
     let faster = compare(ant, brw_pick, Relation::Faster);
     let c = one(&v, &faster);
@@ -227,7 +228,7 @@ fn the_team_claims_read_the_hand_set_means_and_judge_them() {
         metric: Metric::Discovery,
     };
     let c = one(&v, &teams);
-    assert_eq!(c.ours, "ANT-1 70, ANT-3 35, BRW-1 126 steps");
+    assert_eq!(c.ours, "ANT-1 70 steps, ANT-3 35 steps, BRW-1 126 steps");
     assert_eq!(c.verdict, Verdict::Partly);
     assert!(c.difference.ends_with("; holds for 1 of 2: ANT-3"), "{}", c.difference);
 }
@@ -281,13 +282,17 @@ fn the_measure_claims_read_the_hand_set_means_and_judge_them() {
     };
     // 60 % at 400 + 100 f: group 0 (fields 0–2) 500, group 1 (fields 3–5) 800.
     let c = one(&v, &groups);
-    assert_eq!(row(&c), ("level 1: 500, level 2: 800 steps", "holds for 1 of 2: level 1", Verdict::Partly));
+    assert_eq!(row(&c), ("level 1: 500 steps, level 2: 800 steps", "holds for 1 of 2: level 1", Verdict::Partly));
 
     let kidnap = ClaimSpec::KidnapRecovery { stated_mean: "", mean: 30.0, stated_longest: "", longest: 50.0, from: 125 };
     let got = v.evaluate(&kidnap);
     assert_eq!(got.len(), 2);
     assert_eq!(row(&got[0]), ("30.0 steps over 6 kidnaps", "+0.0 steps", Verdict::Reproduced), "only the kidnaps at 130");
-    assert_eq!(row(&got[1]), ("30 steps over 6 kidnaps", "-20 steps", Verdict::Not));
+    assert_eq!(
+        row(&got[1]),
+        ("60 steps over 12 kidnaps", "+10 steps", Verdict::Not),
+        "the longest of every kidnap, early ones too: 60 is 20 % above 50"
+    );
     let all = ClaimSpec::KidnapRecovery { stated_mean: "", mean: 30.0, stated_longest: "", longest: 50.0, from: 0 };
     assert_eq!(v.evaluate(&all)[0].ours, "45.0 steps over 12 kidnaps");
 
@@ -323,7 +328,7 @@ fn every_evaluator_gives_a_row_judged_not_when_its_team_never_reaches_its_event(
         o.coverage_steps = [None; 5];
         o.coverage = 0.5;
         o.kidnap = Some((130, None));
-        o.q_ee_m2_per_hour = None;
+        o.q_ee_m2_per_hour = Some(1.0);
         o.r_sc_m2_per_hour = None;
         o.frontier_reach = None;
         o.reward = Vec::new();
@@ -358,7 +363,15 @@ fn every_evaluator_gives_a_row_judged_not_when_its_team_never_reaches_its_event(
             "BRW found the victim in 0 of 6 runs on fields[1]",
         ),
         (
-            ClaimSpec::Compare { what: "", stated: "", a: ant, b: brw, metric: Metric::Discovery, relation: Relation::Faster },
+            ClaimSpec::Compare {
+                what: "",
+                stated: "",
+                a: ant,
+                b: brw,
+                metric: Metric::Discovery,
+                fields: Fields::All,
+                relation: Relation::Faster,
+            },
             "ANT found the victim in 0 of 12 runs",
         ),
         (
@@ -412,7 +425,7 @@ fn every_evaluator_gives_a_row_judged_not_when_its_team_never_reaches_its_event(
                 metric: Metric::SixtyPercent,
                 expect: Expect::Below(530.0),
             },
-            "level 1: ANT-3 reached 60 % coverage in 0 of 6 runs on fields[0], level 2: ANT-3 reached 60 % coverage in 0 of 6 runs on fields[1] steps",
+            "level 1: ANT-3 reached 60 % coverage in 0 of 6 runs on fields[0], level 2: ANT-3 reached 60 % coverage in 0 of 6 runs on fields[1]",
         ),
         (
             ClaimSpec::Efficiency {
@@ -424,7 +437,7 @@ fn every_evaluator_gives_a_row_judged_not_when_its_team_never_reaches_its_event(
                 b: (Algorithm::Ant, "ANT"),
                 stated_q: (2.0, 1.0),
             },
-            "BRW-1 recorded Q_EE in 0 of 6 runs on fields[1]",
+            "BRW-1 covered every cell in 0 of 6 runs on fields[1]",
         ),
         (
             ClaimSpec::TeamSize {
@@ -450,10 +463,9 @@ fn every_evaluator_gives_a_row_judged_not_when_its_team_never_reaches_its_event(
     }
     let kidnaps = v.evaluate(&ClaimSpec::KidnapRecovery { stated_mean: "", mean: 47.0, stated_longest: "", longest: 54.0, from: 125 });
     assert_eq!(kidnaps.len(), 2);
-    for c in &kidnaps {
-        assert_eq!((c.ours.as_str(), c.verdict), ("48 kidnaps at step 125 or later, none recovered", Verdict::Not));
-    }
-    let welch = v.evaluate(&ClaimSpec::WelchPerGroup { a: "BRW", a_short: "B", b: "Oracle", stated_p: &[], section: "" });
+    assert_eq!((kidnaps[0].ours.as_str(), kidnaps[0].verdict), ("48 kidnaps at step 125 or later, none recovered", Verdict::Not));
+    assert_eq!((kidnaps[1].ours.as_str(), kidnaps[1].verdict), ("48 kidnaps, none recovered", Verdict::Not));
+    let welch = v.evaluate(&ClaimSpec::WelchPerGroup { a: brw, b: oracle, stated_p: &[], section: "" });
     assert_eq!(welch.len(), 2, "a row per field group");
     assert!(welch.iter().all(|c| c.verdict == Verdict::Not && c.ours.contains("in 0 of 6 runs")), "{welch:?}");
     let fit = v.evaluate(&ClaimSpec::BenchmarkFit { stated: "", w: (64.0, 42.0) });
@@ -468,6 +480,7 @@ fn every_evaluator_gives_a_row_judged_not_when_its_team_never_reaches_its_event(
         a: first(Algorithm::Teslisma, "TeSLiSMA"),
         b: brw,
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Faster,
     };
     assert_eq!(row(&one(&v, &absent)), ("no TeSLiSMA team in this campaign", "–", Verdict::Not));
@@ -489,7 +502,15 @@ fn every_mean_over_a_subset_says_over_how_many_runs() {
     let v = View { campaign: &campaign, results: &results };
     let (ant1, ant3, brw) = (sized(Algorithm::Ant, 1, "ANT"), sized(Algorithm::Ant, 3, "ANT"), first(Algorithm::Brw, "BRW"));
     let specs = [
-        ClaimSpec::Compare { what: "", stated: "", a: ant1, b: brw, metric: Metric::Discovery, relation: Relation::Close },
+        ClaimSpec::Compare {
+            what: "",
+            stated: "",
+            a: ant1,
+            b: brw,
+            metric: Metric::Discovery,
+            fields: Fields::All,
+            relation: Relation::Close,
+        },
         ClaimSpec::Best { what: "", stated: "", team: brw, metric: Metric::Discovery, fields: Fields::All, highest: false },
         ClaimSpec::Share {
             what: "",
@@ -539,7 +560,7 @@ fn every_mean_over_a_subset_says_over_how_many_runs() {
         ClaimSpec::SizeCurve { what: "", stated: "", algorithm: Algorithm::Ant, sizes: &[1, 3], turn: 3, metric: Metric::Discovery },
         ClaimSpec::Correlation { algorithm: Algorithm::Brw, against: "fdp", stated: "", positive: true },
         ClaimSpec::Prediction { what: "", algorithm: Algorithm::Brw, measured: "BRW" },
-        ClaimSpec::WelchPerGroup { a: "BRW", a_short: "B", b: "Oracle", stated_p: &[], section: "" },
+        ClaimSpec::WelchPerGroup { a: brw, b: first(Algorithm::Oracle, "Oracle"), stated_p: &[], section: "" },
     ];
     for spec in &specs {
         for c in v.evaluate(spec) {
@@ -550,6 +571,11 @@ fn every_mean_over_a_subset_says_over_how_many_runs() {
     let kidnap = v.evaluate(&ClaimSpec::KidnapRecovery { stated_mean: "", mean: 40.0, stated_longest: "", longest: 40.0, from: 0 });
     assert_eq!(kidnap[0].ours, "40.0 steps over 24 of 48 kidnaps");
     assert_eq!(kidnap[0].runs, "kidnaps 24/48");
+    // A kidnap never recovered is longer than any: the longest cannot agree.
+    assert_eq!(
+        row(&kidnap[1]),
+        ("24 of 48 kidnaps never recovered; the longest recovery 40 steps", "a kidnap never recovered takes longer than any", Verdict::Not)
+    );
 }
 
 /// BRW and ANT-1; what the statistics give on these samples is computed here with the
@@ -570,7 +596,8 @@ fn the_statistical_claims_test_the_right_samples() {
     let expected = if r > 0.0 && p < 0.05 { Verdict::Reproduced } else { Verdict::Not };
     assert_eq!(c.verdict, expected);
 
-    let welch = ClaimSpec::WelchPerGroup { a: "BRW", a_short: "B", b: "ANT", stated_p: &["< 0.1"], section: "§x" };
+    let welch =
+        ClaimSpec::WelchPerGroup { a: first(Algorithm::Brw, "BRW"), b: first(Algorithm::Ant, "ANT"), stated_p: &[0.1], section: "§x" };
     let got = v.evaluate(&welch);
     assert_eq!(got.len(), 2, "one claim per field group");
     for (g, c) in got.iter().enumerate() {
@@ -619,7 +646,7 @@ fn the_benchmark_claims_fit_and_predict_from_the_fields() {
     assert_eq!(c.dissertation, format!("{predicted:.1} steps (Alg 5 with W = (64, 42) on these fields)"));
     assert_eq!(
         (c.ours.as_str(), c.difference.clone()),
-        ("125.5 steps measured (BRW)", format!("{:.2} × the prediction", 125.5 / predicted))
+        ("125.5 steps measured (BRW, brw-1)", format!("{:.2} × the prediction", 125.5 / predicted))
     );
 }
 
@@ -663,6 +690,7 @@ fn claims_csv_carries_the_verdict_and_the_runs() {
         a: first(Algorithm::Ant, "ANT"),
         b: first(Algorithm::Brw, "BRW"),
         metric: Metric::Discovery,
+        fields: Fields::All,
         relation: Relation::Faster,
     };
     let csv = String::from_utf8(claims_csv(&v.evaluate(&spec)).unwrap()).unwrap();
@@ -700,4 +728,31 @@ fn a_reduced_copy_disagrees_with_its_full_scene_by_a_verdict_or_a_mean_outside_i
     assert_eq!(got.len(), 3, "{got:?}");
     assert!(got[0].starts_with("\"EDAEA against Hybrid B&M\": not here"), "{}", got[0]);
     assert!(got[1].starts_with("edaea-1: mean steps 87.5 (interval"), "{}", got[1]);
+}
+
+/// §8.1.1's level 1 is stated at p < 0.2, "not significant": it is judged at its own bound,
+/// the levels stated below 5 % at 5 %.
+#[test]
+fn a_level_stated_at_a_weaker_p_is_judged_at_it() {
+    // ANT faster than BRW by a little on group 0, with much spread; by far on group 1.
+    let (campaign, results) = hand_made("Team(algorithm: Brw, agents: 1), Team(algorithm: Ant, agents: 1)", |k, o| {
+        let spread = [0, 60][k.run] + 7 * k.field as u64;
+        o.first_discovery_step = Some(match (k.team, k.field >= 3) {
+            (0, false) => 100 + spread,
+            (_, false) => 80 + spread,
+            (0, true) => 200 + k.run as u64,
+            _ => 50 + k.run as u64,
+        });
+    });
+    let v = View { campaign: &campaign, results: &results };
+    let (brw, ant) = (first(Algorithm::Brw, "BRW"), first(Algorithm::Ant, "ANT"));
+    let xs: Vec<f64> = (0..3).flat_map(|f| [100.0 + 7.0 * f as f64, 160.0 + 7.0 * f as f64]).collect();
+    let ys: Vec<f64> = xs.iter().map(|x| x - 20.0).collect();
+    let p = crate::stats::welch(&xs, &ys).unwrap().2;
+    assert!(p > 0.05 && p < 0.5, "the hand-set level 1 is not significant at 5 %: {p}");
+    let at = |stated_p: &'static [f64]| {
+        v.evaluate(&ClaimSpec::WelchPerGroup { a: brw, b: ant, stated_p, section: "" }).iter().map(|c| c.verdict).collect::<Vec<_>>()
+    };
+    assert_eq!(at(&[0.5, 0.01]), [Verdict::Reproduced, Verdict::Reproduced], "level 1 at its stated bound");
+    assert_eq!(at(&[0.01, 0.01]), [Verdict::Not, Verdict::Reproduced], "a bound below 5 % is judged at 5 %");
 }

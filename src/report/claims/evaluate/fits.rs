@@ -38,7 +38,7 @@ impl View<'_> {
             Ok(m) => claim(
                 what,
                 &stated,
-                format!("{} measured ({measured})", m.steps()),
+                format!("{} measured ({measured}, {})", m.steps(), m.team_label),
                 format!("{:.2} × the prediction", m.mean / predicted),
                 judge(Evidence::numbers(1, within(m.mean, predicted, 0.0) as usize)),
                 runs_of([&m]),
@@ -52,7 +52,8 @@ impl View<'_> {
     pub(super) fn benchmark_fit(&self, stated: &str, (w0, w1): (f64, f64)) -> Vec<Claim> {
         const FIT: &str = "W of y = w0 + w1 / PSD (eq 4.13), least squares";
         const PREDICTS: &str = "W = (64, 42) predicts each field's mean BRW discovery (Fig 4.3's line)";
-        const PREDICTS_STATED: &str = "the best fitting line (§4.4, Fig 4.3): its mean error within 15 % of the mean discovery";
+        const PREDICTS_STATED: &str =
+            "the best fitting line (§4.4.1, Fig 4.3, l.1233–1235): its mean error within 15 % of the mean discovery";
         const INVERSE: &str = "BRW discovery rises as the PSD falls (y = w0 + w1 / PSD with w1 > 0)";
         const INVERSE_STATED: &str = "PSD \"is inversely proportional to the number of time steps\" (§4.4, Fig 4.2, l.1203)";
         let brw = self.measure(first(Algorithm::Brw, "brw"), Fields::All, Metric::Discovery);

@@ -62,7 +62,7 @@ impl View<'_> {
             let level = format!("level {}", g - first + 1);
             match self.measure(team, Fields::Group(g), metric) {
                 Ok(m) => {
-                    ours.push(format!("{level}: {:.0}{}", m.mean, m.over()));
+                    ours.push(format!("{level}: {:.0} steps{}", m.mean, m.over()));
                     cases.push((level, judge(expected(m.mean, expect, "").0)));
                     measured.push(m);
                 }
@@ -80,51 +80,57 @@ impl View<'_> {
         } else {
             note
         };
-        Ok(claim(what, stated, format!("{} steps", ours.join(", ")), difference, verdict, runs_of(&measured)))
+        Ok(claim(what, stated, ours.join(", "), difference, verdict, runs_of(&measured)))
     }
 
-    /// Every kidnap at step `from` or later: the mean recovery against `mean`, the longest
-    /// against `longest` (whole steps, so a precision of half a step).
+    /// The mean recovery of the kidnaps at step `from` or later against `mean`; the longest
+    /// recovery of every kidnap against `longest`, a kidnap never recovered counting as
+    /// longer than any (whole steps, so a precision of half a step).
     pub(super) fn kidnap_recovery(&self, stated_mean: &str, mean: f64, stated_longest: &str, longest: f64, from: u64) -> Vec<Claim> {
-        let (what_mean, what_longest) = (
-            format!("kidnap recovery time, mean (kidnaps at step {from} or later)"),
-            format!("kidnap recovery time, longest (kidnaps at step {from} or later)"),
-        );
-        let kidnaps: Vec<Option<u64>> =
-            self.results.runs.iter().filter_map(|r| r.outcome.kidnap).filter(|k| k.0 >= from).map(|k| k.1).collect();
-        let xs: Vec<f64> = kidnaps.iter().flatten().map(|&s| s as f64).collect();
-        let runs = format!("kidnaps {}/{}", xs.len(), kidnaps.len());
-        let Some(s) = Summary::of(&xs) else {
-            let why = format!("{} kidnaps at step {from} or later, none recovered", kidnaps.len());
-            return vec![
-                Unmeasured::new(why.clone()).row(&what_mean, stated_mean),
-                Unmeasured::new(why).row(&what_longest, stated_longest),
-            ];
-        };
-        let over = if xs.len() == kidnaps.len() {
-            format!("over {} kidnaps", xs.len())
-        } else {
-            format!("over {} of {} kidnaps", xs.len(), kidnaps.len())
-        };
-        let max = xs.iter().copied().fold(0.0, f64::max);
-        vec![
-            claim(
+        let what_mean = format!("kidnap recovery time, mean (kidnaps at step {from} or later)");
+        let what_longest = "kidnap recovery time, longest (every kidnap)".to_string();
+        let kidnaps: Vec<(u64, Option<u64>)> = self.results.runs.iter().filter_map(|r| r.outcome.kidnap).collect();
+        let over = |n: usize, of: usize| if n == of { format!("over {n} kidnaps") } else { format!("over {n} of {of} kidnaps") };
+        let late: Vec<Option<u64>> = kidnaps.iter().filter(|k| k.0 >= from).map(|k| k.1).collect();
+        let xs: Vec<f64> = late.iter().flatten().map(|&s| s as f64).collect();
+        let mean_row = match Summary::of(&xs) {
+            Some(s) => claim(
                 &what_mean,
                 stated_mean,
-                format!("{:.1} steps {over}", s.mean),
+                format!("{:.1} steps {}", s.mean, over(xs.len(), late.len())),
                 format!("{} steps", signed(s.mean - mean, 1)),
                 judge(Evidence::numbers(1, within(s.mean, mean, 0.5) as usize)),
-                runs.clone(),
+                format!("kidnaps {}/{}", xs.len(), late.len()),
             ),
+            None => Unmeasured::new(format!("{} kidnaps at step {from} or later, none recovered", late.len())).row(&what_mean, stated_mean),
+        };
+        let recovered: Vec<f64> = kidnaps.iter().filter_map(|k| k.1).map(|s| s as f64).collect();
+        let never = kidnaps.len() - recovered.len();
+        let runs = format!("kidnaps {}/{}", recovered.len(), kidnaps.len());
+        let longest_row = if recovered.is_empty() {
+            Unmeasured::new(format!("{} kidnaps, none recovered", kidnaps.len())).row(&what_longest, stated_longest)
+        } else if never > 0 {
+            let max = recovered.iter().copied().fold(0.0, f64::max);
             claim(
                 &what_longest,
                 stated_longest,
-                format!("{max:.0} steps {over}"),
+                format!("{never} of {} kidnaps never recovered; the longest recovery {max:.0} steps", kidnaps.len()),
+                "a kidnap never recovered takes longer than any".into(),
+                judge(Evidence::numbers(1, 0)),
+                runs,
+            )
+        } else {
+            let max = recovered.iter().copied().fold(0.0, f64::max);
+            claim(
+                &what_longest,
+                stated_longest,
+                format!("{max:.0} steps {}", over(recovered.len(), kidnaps.len())),
                 format!("{} steps", signed(max - longest, 0)),
                 judge(Evidence::numbers(1, within(max, longest, 0.5) as usize)),
                 runs,
-            ),
-        ]
+            )
+        };
+        vec![mean_row, longest_row]
     }
 
     /// Q_EE and R_SC of two teams on one field group: `a` more efficient (Welch on the runs'
@@ -145,9 +151,9 @@ impl View<'_> {
             self.sized(x, agents).ok_or_else(|| Unmeasured::new(format!("no {name}-{agents} team in this campaign")))
         };
         let measure = |x, name, f: fn(&crate::metrics::RunOutcome) -> Option<f64>| {
-            self.measure_team(team(x, name)?, format!("{name}-{agents}"), Fields::Group(group), "recorded Q_EE", |o| {
-                f(o).map(|v| units.from_m2(v))
-            })
+            // rt is the time to full coverage (Table 6.3): a run stopped short of it has no Q_EE.
+            let covered = |o: &crate::metrics::RunOutcome| o.coverage_steps[4].and(f(o)).map(|v| units.from_m2(v));
+            self.measure_team(team(x, name)?, format!("{name}-{agents}"), Fields::Group(group), "covered every cell", covered)
         };
         let (qa, qb) = (measure(a, a_name, |o| o.q_ee_m2_per_hour)?, measure(b, b_name, |o| o.q_ee_m2_per_hour)?);
         let (ra, rb) = (measure(a, a_name, |o| o.r_sc_m2_per_hour)?, measure(b, b_name, |o| o.r_sc_m2_per_hour)?);

@@ -180,7 +180,7 @@ impl View<'_> {
             KidnapRecovery { stated_mean, mean, stated_longest, longest, from } => {
                 return self.kidnap_recovery(stated_mean, mean, stated_longest, longest, from);
             }
-            WelchPerGroup { a, a_short, b, stated_p, section } => return self.welch_per_group(a, a_short, b, stated_p, section),
+            WelchPerGroup { a, b, stated_p, section } => return self.welch_per_group(a, b, stated_p, section),
             BenchmarkFit { stated, w } => return self.benchmark_fit(stated, w),
             EstimateParams { n, p_bar } => return self.estimate_params(n, p_bar),
             Correlation { algorithm, against, stated, positive } => {
@@ -195,7 +195,9 @@ impl View<'_> {
             Extreme { what, stated, team, metric, fields, max, in_hours, expect } => {
                 (what.into(), stated, self.extreme(what, stated, team, metric, fields, (max, in_hours), expect))
             }
-            Compare { what, stated, a, b, metric, relation } => (what.into(), stated, self.compare(what, stated, a, b, metric, relation)),
+            Compare { what, stated, a, b, metric, fields, relation } => {
+                (what.into(), stated, self.compare(what, stated, (a, b), metric, fields, relation))
+            }
             Share { what, stated, team, metric, expect } => (what.into(), stated, self.share(what, stated, team, metric, expect)),
             OneAgainstTeams { what, stated, one, teams, metric } => {
                 (what.into(), stated, self.one_against_teams(what, stated, one, teams, metric))

@@ -3,7 +3,7 @@
 
 use super::super::Claim;
 use super::super::spec::{Fields, Metric, Pick, Relation};
-use super::super::verdict::{Evidence, Verdict, judge, judge_cases, sanity, within};
+use super::super::verdict::{ALPHA, Evidence, Verdict, judge, judge_cases, sanity, within};
 use super::{Measure, Measured, Unmeasured, View, claim, p_welch, runs_of, signed};
 use crate::stats::PValue;
 use crate::strategy::Algorithm;
@@ -27,7 +27,8 @@ impl View<'_> {
         let all = self.ranked(metric, fields, highest);
         let Some(first) = all.first() else { return Err(Unmeasured::new("no team but the Oracle to rank")) };
         let (name, unit) = (pick.label(), if metric == Metric::Reward { "" } else { " steps" });
-        let value = |m: &Measured| format!("{:.1}{unit}{}", m.mean, m.over());
+        let places = if metric == Metric::Reward { 4 } else { 1 };
+        let value = |m: &Measured| format!("{:.*}{unit}{}", places, m.mean, m.over());
         if first.team == theirs.team {
             let Some(next) = all.get(1) else {
                 return Ok(claim(
@@ -61,20 +62,32 @@ impl View<'_> {
         }
     }
 
-    /// Two teams' means of `metric`, `a`'s as a multiple of `b`'s.
-    pub(super) fn compare(&self, what: &str, stated: &str, a: Pick, b: Pick, metric: Metric, relation: Relation) -> Measure<Claim> {
-        let (x, y) = (self.measure(a, Fields::All, metric)?, self.measure(b, Fields::All, metric)?);
+    /// Two teams' means of `metric` on `fields`, `a`'s as a multiple of `b`'s.
+    pub(super) fn compare(
+        &self,
+        what: &str,
+        stated: &str,
+        (a, b): (Pick, Pick),
+        metric: Metric,
+        fields: Fields,
+        relation: Relation,
+    ) -> Measure<Claim> {
+        let (x, y) = (self.measure(a, fields, metric)?, self.measure(b, fields, metric)?);
         let (ratio, p) = (x.mean / y.mean, p_welch(&x.samples, &y.samples));
         let ours = format!("{} {}, {} {}", a.label(), x.steps(), b.label(), y.steps());
+        let times = format!("{} {ratio:.2} × {}'s time", a.label(), b.label());
         let (evidence, difference) = match relation {
-            Relation::Faster => (
-                Evidence::direction(x.mean < y.mean, Some(p)),
-                format!("{} {ratio:.2} × {}'s time, {}", a.label(), b.label(), PValue(p).stated()),
-            ),
-            Relation::Close => (
-                Evidence::numbers(1, within(x.mean, y.mean, 0.0) as usize),
-                format!("{} {ratio:.2} × {}'s time ({} steps)", a.label(), b.label(), signed(x.mean - y.mean, 1)),
-            ),
+            Relation::Faster => (Evidence::direction(x.mean < y.mean, Some(p)), format!("{times}, {}", PValue(p).stated())),
+            Relation::Close => {
+                (Evidence::numbers(1, within(x.mean, y.mean, 0.0) as usize), format!("{times} ({} steps)", signed(x.mean - y.mean, 1)))
+            }
+            Relation::SmallGain => {
+                let small = x.mean >= (1.0 - super::super::verdict::TOLERANCE) * y.mean;
+                (
+                    Evidence::numbers(1, small as usize),
+                    format!("{times}: {}", if small { "a small gain or none" } else { "a gain of more than 15 %" }),
+                )
+            }
         };
         Ok(claim(what, stated, ours, difference, judge(evidence), runs_of([&x, &y])))
     }
@@ -83,12 +96,12 @@ impl View<'_> {
     pub(super) fn one_against_teams(&self, what: &str, stated: &str, one: Pick, teams: &[Pick], metric: Metric) -> Measure<Claim> {
         let single = self.measure(one, Fields::All, metric)?;
         let (mut ours, mut ratios, mut cases, mut measured) =
-            (vec![format!("{} {:.0}{}", single.label, single.mean, single.over())], Vec::new(), Vec::new(), vec![single.clone()]);
+            (vec![format!("{} {:.0} steps{}", single.label, single.mean, single.over())], Vec::new(), Vec::new(), vec![single.clone()]);
         for &t in teams {
             match self.measure(t, Fields::All, metric) {
                 Ok(m) => {
                     let p = p_welch(&m.samples, &single.samples);
-                    ours.push(format!("{} {:.0}{}", m.label, m.mean, m.over()));
+                    ours.push(format!("{} {:.0} steps{}", m.label, m.mean, m.over()));
                     ratios.push(format!("{} {:.2} × ({})", m.label, m.mean / single.mean, PValue(p).stated()));
                     cases.push((m.label.clone(), judge(Evidence::direction(m.mean < single.mean, Some(p)))));
                     measured.push(m);
@@ -102,7 +115,7 @@ impl View<'_> {
         let (verdict, note) = judge_cases(&cases);
         let difference =
             format!("{} the single agent's time{}", ratios.join(", "), if note.is_empty() { String::new() } else { format!("; {note}") });
-        Ok(claim(what, stated, format!("{} steps", ours.join(", ")), difference, verdict, runs_of(&measured)))
+        Ok(claim(what, stated, ours.join(", "), difference, verdict, runs_of(&measured)))
     }
 
     /// A lone agent far faster than teams: a sanity check, holding when it is faster than each,
@@ -151,10 +164,18 @@ impl View<'_> {
                 algorithms.push(t.algorithm);
             }
         }
-        // Every algorithm with both sizes measured, by the size of its change, largest first.
+        // Every algorithm by the size of its change, largest first: one that reaches the event
+        // at one size only has changed most (an infinite ratio); one that reaches it at
+        // neither cannot be ranked.
         let mut changes: Vec<(Algorithm, f64)> = algorithms
             .into_iter()
-            .filter_map(|x| Some((x, self.at_size(x, large, metric).ok()?.mean / self.at_size(x, small, metric).ok()?.mean)))
+            .filter(|&x| self.sized(x, small).is_some() && self.sized(x, large).is_some())
+            .filter_map(|x| match (self.at_size(x, small, metric), self.at_size(x, large, metric)) {
+                (Ok(s), Ok(l)) => Some((x, l.mean / s.mean)),
+                (Ok(_), Err(_)) => Some((x, f64::INFINITY)),
+                (Err(_), Ok(_)) => Some((x, 0.0)),
+                (Err(_), Err(_)) => None,
+            })
             .collect();
         changes.sort_by(|x, y| y.1.ln().abs().total_cmp(&x.1.ln().abs()));
         let rank = changes.iter().position(|c| c.0 == a).expect("measured above") + 1;
@@ -191,32 +212,35 @@ impl View<'_> {
         Ok(claim(what, stated, format!("{} steps", ours.join(", ")), difference, verdict, runs_of(&ms)))
     }
 
-    /// Welch's test of the scenario's second team (`b`) against its first (`a`) within each
-    /// field group.
-    pub(super) fn welch_per_group(&self, a: &str, a_short: &str, b: &str, stated_p: &[&str], section: &str) -> Vec<Claim> {
+    /// Welch's test of `b` against `a` within each field group: `b` faster, significantly at
+    /// 5 % or at the level's stated bound where the text claims less.
+    pub(super) fn welch_per_group(&self, a: Pick, b: Pick, stated_p: &[f64], section: &str) -> Vec<Claim> {
         let groups = self.campaign.file.scenario.fields.len();
-        let teams = &self.campaign.file.scenario.teams;
-        let stated = |g: usize| format!("{b} faster, p {} ({section})", stated_p.get(g).unwrap_or(&"–"));
-        if groups < 2 || teams.len() < 2 {
-            let why = Unmeasured::new("not two teams on two field groups or more");
-            return vec![why.row(&format!("{b} against {a}"), &stated(0))];
+        let bound = |g: usize| stated_p.get(g).copied();
+        let stated = |g: usize| format!("{} faster, p {} ({section})", b.label(), bound(g).map_or("–".into(), |p| format!("< {p}")));
+        let what = |g: usize| format!("{} against {}, level {}", b.label(), a.label(), g + 1);
+        if groups < 2 {
+            return vec![Unmeasured::new("fewer than two field groups").row(&what(0), &stated(0))];
         }
-        let discovery =
-            |t: usize, g| self.measure_team(t, teams[t].label(), Fields::Group(g), Metric::Discovery.event(), |o| Metric::Discovery.of(o));
         (0..groups)
             .map(|g| {
-                let what = format!("{b} against {a}, level {}", g + 1);
-                let (x, y) = match (discovery(0, g), discovery(1, g)) {
-                    (Ok(x), Ok(y)) => (x, y),
-                    (Err(u), _) | (_, Err(u)) => return u.row(&what, &stated(g)),
-                };
+                let (x, y) =
+                    match (self.measure(a, Fields::Group(g), Metric::Discovery), self.measure(b, Fields::Group(g), Metric::Discovery)) {
+                        (Ok(x), Ok(y)) => (x, y),
+                        (Err(u), _) | (_, Err(u)) => return u.row(&what(g), &stated(g)),
+                    };
                 let (faster, p) = (y.mean < x.mean, p_welch(&x.samples, &y.samples));
+                let alpha = bound(g).map_or(ALPHA, |s| s.max(ALPHA));
                 claim(
-                    &what,
+                    &what(g),
                     &stated(g),
-                    format!("{a} {}, {b} {}, {}", x.steps(), y.steps(), PValue(p).stated()),
-                    if faster { format!("{b} faster") } else { format!("{b} {:.2} × {a_short}'s time", y.mean / x.mean) },
-                    judge(Evidence::direction(faster, Some(p))),
+                    format!("{} {}, {} {}, {}", a.label(), x.steps(), b.label(), y.steps(), PValue(p).stated()),
+                    if faster {
+                        format!("{} faster", b.label())
+                    } else {
+                        format!("{} {:.2} × {}'s time", b.label(), y.mean / x.mean, a.label())
+                    },
+                    judge(Evidence::direction(faster, Some(if p < alpha { 0.0 } else { 1.0 }))),
                     runs_of([&x, &y]),
                 )
             })
