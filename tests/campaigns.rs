@@ -203,18 +203,39 @@ fn thesis_runs_a_list_of_scenes_into_one_report_and_resumes() {
     let (l, o) = (list.to_str().unwrap(), out.to_str().unwrap());
     ok(&["thesis", l, "--out", o, "-q"]);
     let index = String::from_utf8(read(out.join("report.md"))).unwrap();
+    let (tally, index) = index.split_once("\n\n").unwrap();
+    // Its two claims' verdicts, counted: four fields decide them, not the hand.
+    let verdicts = index
+        .lines()
+        .filter(|l| l.starts_with("| a |"))
+        .map(|l| l.rsplit(" | ").next().unwrap().trim_end_matches(" |").to_string())
+        .collect::<Vec<_>>();
+    let n = |v: &str| verdicts.iter().filter(|x| *x == v).count();
+    assert_eq!(verdicts.len(), 2, "{index}");
+    assert_eq!(
+        tally,
+        format!("claims: 2 — {} reproduced, {} partly, {} not, 0 sanity checks", n("reproduced"), n("partly"), n("not")),
+        "the report opens with its verdicts' tally"
+    );
     assert!(index.starts_with("# Two scenes\n"), "{index}");
     assert!(index.contains("| `") && index.contains("a.ron` | 12 |") && index.contains("b.ron` | 20 |"), "runs per scene: {index}");
     assert!(index.contains("[a](a/report.md)") && index.contains("[b](b/report.md)"));
     // The claim of the scene named fig3_5_fdp_vs_brw, with r as its correlations.csv has it.
     let correlations = String::from_utf8(read(out.join("a/correlations.csv"))).unwrap();
     let r: f64 = correlations.lines().find(|l| l.contains(",fdp,")).unwrap().split(',').nth(4).unwrap().parse().unwrap();
-    assert!(index.contains(&format!("| a | brw mean discovery against FDP | positive (§3.2.2, Fig 3.5) | r = {r:+.3} (p = ")), "{index}");
+    assert!(
+        index.contains(&format!("| a | brw mean discovery against FDP | positive (§3.2.2, Fig 3.5, l.844) | r = {r:+.3} (p = ")),
+        "{index}"
+    );
+    assert!(out.join("a/claims.csv").exists() && !out.join("b/claims.csv").exists(), "claims.csv where there are claims");
     assert!(!index.contains("| b |"), "a scene of one's own has no claims");
     let timings = String::from_utf8(read(out.join("timings.csv"))).unwrap();
     let rows: Vec<&str> = timings.lines().collect();
     assert_eq!(rows.len(), 3);
-    assert!(rows[0] == "scene,runs,wall_seconds" && rows[1].starts_with("a,12,") && rows[2].starts_with("b,20,"), "{timings}");
+    assert!(
+        rows[0] == "scene,runs,wall_seconds,ablation_seconds" && rows[1].starts_with("a,12,") && rows[2].starts_with("b,20,"),
+        "{timings}"
+    );
     for scene in ["a", "b"] {
         assert!(out.join(scene).join("report.md").exists() && out.join(scene).join("runs.csv").exists(), "{scene}");
     }
@@ -237,7 +258,7 @@ fn thesis_runs_a_list_of_scenes_into_one_report_and_resumes() {
     assert_eq!(journal_after.lines().count(), 1 + 20, "the 13 missing runs added, none twice");
     let timings_after = String::from_utf8(read(out.join("timings.csv"))).unwrap();
     let manifest: serde_json::Value = serde_json::from_slice(&read(out.join("a/manifest.json"))).unwrap();
-    let recorded = format!("a,12,{:.1}", manifest["wall_seconds"].as_f64().unwrap());
+    let recorded = format!("a,12,{:.1},", manifest["wall_seconds"].as_f64().unwrap());
     assert_eq!(timings_after.lines().nth(1), Some(recorded.as_str()), "a keeps the wall time its manifest recorded");
 }
 

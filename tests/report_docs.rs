@@ -94,8 +94,10 @@ fn every_scene_with_claims_has_an_ablation_with_an_interval_for_every_variant() 
         let path = docs().join("report").join(scene).join("ablation/ablation.md");
         let md = read(&path);
         let (_, steps) = md.split_once("## Steps to the stop, per team").unwrap_or_else(|| panic!("{scene}: no steps table"));
-        let variants: Vec<&str> =
-            steps.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| readings") && !l.starts_with("| defaults")).collect();
+        let variants: Vec<&str> = steps
+            .lines()
+            .filter(|l| l.starts_with("| ") && !l.starts_with("| ---") && !l.starts_with("| readings") && !l.starts_with("| defaults"))
+            .collect();
         for v in &variants {
             assert!(v.contains("95 % CI") || v.contains("the same runs"), "{scene}: a variant without its interval: {v}");
         }
