@@ -47,7 +47,8 @@ fn every_stated_text_names_its_seed_line() {
             WelchPerGroup { section, .. } => vec![section],
             Prediction { what, .. } => vec![what],
             BenchmarkFit { stated, .. } => vec![stated],
-            EstimateParams { .. } => vec!["l.1170"],
+            // Its stated texts are written in evaluate/fits.rs, with l.1170 and l.1171.
+            EstimateParams { .. } => vec![],
         }
     }
     for (key, specs) in registry::REGISTRY {
@@ -100,6 +101,17 @@ const BRW: &[super::spec::Pick] = &[first(Algorithm::Brw, "BRW")];
 
 const ANT_BRW: &[super::spec::Pick] = &[first(Algorithm::Ant, "ANT"), first(Algorithm::Brw, "BRW")];
 const ANT3_BRW1: &[super::spec::Pick] = &[sized(Algorithm::Ant, 3, "ANT"), sized(Algorithm::Brw, 1, "BRW")];
+
+/// Tables 6.3–6.4's claim on the hand-made teams: BRW-1 against ANT-1 on field group 1.
+const EFFICIENCY: ClaimSpec = ClaimSpec::Efficiency {
+    what: "",
+    stated: "",
+    agents: 1,
+    group: 1,
+    a: (Algorithm::Brw, "BRW"),
+    b: (Algorithm::Ant, "ANT"),
+    stated_q: (2.0, 1.0),
+};
 
 const FOUR: &str =
     "Team(algorithm: Brw, agents: 1), Team(algorithm: Oracle, agents: 1), Team(algorithm: Ant, agents: 1), Team(algorithm: Ant, agents: 3)";
@@ -427,18 +439,7 @@ fn every_evaluator_gives_a_row_judged_not_when_its_team_never_reaches_its_event(
             },
             "level 1: ANT-3 reached 60 % coverage in 0 of 6 runs on fields[0], level 2: ANT-3 reached 60 % coverage in 0 of 6 runs on fields[1]",
         ),
-        (
-            ClaimSpec::Efficiency {
-                what: "",
-                stated: "",
-                agents: 1,
-                group: 1,
-                a: (Algorithm::Brw, "BRW"),
-                b: (Algorithm::Ant, "ANT"),
-                stated_q: (2.0, 1.0),
-            },
-            "BRW-1 covered every cell in 0 of 6 runs on fields[1]",
-        ),
+        (EFFICIENCY, "BRW-1 covered every cell in 0 of 6 runs on fields[1]"),
         (
             ClaimSpec::TeamSize {
                 what: "",
@@ -547,15 +548,7 @@ fn every_mean_over_a_subset_says_over_how_many_runs() {
             metric: Metric::SixtyPercent,
             expect: Expect::Below(530.0),
         },
-        ClaimSpec::Efficiency {
-            what: "",
-            stated: "",
-            agents: 1,
-            group: 1,
-            a: (Algorithm::Brw, "BRW"),
-            b: (Algorithm::Ant, "ANT"),
-            stated_q: (2.0, 1.0),
-        },
+        EFFICIENCY,
         ClaimSpec::TeamSize { what: "", stated: "", algorithm: Algorithm::Ant, small: 1, large: 3, among: 1, metric: Metric::Discovery },
         ClaimSpec::SizeCurve { what: "", stated: "", algorithm: Algorithm::Ant, sizes: &[1, 3], turn: 3, metric: Metric::Discovery },
         ClaimSpec::Correlation { algorithm: Algorithm::Brw, against: "fdp", stated: "", positive: true },
