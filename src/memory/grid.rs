@@ -26,17 +26,26 @@ use crate::limits::ZEROED_ANEW;
 pub struct Revision {
     grid: u64,
     changes: u64,
+    /// Cells whose visit count has gone from none to some or back: with `changes`, what
+    /// tells a reader that new ground (known free, never stood on) may have changed.
+    first_visits: u64,
 }
 
 impl Revision {
     fn fresh() -> Self {
         static GRIDS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-        Self { grid: GRIDS.fetch_add(1, std::sync::atomic::Ordering::Relaxed), changes: 0 }
+        Self { grid: GRIDS.fetch_add(1, std::sync::atomic::Ordering::Relaxed), changes: 0, first_visits: 0 }
     }
 
     /// The grid and change this revision is, for a cache to compare.
     pub fn key(&self) -> (u64, u64) {
         (self.grid, self.changes)
+    }
+
+    /// [`Self::key`] with the first visits: two equal ground keys are the same new ground
+    /// (EDAEA's unbounded V keeps its distances to it until this moves).
+    pub fn ground_key(&self) -> (u64, u64, u64) {
+        (self.grid, self.changes, self.first_visits)
     }
 }
 
@@ -91,6 +100,9 @@ pub struct MemoryGrid {
     /// the unresolved count stay O(1) per cell (they run for every cell a step senses anew).
     known_around: Vec<u8>,
     unresolved: u32,
+    /// Known free cells next to an unknown cell of the frame: the memory is *known* — every
+    /// cell it can reach sensed, free or occupied — when none is left (`filler-done=known`).
+    frontiers: u32,
     /// Bounding box of the visited cells (min, max), to scan only where error cells can be.
     visited_box: Option<(Pos, Pos)>,
     /// The predefined frame the memory holds, from `lo` (inclusive) to `end` (exclusive):
@@ -116,6 +128,7 @@ impl MemoryGrid {
             walls: vec![false; cells],
             known_around: vec![0; cells],
             unresolved: 0,
+            frontiers: 0,
             visited_box: None,
             lo: Pos::ZERO,
             end: Pos::new(w, h),
@@ -140,6 +153,7 @@ impl MemoryGrid {
         self.walls.fill(false);
         self.known_around.fill(0);
         self.unresolved = 0;
+        self.frontiers = 0;
         self.visited_box = None;
         (self.lo, self.end) = (Pos::ZERO, Pos::new(self.width, self.height));
         self.revision.changes += 1;
@@ -290,6 +304,13 @@ impl MemoryGrid {
         self.unresolved == 0
     }
 
+    /// Every cell the memory can reach is known, free or occupied, whether stood on or not:
+    /// no known free cell of the frame is next to an unknown one (Alg 8 l.1616: "ogm is
+    /// completed", read as an occupancy grid with nothing left to sense).
+    pub fn is_known(&self) -> bool {
+        self.frontiers == 0
+    }
+
     /// Cells of the frame recorded free.
     pub fn known_free(&self) -> usize {
         self.frame_cells().filter(|&p| self.is_free(p)).count()
@@ -351,7 +372,7 @@ impl MemoryGrid {
 
     /// Rebuilds the unknown counts and the unresolved count from the cells.
     fn recount(&mut self) {
-        let mut unresolved = 0;
+        let (mut unresolved, mut frontiers) = (0, 0);
         for p in self.frame_cells() {
             let i = self.index(p).expect("in the frame");
             // Inside the frame's border the eight sit at fixed offsets (a Filler's frame is
@@ -367,8 +388,9 @@ impl MemoryGrid {
                 self.known_around[i] = known;
             }
             unresolved += self.unresolved_at(i, p);
+            frontiers += self.frontier_at(i, p);
         }
-        self.unresolved = unresolved;
+        (self.unresolved, self.frontiers) = (unresolved, frontiers);
     }
 
     /// Replaces the whole memory by `cell(p)` = (occupancy, visited) for every cell of the
@@ -481,11 +503,18 @@ impl MemoryGrid {
         (decode(self.occupancy[i]) == FREE && (self.visits[i] == 0 || self.unknown_around(i, p) > 0)) as u32
     }
 
+    /// Whether cell `p`, at index `i`, is known free next to an unknown cell of the frame.
+    #[inline]
+    fn frontier_at(&self, i: usize, p: Pos) -> u32 {
+        (decode(self.occupancy[i]) == FREE && self.unknown_around(i, p) > 0) as u32
+    }
+
     /// Sets the visit count of cell `p`, at index `i`, and keeps the unresolved count: visits
     /// touch that cell's status alone.
     #[inline]
     fn set_visits(&mut self, i: usize, p: Pos, visits: u32) {
         let before = self.unresolved_at(i, p);
+        self.revision.first_visits += u64::from((self.visits[i] == 0) != (visits == 0));
         self.visits[i] = visits;
         self.unresolved = self.unresolved + self.unresolved_at(i, p) - before;
     }
@@ -508,17 +537,21 @@ impl MemoryGrid {
         if old == value {
             return;
         }
-        let before = self.unresolved_at(i, p);
+        let before = (self.unresolved_at(i, p), self.frontier_at(i, p));
         self.occupancy[i] = encode(value);
         self.revision.changes += 1;
-        self.unresolved = self.unresolved + self.unresolved_at(i, p) - before;
+        self.unresolved = self.unresolved + self.unresolved_at(i, p) - before.0;
+        self.frontiers = self.frontiers + self.frontier_at(i, p) - before.1;
         if old != UNKNOWN {
             return;
         }
         let leave_unknown = |m: &mut Self, j: usize, q: Pos| {
             m.known_around[j] += 1;
-            if m.unknown_around(j, q) == 0 && decode(m.occupancy[j]) == FREE && m.visits[j] > 0 {
-                m.unresolved -= 1;
+            if m.unknown_around(j, q) == 0 && decode(m.occupancy[j]) == FREE {
+                m.frontiers -= 1;
+                if m.visits[j] > 0 {
+                    m.unresolved -= 1;
+                }
             }
         };
         if self.is_interior(p) {
@@ -890,6 +923,8 @@ mod tests {
                 .filter(|&p| m.is_free(p) && (m.visits(p) == 0 || NEIGHBOURS_8.iter().any(|&d| m.is_unknown(p + d))))
                 .count() as u32;
             assert_eq!(m.unresolved(), frame_count, "round {round}");
+            let known = !m.frame_cells().any(|p| m.is_free(p) && NEIGHBOURS_8.iter().any(|&d| m.is_unknown(p + d)));
+            assert_eq!(m.is_known(), known, "round {round}");
             for p in m.frame_cells() {
                 let frontier = m.is_free(p) && NEIGHBOURS_8.iter().any(|&d| m.is_unknown(p + d));
                 assert_eq!(m.is_frontier(p), frontier, "round {round}, {p}");

@@ -19,7 +19,7 @@ use serde::{Deserialize, Serialize};
 
 pub use errors::{ErrorModels, Kidnap, KidnapDraw, KidnapLog, Odometry};
 pub use grid::{FREE, MemoryGrid, OCCUPIED, UNKNOWN};
-pub use path::{PathSearch, Route};
+pub use path::{PathSearch, Route, open_around};
 
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Window};
 use crate::field::{Field, Pos};

@@ -184,13 +184,7 @@ impl PathSearch {
     /// all at once: reaching one of them stamps no other.
     #[inline]
     fn unreached(&self, memory: &MemoryGrid, p: Pos, moves: Moves) -> impl Iterator<Item = (usize, Pos)> + use<> {
-        const ORTHOGONAL: u8 = 0b0101_0101;
-        let (inside, free) = memory.around(p);
-        let mut open = if moves.eight { inside } else { inside & ORTHOGONAL };
-        if !moves.corner_cutting {
-            // Diagonal k needs directions k − 1 and k + 1 free.
-            open &= ORTHOGONAL | (free.rotate_left(1) & free.rotate_right(1));
-        }
+        let (mut open, _) = open_around(memory, p, moves);
         let width = memory.width() as usize;
         for (k, d) in NEIGHBOURS_8.iter().enumerate() {
             let q = p + *d;
@@ -258,6 +252,23 @@ impl PathSearch {
         path.reverse();
         path
     }
+}
+
+/// The directions a search through memory may step in from `p` — inside memory, by
+/// `moves`, a diagonal's corners known free ([`Moves::corner_ok`] read on
+/// [`MemoryGrid::around`]'s bits) — and which of the eight cells around are known free: bit
+/// k for direction k of [`NEIGHBOURS_8`]. A step's legality is symmetric (a diagonal's two
+/// corners are the same from either end), so a search may run from its goals as well.
+#[inline]
+pub fn open_around(memory: &MemoryGrid, p: Pos, moves: Moves) -> (u8, u8) {
+    const ORTHOGONAL: u8 = 0b0101_0101;
+    let (inside, free) = memory.around(p);
+    let mut open = if moves.eight { inside } else { inside & ORTHOGONAL };
+    if !moves.corner_cutting {
+        // Diagonal k needs directions k − 1 and k + 1 free.
+        open &= ORTHOGONAL | (free.rotate_left(1) & free.rotate_right(1));
+    }
+    (open, free)
 }
 
 /// How many paths [`PathSearch::toward`] keeps: one per memory walking a path at a time.

@@ -134,13 +134,14 @@ pub enum FrontierGoal {
 /// When DAEA leaves its reward mode for its frontier mode (§5.2, eq 5.2, Alg 6 lines 7–13).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum DaeaSecondMode {
-    /// SPEC §6: when no neighbour would improve U (none is unvisited) or every neighbour's
-    /// reward is −1; back to reward mode as soon as an unvisited neighbour appears.
+    /// The default, §5.2 at its word (SPEC §6): only "when all eligible cells around the
+    /// agent have R = −1, the agent moves to a boundary" (l.1317; Alg 6 line 7, "if R ≠ −1 …
+    /// else"); otherwise the best reward, a visited cell too.
     #[default]
-    NoGain,
-    /// §5.2 at its word: only "when all eligible cells around the agent have R = −1"
-    /// (Alg 6 line 7, "if R ≠ −1 … else"); otherwise the best reward, a visited cell too.
     Penalised,
+    /// SPEC §6's former rule: also when no neighbour would improve U (none is unvisited);
+    /// back to reward mode as soon as an unvisited neighbour appears.
+    NoGain,
     /// eq 5.2's scalar condition, "a* = max E[R(s)] if R ≠ −1; a* = max Nr otherwise", with R
     /// the reward the agent earned for its latest step (§5.1: "we apply a reward function
     /// (equ: 5.1) after each time step"; §5.2: "follows frontier-based algorithm till
@@ -170,21 +171,67 @@ pub enum EdaeaFallback {
 /// When EDAEA's controller takes its reward mode (§5.4.2, eq 5.6, eq 5.9).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum EdaeaRewardGate {
-    /// Λ ≤ n′ alone: "All the cells with values of Λ ≤ n′ are categorised as a valid
-    /// evidence" (§5.4.2), "a* = argmax\[V(s′)\], if Λ ≤ n′" (eq 5.9), and §5.4.4's "lower
-    /// than a predefined threshold (Λ ≤ n′) it selects an action with the highest expected
-    /// reward". Alg 8 line 8 writes "Λ ≤ n"; the three lines that define the threshold say
-    /// n′ = n × T, and they win: line 8 is their shorthand. The text's V sums an unbounded
-    /// discounted horizon (§5.4.2, V = E\[Σ γ^t R_t\]), which pulls the agent to new ground
-    /// however far; usar's V looks two steps ahead, and with this gate alone it walks covered
-    /// ground: 9 of 24 ten-agent TeSLiSMA teams on 50×50 fields were still going at 50 000
-    /// steps.
-    Lambda,
-    /// The default: Λ ≤ n′ and the action leads onto a new cell (it improves U, as in DAEA's
-    /// reward mode, §5.2) — the stand-in for the unbounded horizon's pull to new ground
-    /// while usar's V has two steps.
+    /// The default, Λ ≤ n′ alone: "All the cells with values of Λ ≤ n′ are categorised as a
+    /// valid evidence" (§5.4.2), "a* = argmax\[V(s′)\], if Λ ≤ n′" (eq 5.9), and §5.4.4's
+    /// "lower than a predefined threshold (Λ ≤ n′) it selects an action with the highest
+    /// expected reward". Alg 8 line 8 writes "Λ ≤ n"; the three lines that define the
+    /// threshold say n′ = n × T, and they win: line 8 is their shorthand. The unbounded V
+    /// (`EdaeaHorizon::Unbounded`) pulls the agent to new ground however far, so the gate
+    /// needs nothing more. (Under the two-step V it walks covered ground: 9 of 24 ten-agent
+    /// TeSLiSMA teams on 50×50 fields were still going at 50 000 steps.)
     #[default]
+    Lambda,
+    /// usar's former gate: Λ ≤ n′ and the action leads onto a new cell (it improves U, as in
+    /// DAEA's reward mode, §5.2) — the stand-in for the unbounded horizon's pull to new
+    /// ground while usar's V had two steps.
     LambdaAndNewGround,
+}
+
+/// How far EDAEA's V looks (§5.4.2: "V = E\[Σ_{t=1}^∞ γ^t R_t\], where γ is set to 0.95";
+/// Alg 8 line 5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum EdaeaHorizon {
+    /// The text's unbounded sum: the reward of eq 5.1 on landing, and the discounted gain of
+    /// the nearest new ground the agent's memory can reach from there, however far
+    /// (`strategy::edaea::value`).
+    #[default]
+    Unbounded,
+    /// usar's former V: the reward on landing plus γ times the best reward one move further.
+    TwoStep,
+}
+
+/// When an EDAEA agent — alone, or a TeSLiSMA Filler in its frame — has completed its
+/// memory and is done (Alg 8 l.1616: "until ogm is completed"; §6.2.3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum EdaeaDone {
+    /// usar's: every known free cell stood on and nothing known next to the unknown — the
+    /// completeness every memory-based strategy shares, and what SPEC §8's coverage (free
+    /// cells stood on) counts.
+    #[default]
+    StoodOn,
+    /// The occupancy grid's letter: every cell the memory can reach known, free or
+    /// occupied, whether stood on or not (`MemoryGrid::is_known`). The agent then stops
+    /// short of standing on cells it has only sensed, so the team's coverage must be read
+    /// from the merged map (l.1983) rather than from cells stood on.
+    Known,
+}
+
+/// EDAEA's observation model O(s′, a, z) in eq 5.5 (§5.4, §5.4.3, Alg 8 line 2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum EdaeaObservation {
+    /// The text's: "the IR sensor inputs are perfect … O(s′, a, z) = 1" (§5.4), and Alg 8
+    /// line 2 sets "O = 1 … b0 = 1" at every step, so eq 5.5 is the transition alone from a
+    /// certain prior: Bel(s′) = T(s′, a, s), as §5.4.3 says ("Since we assume that the
+    /// observation is complete … Bel(s_t) ≈ T(s′, a, s)"). The believed pose is dead
+    /// reckoning's, every arrival is booked where it names (Alg 8 lines 19–23), and only Cr
+    /// and Nr carry the transition's uncertainty (§5.4).
+    #[default]
+    Perfect,
+    /// usar's former model: the belief carries over from step to step, and the sensed
+    /// window is compared with memory around every candidate cell, each disagreement a
+    /// factor `edaea_mismatch`; the pose moves where the window contradicts memory, and a
+    /// slipping agent books only the visits its belief confirms.
+    WindowAgainstMemory,
 }
 
 /// Where an action sequence of EDAEA's information mode ends (§5.4.2–5.4.3).
@@ -320,6 +367,12 @@ pub struct StrategyParams {
     pub edaea_reward_gate: EdaeaRewardGate,
     /// Where EDAEA's information-mode sequences end (§5.4.3).
     pub edaea_sequence_end: EdaeaSequenceEnd,
+    /// How far EDAEA's V of eq 5.9 looks.
+    pub edaea_horizon: EdaeaHorizon,
+    /// EDAEA's O of eq 5.5.
+    pub edaea_observation: EdaeaObservation,
+    /// When an EDAEA agent's memory is complete.
+    pub edaea_done: EdaeaDone,
     /// TeSLiSMA's chain, Fillers and mother (Ch 6).
     pub teslisma: super::teslisma::TeslismaParams,
 }
@@ -349,13 +402,16 @@ impl Default for StrategyParams {
             eant_weights: EantWeights::WeightsAlone,
             eant_scatter: EantScatter::DefaultAngle,
             frontier_goal: FrontierGoal::Random,
-            daea_second_mode: DaeaSecondMode::NoGain,
+            daea_second_mode: DaeaSecondMode::Penalised,
             edaea_fallback: EdaeaFallback::Frontier,
             bm_loop_detection: BmLoopDetection::MemoryWalk,
             bm_marking: BmMarking::Connectivity,
             hybrid_fallback: HybridFallback::WhenTrapped,
-            edaea_reward_gate: EdaeaRewardGate::LambdaAndNewGround,
+            edaea_reward_gate: EdaeaRewardGate::Lambda,
             edaea_sequence_end: EdaeaSequenceEnd::FixedEndpoints,
+            edaea_horizon: EdaeaHorizon::Unbounded,
+            edaea_observation: EdaeaObservation::Perfect,
+            edaea_done: EdaeaDone::StoodOn,
             teslisma: Default::default(),
         }
     }

@@ -7,6 +7,7 @@ use crate::strategy::teslisma::{PairRelease, WallMoves};
 use crate::strategy::{BmLoopDetection, BmMarking, HybridFallback};
 use crate::strategy::{BrwSegment, BrwTurn, DaeaSecondMode, EdaeaFallback, EdaeaRewardGate, EdaeaSequenceEnd, FrontierGoal};
 use crate::strategy::{EantScatter, EantWeights, TreeRandomStep};
+use crate::strategy::{EdaeaDone, EdaeaHorizon, EdaeaObservation};
 
 use super::kinds::{BenchmarkH, OdometryEffect, QeeUnits, TeamMemory};
 
@@ -57,6 +58,7 @@ const BRW_SCENES: &[&str] = &[
 /// Scenes with an EDAEA team or TeSLiSMA's Fillers, which explore by EDAEA.
 const EDAEA_SCENES: &[&str] = &[
     "fig5_4_odometry_error",
+    "fig5_5_edaea_coverage",
     "sec5_4_2_frontier_reach",
     "fig6_13_tech1_50",
     "fig6_14_tech2_50",
@@ -270,16 +272,16 @@ pub static READINGS: &[Reading] = &[
     },
     Reading {
         name: "daea-second-mode",
-        values: &["no-gain", "penalised", "own-reward", "max-pcr"],
+        values: &["penalised", "no-gain", "own-reward", "max-pcr"],
         sections: "§5.2 eq 5.2 (a* = max E[R(s)] if R ≠ −1, max Nr otherwise); §5.2 \"When all eligible cells around the agent have R = −1, the agent moves to a boundary\"; Alg 6 lines 7–16; §5.1 \"we apply a reward function (equ: 5.1) after each time step\"",
-        rationale: "no-gain (SPEC §6): frontier mode when no neighbour improves U or every reward is −1; penalised, the text's words: only when every eligible neighbour has R = −1; own-reward: when the agent's latest step earned −1; the mode's action is a frontier walk in these three (eq 5.2's max Nr read as §5.2's walk to a boundary); max-pcr is Alg 6 at its word: at all R = −1 a step to the neighbour of largest P^Cr, no frontier mode. The default stays SPEC §6's, which fixes this reading",
+        rationale: "penalised, the text's words (l.1317) and SPEC §6's rule: frontier mode only when every eligible neighbour has R = −1; no-gain, SPEC §6's former rule: also when no neighbour improves U; own-reward: when the agent's latest step earned −1; the mode's action is a frontier walk in these three (eq 5.2's max Nr read as §5.2's walk to a boundary); max-pcr is Alg 6 at its word: at all R = −1 a step to the neighbour of largest P^Cr, no frontier mode",
         scenes: &["fig5_1_discovery_33"],
         stage: Stage::Run,
         only_in: None,
         get: |s| Some(s.params.daea_second_mode as usize),
         set: |s, i| {
             s.params.daea_second_mode =
-                [DaeaSecondMode::NoGain, DaeaSecondMode::Penalised, DaeaSecondMode::OwnReward, DaeaSecondMode::MaxPcr][i]
+                [DaeaSecondMode::Penalised, DaeaSecondMode::NoGain, DaeaSecondMode::OwnReward, DaeaSecondMode::MaxPcr][i]
         },
     },
     Reading {
@@ -295,21 +297,54 @@ pub static READINGS: &[Reading] = &[
     },
     Reading {
         name: "edaea-reward-gate",
-        values: &["lambda-and-new-ground", "lambda"],
+        values: &["lambda", "lambda-and-new-ground"],
         sections: "§5.4.2: \"All the cells with values of Λ ≤ n′ are categorised as a valid evidence\"; eq 5.6, eq 5.9 (argmax V if Λ ≤ n′); §5.4.4 (\"lower than a predefined threshold (Λ ≤ n′) it selects an action with the highest expected reward\"); Alg 8 line 8 (\"if Λ ≤ n\")",
-        rationale: "the text gates the reward mode by Λ ≤ n′ alone, three times (Alg 8's n is their shorthand for n′ = n T), but with V summed over an unbounded horizon (§5.4.2, V = E[Σ γ^t R_t]), which pulls the agent to new ground; usar's V looks two steps ahead, so its default also wants the action to lead onto a new cell, as DAEA's reward mode does; lambda alone with the two-step V walks covered ground (9 of 24 ten-agent TeSLiSMA teams on 50×50 still going at 50 000 steps); the horizon itself is not a reading yet",
+        rationale: "the text gates the reward mode by Λ ≤ n′ alone, three times (Alg 8's n is their shorthand for n′ = n T); its V sums an unbounded horizon (edaea-horizon), which pulls the agent to new ground at any distance, so nothing more is needed; lambda-and-new-ground, usar's former gate, also wants the action to lead onto a new cell, the stand-in it needed while V looked two steps ahead (with lambda alone and the two-step V, 9 of 24 ten-agent TeSLiSMA teams on 50×50 were still going at 50 000 steps)",
         scenes: EDAEA_SCENES,
         stage: Stage::Run,
         only_in: None,
         get: |s| {
             Some(
-                [EdaeaRewardGate::LambdaAndNewGround, EdaeaRewardGate::Lambda]
+                [EdaeaRewardGate::Lambda, EdaeaRewardGate::LambdaAndNewGround]
                     .iter()
                     .position(|&v| v == s.params.edaea_reward_gate)
                     .expect("listed"),
             )
         },
-        set: |s, i| s.params.edaea_reward_gate = [EdaeaRewardGate::LambdaAndNewGround, EdaeaRewardGate::Lambda][i],
+        set: |s, i| s.params.edaea_reward_gate = [EdaeaRewardGate::Lambda, EdaeaRewardGate::LambdaAndNewGround][i],
+    },
+    Reading {
+        name: "edaea-horizon",
+        values: &["unbounded", "two-step"],
+        sections: "§5.4.2: \"The expected gained reward (V) is estimated by V = E[Σ_{t=1}^∞ γ^t R_t], where γ is set to 0.95\" (l.1490); eq 5.9 (argmax V(s′)); Alg 8 line 5 (\"V: compute(γ, R); (expected reward)\")",
+        rationale: "the text's V is an unbounded discounted sum: usar takes eq 5.1's reward on landing (by T) and the discounted gain of the nearest new ground memory can reach from there, however far (eq 5.1's reward differs between cells only by whether Nr grows, so beyond the first step that gain alone ranks the actions); two-step is usar's former V, the landing's reward plus γ times the best one move further, which sees no new ground more than two cells away",
+        scenes: EDAEA_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(s.params.edaea_horizon as usize),
+        set: |s, i| s.params.edaea_horizon = [EdaeaHorizon::Unbounded, EdaeaHorizon::TwoStep][i],
+    },
+    Reading {
+        name: "edaea-observation",
+        values: &["perfect", "window-against-memory"],
+        sections: "§5.4: \"the IR sensor inputs are perfect at detecting empty and occupied cells inside its eight segmented window vision O(s′, a, z) = 1\" (l.1447); Alg 8 line 2 (\"O = 1; … b0 = 1\") and line 4 (b by eq 5.5); §5.4.3: \"Since we assume that the observation is complete therefore, we approximate our belief points as: Bel(s_t) ≈ T(s′, a, s)\"",
+        rationale: "with O = 1 and a certain prior at every step (b0 = 1 inside Alg 8's loop) eq 5.5 leaves the transition alone: Bel(s′) = T(s′, a, s), the pose is dead reckoning's, every arrival is booked where it names, and Cr and Nr carry T (§5.4); window-against-memory is usar's former filter, the belief carried from step to step and corrected by comparing the window with memory around each cell (ε = edaea_mismatch per disagreement), which moves the pose where memory's false records contradict what is sensed",
+        scenes: EDAEA_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(s.params.edaea_observation as usize),
+        set: |s, i| s.params.edaea_observation = [EdaeaObservation::Perfect, EdaeaObservation::WindowAgainstMemory][i],
+    },
+    Reading {
+        name: "filler-done",
+        values: &["stood-on", "known"],
+        sections: "Alg 8: \"until ogm is completed\" (l.1616); §6.2.3 (a Filler explores its frame with EDAEA); l.1983: \"less than 95 % of the passable search environment is explored\"; SPEC §8: coverage is free reachable cells stood on",
+        rationale: "stood-on keeps the completeness every memory-based strategy shares — every known free cell stood on, nothing known next to the unknown — because SPEC §8's coverage, and so every Coverage stop and claim, counts cells stood on; known is the occupancy grid's letter (every reachable cell sensed, free or occupied), under which an agent ends before standing on what it has only sensed, so it belongs with a coverage read from the mother's merged map (l.1983), which usar does not yet measure",
+        scenes: EDAEA_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(s.params.edaea_done as usize),
+        set: |s, i| s.params.edaea_done = [EdaeaDone::StoodOn, EdaeaDone::Known][i],
     },
     Reading {
         name: "edaea-sequence-end",
@@ -361,9 +396,9 @@ pub static READINGS: &[Reading] = &[
     },
     Reading {
         name: "technique1-agents",
-        values: &["pair-rear-half", "pair-two", "one"],
-        sections: "§6.2.4 Technique 1: \"dispatches two agents after nns time steps. One of these is a Filler and the other one the Head\"; eq 6.5 (nnr = ana/2); §6.2.2 \"the tail of the chain will sever its connection\"",
-        rationale: "Technique 1 dispatches a Filler and a Head; the text does not say whether the agents between them follow the new Head: pair-rear-half lets eq 6.5's rear nnr leave (the Tail a Filler, the front a Head others follow), pair-two exactly two (a Head alone); one is usar's former reading, the Tail alone",
+        values: &["pair-two", "pair-rear-half", "one"],
+        sections: "§6.2.4 Technique 1: \"dispatches two agents after nns time steps. One of these is a Filler and the other one the Head\" (l.1852); eq 6.5 (nnr = ana/2); §6.2.2 \"the tail of the chain will sever its connection\"",
+        rationale: "Technique 1 dispatches two agents, a Filler and a Head: pair-two is its letter (the Tail a Filler, the agent before it a Head alone); pair-rear-half lets eq 6.5's rear nnr leave (Technique 2's count; the Tail a Filler, the front a Head the others follow), usar's former default; one is the Tail alone",
         scenes: TECHNIQUE1_SCENES,
         stage: Stage::Run,
         only_in: None,
@@ -372,14 +407,14 @@ pub static READINGS: &[Reading] = &[
             Some(if !t.release_pair {
                 2
             } else if t.pair == PairRelease::Two {
-                1
-            } else {
                 0
+            } else {
+                1
             })
         },
         set: |s, i| {
             let t = &mut s.params.teslisma;
-            (t.release_pair, t.pair) = [(true, PairRelease::RearHalf), (true, PairRelease::Two), (false, PairRelease::RearHalf)][i];
+            (t.release_pair, t.pair) = [(true, PairRelease::Two), (true, PairRelease::RearHalf), (false, PairRelease::RearHalf)][i];
         },
     },
     Reading {
@@ -435,14 +470,14 @@ pub static READINGS: &[Reading] = &[
     },
     Reading {
         name: "redispatch",
-        values: &["on", "off"],
-        sections: "§6.2.4 and §6.6 (the mother sends agents in again toward what her map leaves unexplored; \"more agents\" below 95 %)",
-        rationale: "the mother's guidance along her topological map is part of the system Ch 6 builds (usar's is looser than §6.6: single agents, no 95 % gate, no recharge delay); off is the chain and its Fillers alone, as the Ch 6 figures may have run",
+        values: &["off", "on"],
+        sections: "§6.2.6: \"Since we want to test the MAS performance in one experiment we add an extra feature\": a Filler that explored less than half its frame grows it by 10 cells and goes on (l.1897–1899); §6.3: \"However, in practice, when each agent fills its local memory grid, it will return to report to the mother instead of extending the frame size. Thus, if further teams of agents are required, they will be dispatched\" (l.1913); §6.6 (more agents below 95 %)",
+        rationale: "the Ch 6 experiments ran the chain and its Fillers, growing frames, in one experiment: off, the default, sends no one in again, and a run that does not reach full coverage ends when the team is done and counts as such; on is what happens \"in practice\": the mother sends agents in again toward what her map leaves unexplored (usar's is looser than §6.6: single agents, no 95 % gate, no recharge delay)",
         scenes: TESLISMA_SCENES,
         stage: Stage::Run,
         only_in: None,
-        get: |s| Some(usize::from(!s.params.teslisma.redispatch)),
-        set: |s, i| s.params.teslisma.redispatch = i == 0,
+        get: |s| Some(usize::from(s.params.teslisma.redispatch)),
+        set: |s, i| s.params.teslisma.redispatch = i == 1,
     },
     Reading {
         name: "sealed-check",

@@ -67,6 +67,14 @@ impl Belief {
         b
     }
 
+    /// Certainty of standing on `at` again, in place.
+    pub fn restart(&mut self, at: Pos) {
+        self.p.fill(0.0);
+        self.centre = at;
+        let c = self.slot(at).expect("the centre is in the window");
+        self.p[c] = 1.0;
+    }
+
     pub fn centre(&self) -> Pos {
         self.centre
     }

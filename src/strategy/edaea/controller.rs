@@ -6,7 +6,11 @@
 //!   (§5.4.2), T the probability of landing where intended.
 //! - Reward mode (eq 5.9, first case): while some action is valid evidence, take the valid
 //!   action of largest V, the expected discounted reward (γ = 0.95): the expected reward of
-//!   eq 5.1 on landing plus γ times the best reward one move further. Under
+//!   eq 5.1 on landing plus the discounted gain of the nearest new ground beyond each
+//!   landing, however far (`EdaeaHorizon::Unbounded`, [`super::value`]), or under
+//!   `EdaeaHorizon::TwoStep` γ times the best reward one move further. With no new ground
+//!   in reach of any landing, V ranks nothing beyond the step itself and the agent takes its
+//!   frontier mode for what memory leaves to resolve. Under
 //!   `EdaeaRewardGate::LambdaAndNewGround` a valid action must also lead onto a new cell (it
 //!   improves U, as in DAEA).
 //! - Information mode (eq 5.9, second case): take the action of least expected entropy
@@ -63,6 +67,9 @@ pub struct Situation<'a> {
     pub ties: TieBreak,
     pub gate: EdaeaRewardGate,
     pub sequence_end: EdaeaSequenceEnd,
+    /// Per direction, the moves from that landing to the nearest other new ground
+    /// ([`super::value::Horizon::beyond`]): V's unbounded horizon. `None`: the two-step V.
+    pub beyond: Option<&'a [Option<u32>; 8]>,
 }
 
 /// The controller's choice.
@@ -113,13 +120,26 @@ impl Situation<'_> {
             .sum()
     }
 
-    /// V of eq 5.9: the expected reward of the action plus γ times the best expected reward
-    /// of a move from where it lands (moves through cells memory knows free). `ahead` keeps
-    /// that best reward for each landing cell, which several actions share.
+    /// V of eq 5.9 (divided by γ, which ranks the same): the expected reward of the action,
+    /// and from each landing the gain Δ of new ground e moves on, γ^e Δ (Δ: what a new cell
+    /// adds to eq 5.1's reward now; [`super::value`]).
     fn value(&self, near: &Near, k: usize, ahead: &mut [Option<f64>; 8]) -> f64 {
         let (ns, nr) = (self.steps, self.unique);
         let first = self.outcomes(k);
-        let mut v = self.expected_reward(near, self.here, &first, ns, nr);
+        let v = self.expected_reward(near, self.here, &first, ns, nr);
+        let Some(beyond) = self.beyond else { return v + self.two_step(near, &first, ahead) };
+        let e = &self.effectiveness;
+        let gain = e.reward_of_move(ns, nr, 1.0, 1.0) - e.reward_of_move(ns, nr, 0.0, 1.0);
+        let gain = if gain.is_finite() && gain > 0.0 { gain } else { 1.0 };
+        v + first.iter().filter_map(|&(j, q)| beyond[j].map(|d| q * self.discount.powi(d as i32) * gain)).sum::<f64>()
+    }
+
+    /// The two-step V's second term: γ times the best expected reward of a move from where
+    /// the action lands (moves through cells memory knows free). `ahead` keeps that best
+    /// reward for each landing cell, which several actions share.
+    fn two_step(&self, near: &Near, first: &Outcomes, ahead: &mut [Option<f64>; 8]) -> f64 {
+        let (ns, nr) = (self.steps, self.unique);
+        let mut v = 0.0;
         for &(j, q) in first.iter().filter(|o| o.1 > 0.0) {
             let best = *ahead[j].get_or_insert_with(|| {
                 let at = self.here + NEIGHBOURS_8[j];
@@ -151,13 +171,23 @@ impl Situation<'_> {
         if self.memory.occupancy(p) == OCCUPIED { OCCUPIED_POINT as f64 } else { self.points.get(p) as f64 }
     }
 
+    /// Whether the unbounded V sees new ground: some landing is new or has new ground beyond.
+    fn in_reach(&self) -> bool {
+        let Some(beyond) = self.beyond else { return true };
+        self.moves
+            .directions()
+            .filter(|&k| self.moves.can_move(self.window, k))
+            .any(|k| beyond[k].is_some() || self.is_new(self.here + NEIGHBOURS_8[k]))
+    }
+
     /// eq 5.9.
     pub fn choose(&self, rng: &mut SimRng) -> Choice {
         let mut best = None;
         let mut reward_choice = None;
         let near = Near::read(self);
         let mut ahead = [None; 8];
-        for k in self.moves.directions().filter(|&k| self.moves.can_move(self.window, k)) {
+        let seeks = self.in_reach();
+        for k in self.moves.directions().filter(|&k| seeks && self.moves.can_move(self.window, k)) {
             let (lambda, threshold) = self.evidence(k);
             let eligible = match self.gate {
                 EdaeaRewardGate::Lambda => true,
@@ -410,6 +440,7 @@ mod tests {
             ties: TieBreak::Random,
             gate: EdaeaRewardGate::LambdaAndNewGround,
             sequence_end: EdaeaSequenceEnd::FirstNewCell,
+            beyond: None,
         };
         let (sw, s_, w) = (5, 6, 4);
         // To four places, and as the dissertation truncates each term to three.
@@ -515,6 +546,7 @@ mod tests {
                 ties: TieBreak::Random,
                 gate,
                 sequence_end,
+                beyond: None,
             }
         }
     }
@@ -545,6 +577,31 @@ mod tests {
             let c = s.situation(2, gate, EdaeaSequenceEnd::FixedEndpoints).choose(&mut rng);
             assert_eq!(c, Choice::Information { first: 5, revisit: true }, "{gate:?}: Λ = 6 > n′");
         }
+    }
+
+    /// Eq 5.9's V = E[Σ γ^t R_t] over an unbounded horizon (l.1490): in a corridor stood on
+    /// all over, with new ground 6 cells east behind covered ground and a dead end west, the
+    /// unbounded V walks east every time; the two-step V sees no reward within two moves
+    /// either way and ranks east and west alike.
+    #[test]
+    fn the_unbounded_v_walks_toward_new_ground_beyond_covered_ground() {
+        let s = scene(&["@@@@@@@@@@@@@@", "@vvvvvvvv....@", "@@@@@@@@@@@@@@"], Pos::new(3, 1));
+        let (east, west) = (0, 4);
+        let moves = Moves { eight: true, corner_cutting: false };
+        let mut horizon = super::super::value::Horizon::default();
+        let beyond: [Option<u32>; 8] = std::array::from_fn(|k| {
+            moves.can_move(&s.window, k).then(|| horizon.beyond(&s.memory, moves, s.here + NEIGHBOURS_8[k])).flatten()
+        });
+        assert_eq!((beyond[east], beyond[west]), (Some(5), Some(7)), "new ground 6 cells from the agent");
+        let (mut unbounded, mut two_step) = (Vec::new(), Vec::new());
+        for seed in 0..40 {
+            let mut rng = rng_from(seed);
+            let letter = s.situation(2, EdaeaRewardGate::Lambda, EdaeaSequenceEnd::FixedEndpoints);
+            unbounded.push(Situation { beyond: Some(&beyond), ..letter }.choose(&mut rng));
+            two_step.push(s.situation(2, EdaeaRewardGate::Lambda, EdaeaSequenceEnd::FixedEndpoints).choose(&mut rng));
+        }
+        assert!(unbounded.iter().all(|&c| c == Choice::Reward(east)), "{unbounded:?}");
+        assert!(two_step.contains(&Choice::Reward(west)), "{two_step:?}");
     }
 
     /// §5.4.3's end points s9–s24: a sequence of 2 actions ends on the ring two cells away

@@ -19,10 +19,11 @@
 mod belief;
 pub mod controller;
 mod transition;
+pub mod value;
 
 use bevy::prelude::*;
 
-use crate::strategy::{EdaeaFallback, StrategyParams};
+use crate::strategy::{EdaeaDone, EdaeaFallback, EdaeaHorizon, EdaeaObservation, StrategyParams};
 
 pub use belief::Belief;
 pub use controller::{Choice, Situation};
@@ -76,6 +77,8 @@ pub struct Edaea {
     seeking: u32,
     /// The frontier mode's pursuit (DAEA's).
     pub frontier: Frontier,
+    /// The distances to new ground the unbounded V reads (`EdaeaHorizon::Unbounded`).
+    horizon: value::Horizon,
     /// Another behaviour drives the agent for now (a TeSLiSMA chain member, or a Filler on
     /// its way): EDAEA localises it but does not decide.
     pub paused: bool,
@@ -97,6 +100,7 @@ type Localising =
 fn localise(field: Res<Field>, params: Res<StrategyParams>, mut memories: ResMut<Memories>, mut agents: Query<Localising, With<Agent>>) {
     let params = &*params;
     let t = Transition { side: params.transition_side };
+    let perfect = params.edaea_observation == EdaeaObservation::Perfect;
     let (w, h) = (field.map().width(), field.map().height());
     for (slot, window, state, arrived, mut believed, mut e, slips) in &mut agents {
         if !state.is_in_field() {
@@ -114,16 +118,23 @@ fn localise(field: Res<Field>, params: Res<StrategyParams>, mut memories: ResMut
                         *p = p.max(q as f32);
                     }
                 }
+                // The text's perfect sensing (Alg 8 line 2: "O = 1; … b0 = 1" at every step):
+                // eq 5.5 from a certain prior is the transition alone, Bel(s′) = T(s′, a, s)
+                // (§5.4.3: "Bel(s_t) ≈ T(s′, a, s)").
+                if perfect {
+                    e.belief.restart(from);
+                }
                 e.belief.predict(k, t, memory);
             }
             // Released, kidnapped or clamped at the frame: start again from the believed pose.
             _ if e.last != Some(believed.0) => e.belief = Belief::certain(params.edaea_radius(), believed.0),
             _ => {}
         }
-        // The pose moves only when the window contradicts memory at the dead-reckoned pose
-        // and another cell explains it better: in ambiguous open ground the belief spreads
-        // by T, and a mode drifting there is no evidence.
-        let contradicted = e.belief.observe(window, memory, params.edaea_mismatch) < 1.0;
+        // Under usar's former observation model the pose moves only when the window
+        // contradicts memory at the dead-reckoned pose and another cell explains it better:
+        // in ambiguous open ground the belief spreads by T, and a mode drifting there is no
+        // evidence. With O = 1 nothing contradicts: the pose is dead reckoning's.
+        let contradicted = !perfect && e.belief.observe(window, memory, params.edaea_mismatch) < 1.0;
         let best = e.belief.most_probable(params.edaea_radius());
         if contradicted && best != believed.0 && memory.contains(best) {
             // The arrival was recorded at the dead-reckoned cell; it belongs to the corrected one.
@@ -137,7 +148,7 @@ fn localise(field: Res<Field>, params: Res<StrategyParams>, mut memories: ResMut
             e.corrections += 1;
         }
         e.last = Some(believed.0);
-        if slips && arrived.0 && !e.paused {
+        if slips && arrived.0 && !e.paused && !perfect {
             confirm_visit(&mut memories.0[slot.0], believed.0, &e.belief, window, params);
         }
         if arrived.0 {
@@ -187,6 +198,10 @@ fn decide(
             continue;
         }
         let Some(memory) = a.begin(&memories, params) else { continue };
+        if params.edaea_done == EdaeaDone::Known && memory.is_known() {
+            a.done(params);
+            continue;
+        }
         // A local frame's border is a virtual wall (a TeSLiSMA Filler's, §6.2.3): the cells
         // beyond it are no moves. (A memory of the whole field leaves the window as sensed.)
         // The wall keeps a Filler in, never out: one that believes itself beyond it — it
@@ -197,6 +212,11 @@ fn decide(
         let gap = |p: Pos| (p - memory.clamp(p)).abs().max_element();
         let inside = |k: usize| !framed || gap(here + NEIGHBOURS_8[k]) < gap(here).max(1);
         let window = Window(std::array::from_fn(|k| if inside(k) { a.window.0[k] } else { CellCode::OBSTACLE }));
+        let unbounded = params.edaea_horizon == EdaeaHorizon::Unbounded;
+        let horizon = &mut e.horizon;
+        let beyond: [Option<u32>; 8] = std::array::from_fn(|k| {
+            (unbounded && moves.can_move(&window, k)).then(|| horizon.beyond(memory, moves, here + NEIGHBOURS_8[k])).flatten()
+        });
         let situation = Situation {
             here,
             window: &window,
@@ -213,6 +233,7 @@ fn decide(
             ties: params.ties,
             gate: params.edaea_reward_gate,
             sequence_end: params.edaea_sequence_end,
+            beyond: unbounded.then_some(&beyond),
         };
         // Beyond its frame, with no teammate in sight, it first walks back in by the step
         // that takes it nearest (its memory's ways start from the frame's cell nearest to
@@ -301,6 +322,47 @@ mod tests {
     use crate::metrics::StopRule;
     use crate::strategy::{Algorithm, EdaeaRewardGate};
     use crate::{RunConfig, Sim};
+
+    /// §5.4.4's odometry error adds false visited records and never moves a pose (l.1561):
+    /// with it alone — no slip, no kidnap — every EDAEA agent, alone or a TeSLiSMA Filler
+    /// or chain member, stands on the cell it believes at every step of every run, and its
+    /// belief's mode is that cell.
+    #[test]
+    fn odometry_error_alone_never_moves_a_belief_off_the_true_cell() {
+        use crate::agent::Pose;
+        use crate::memory::Odometry;
+        let mut checked = 0;
+        for seed in 0..8 {
+            let field =
+                Arc::new(generate(&GeneratorParams { victims: 1, generators: 2, ..GeneratorParams::new(33, 33) }, seed).unwrap().field);
+            for team in [vec![Algorithm::Edaea; 4], vec![Algorithm::Teslisma; 6]] {
+                let mut config = RunConfig { stop: StopRule::TeamDone, max_steps: 6000, ..RunConfig::new(team) };
+                config.errors.odometry = Some(Odometry::Periodic { every: 15 });
+                let mut sim = Sim::new(field.clone(), config, seed).unwrap();
+                // The filter localises a move at the start of the next step, before sensing:
+                // the belief then names where the agent stood at the end of the step before.
+                let mut before = std::collections::HashMap::new();
+                while sim.stopped().is_none() {
+                    sim.step();
+                    let world = sim.world_mut();
+                    let radius = world.resource::<StrategyParams>().edaea_radius();
+                    let step = world.resource::<crate::schedule::RunClock>().step;
+                    for (id, pose, believed, e, state) in world.query::<(Entity, &Pose, &BelievedPose, &Edaea, &AgentState)>().iter(world) {
+                        if !state.is_in_field() {
+                            continue;
+                        }
+                        assert_eq!(pose.0, believed.0, "seed {seed}, step {step}: the believed pose left the true one");
+                        if let Some(&was) = before.get(&id) {
+                            assert_eq!(e.belief.most_probable(radius), was, "seed {seed}, step {step}: the belief's mode");
+                        }
+                        before.insert(id, pose.0);
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 50_000, "{checked} agent-steps checked");
+    }
 
     /// A lone EDAEA agent's fallback steps over a run to its memory's completion on a 20×20
     /// field, and whether its frontier pursuit ever had a target.

@@ -8,6 +8,7 @@ use super::filler::Phase;
 use super::{Docking, FillerState, Role, Teslisma, TeslismaParams};
 use crate::agent::{Agent, AgentState, Led, Pose};
 use crate::field::{Field, Pos, files};
+use crate::memory::{Memories, MemorySlot};
 use crate::mother::GlobalMap;
 use crate::strategy::Algorithm;
 use crate::{RunConfig, Sim, StopRule};
@@ -225,6 +226,38 @@ fn a_filler_boxed_in_by_rubble_grows_its_frame() {
     assert_eq!(sim.outcome().coverage, 1.0);
 }
 
+/// `filler-done=known` (Alg 8 l.1616, "ogm is completed"): in an open room a lone Filler's
+/// frame is known all over — every cell sensed — long before it has stood on every free
+/// cell, and it is done then; under `stood-on` it goes on until it has stood on them all.
+#[test]
+fn a_filler_is_done_when_its_frame_is_known_under_filler_done_known() {
+    let rows = vec!["........................"; 7];
+    let run = |done: crate::strategy::EdaeaDone| {
+        let mut config = RunConfig::new(vec![Algorithm::Teslisma]);
+        (config.stop, config.max_steps, config.params.edaea_done) = (StopRule::TeamDone, 5000, done);
+        config.params.teslisma.local_frame = 12;
+        let mut sim = Sim::new(Arc::new(files::from_rows(&rows).unwrap()), config, 7).unwrap();
+        // Free cells of its frame never stood on, on the step before it was done.
+        let (mut unvisited, mut was) = (usize::MAX, 0);
+        while sim.stopped().is_none() {
+            sim.step();
+            let world = sim.world_mut();
+            let (slot, filler) = world.query::<(&MemorySlot, &FillerState)>().single(world).map(|(s, f)| (*s, *f)).unwrap();
+            let memory = &world.resource::<Memories>().0[slot.0];
+            if filler.phase == Phase::Done {
+                unvisited = unvisited.min(was);
+            } else if filler.phase == Phase::Filling {
+                was = memory.frame_cells().filter(|&p| memory.is_free(p) && memory.visits(p) == 0).count();
+            }
+        }
+        let filler = team(&mut sim)[0].4;
+        (filler.phase, unvisited)
+    };
+    assert_eq!(run(crate::strategy::EdaeaDone::StoodOn), (Phase::Done, 0), "stood-on: every free cell of the frame stood on");
+    let (phase, unvisited) = run(crate::strategy::EdaeaDone::Known);
+    assert!(phase == Phase::Done && unvisited > 0, "known: done with {unvisited} cells of its frame never stood on");
+}
+
 /// A generated 50×50 field (Alg 1) and a team of 10 that leaves 20 % as Pebbles.
 fn pebbled(seed: u64, kidnap: bool) -> Sim {
     use crate::field::{GeneratorParams, generate};
@@ -233,6 +266,9 @@ fn pebbled(seed: u64, kidnap: bool) -> Sim {
     config.stop = StopRule::TeamDone;
     config.max_steps = 20_000;
     config.params.teslisma.pebbles = 0.2;
+    // Pebbles and kidnaps are what these test; the full coverage they assert comes from
+    // sending Fillers in again (`redispatch=on`, l.1913).
+    config.params.teslisma.redispatch = true;
     if kidnap {
         // The kidnap systems; the kidnap itself is done by hand.
         config.errors.kidnap = Some(crate::memory::Kidnap { step: u64::MAX, agent: 0, records: 10, draw: None });
@@ -362,9 +398,12 @@ fn drops(agents: usize, length: usize, steps: usize, tune: impl FnOnce(&mut Tesl
 
 #[test]
 fn technique_1_dispatches_a_filler_and_a_head_every_nns_steps() {
-    // Six agents: nns = 50·33/36 = 55, lowered to eq 6.4's 33. At the first release the Tail
-    // fills and the front of the rear three (eq 6.5) heads a chain of its own: two Heads.
+    // Six agents: nns = 50·33/36 = 55, lowered to eq 6.4's 33. At the first release two
+    // leave (l.1852, `pair-two`): the Tail fills and the member before it heads alone.
     let (at, heads) = drops(6, 60, 40, |p| p.spreading = super::Spreading::Technique1);
+    assert_eq!(heads.first(), Some(&2), "a Filler and a second Head: {at:?} {heads:?}");
+    // Under `pair-rear-half` the front of the rear three (eq 6.5) heads a chain of its own.
+    let (at, heads) = drops(6, 60, 40, |p| p.pair = super::PairRelease::RearHalf);
     assert_eq!((at.len(), heads.first()), (1, Some(&2)), "one Filler and a second Head: {at:?} {heads:?}");
     // With the reading of one agent per release only the Tail leaves.
     let (at, heads) = drops(6, 60, 40, |p| p.release_pair = false);

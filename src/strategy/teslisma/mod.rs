@@ -194,12 +194,13 @@ pub enum Spreading {
 /// two agents after nns time steps. One of these is a Filler and the other one the Head").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum PairRelease {
+    /// The default, Technique 1's letter: exactly two, the Tail a Filler, the agent before it
+    /// the Head of a chain of its own.
+    #[default]
+    Two,
     /// The rear nnr = ⌊ana/2⌋ (eq 6.5): the Tail a Filler, the front one the Head of a chain
     /// the agents between them follow.
-    #[default]
     RearHalf,
-    /// Exactly two: the Tail a Filler, the agent before it the Head of a chain of its own.
-    Two,
 }
 
 /// TeSLiSMA's parameters (Table 6.2 and §6.2.3–6.2.6).
@@ -221,13 +222,13 @@ pub struct TeslismaParams {
     /// The greatest nns (eq 6.4: 20 < nns < 33, i.e. nns < M′).
     pub max_release_steps: u32,
     /// Technique 1 "dispatches two agents after nns time steps. One of these is a Filler and
-    /// the other one the Head" (§6.2.4): the rear half of the chain (eq 6.5) leaves, its Tail
-    /// as a Filler and its front as the Head of a chain of its own. false: the Tail alone
-    /// leaves, as a Filler.
+    /// the other one the Head" (§6.2.4): a pair leaves (who, by `pair`), the Tail as a Filler
+    /// and the other as the Head of a chain of its own. false: the Tail alone leaves, as a
+    /// Filler.
     pub release_pair: bool,
-    /// Who forms the pair of a Technique 1 release: the rear half of the chain (eq 6.5's
-    /// nnr), or exactly two agents, the Tail as a Filler and the one before it as a Head
-    /// alone.
+    /// Who forms the pair of a Technique 1 release: exactly two agents, the Tail as a Filler
+    /// and the one before it as a Head alone, or the rear half of the chain (eq 6.5's
+    /// nnr).
     pub pair: PairRelease,
     /// Subspaces are distributed (Ch 6 introduction, "breaking the exploration area up into
     /// subspaces and distribute these"): a Filler is not dropped where more than this share
@@ -256,7 +257,8 @@ pub struct TeslismaParams {
     /// How far the mother trusts a delivered 0 or 1 in eq 6.6 (a memory's certainty would
     /// never let a later report change a cell).
     pub merge_confidence: f64,
-    /// The mother sends agents in again toward what her map leaves unexplored (§6.2.4, §6.6).
+    /// The mother sends agents in again toward what her map leaves unexplored (§6.3 "in
+    /// practice", §6.6); off, the Ch 6 experiments' own (§6.2.6: frames grow instead).
     pub redispatch: bool,
     /// The share of the team left as Pebbles, pna = share · tna (§6.3.2: 20 %; 0 leaves none).
     pub pebbles: f64,
@@ -276,7 +278,7 @@ impl Default for TeslismaParams {
             min_release_steps: 20,
             max_release_steps: 33,
             release_pair: true,
-            pair: PairRelease::RearHalf,
+            pair: PairRelease::Two,
             claimed_share: 0.5,
             wall_moves: WallMoves::Eight,
             reconnect_steps: 1,
@@ -286,7 +288,7 @@ impl Default for TeslismaParams {
             k: 12.0,
             virtual_wall: 0.75,
             merge_confidence: 0.95,
-            redispatch: true,
+            redispatch: false,
             pebbles: 0.0,
             rf_range: 0,
         }
