@@ -12,10 +12,11 @@ use std::sync::Arc;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use usar::agent::{BelievedPose, StepsTaken, Window};
-use usar::field::{FieldMap, GeneratorParams, generate};
+use usar::field::{FieldMap, GeneratorParams, NEIGHBOURS_8, generate};
 use usar::memory::Memories;
 use usar::rng::rng_from;
 use usar::strategy::Algorithm;
+use usar::strategy::edaea::value::Horizon;
 use usar::strategy::edaea::{Edaea, Situation, Transition};
 use usar::{RunConfig, Sim, StopRule};
 
@@ -49,6 +50,12 @@ fn decision(c: &mut Criterion) {
             .unwrap();
         let memory = world.resource::<Memories>().0[0].clone();
         let params = *world.resource::<usar::strategy::StrategyParams>();
+        // The unbounded V's distances to new ground beyond each landing (eq 5.9, l.1490).
+        let moves = params.moves();
+        let mut horizon = Horizon::default();
+        let beyond: [Option<u32>; 8] = std::array::from_fn(|k| {
+            moves.can_move(&window, k).then(|| horizon.beyond(&memory, moves, believed + NEIGHBOURS_8[k])).flatten()
+        });
         let situation = Situation {
             here: believed,
             window: &window,
@@ -65,12 +72,17 @@ fn decision(c: &mut Criterion) {
             ties: params.ties,
             gate: params.edaea_reward_gate,
             sequence_end: params.edaea_sequence_end,
+            beyond: Some(&beyond),
         };
         let label = format!("{points}_points_{actions}_actions");
         let mut rng = rng_from(7);
         group.bench_function(BenchmarkId::new("choose", &label), |b| b.iter(|| black_box(situation.choose(&mut rng))));
         // The information mode alone: every action's expected entropy over its sequences.
         group.bench_function(BenchmarkId::new("least_entropy", &label), |b| b.iter(|| black_box(situation.least_entropy(&mut rng))));
+        // The unbounded V's horizon from a fresh cache: the distance field built anew.
+        group.bench_function(BenchmarkId::new("horizon_fresh", &label), |b| {
+            b.iter(|| black_box(Horizon::default().beyond(&memory, moves, believed + NEIGHBOURS_8[0])))
+        });
         let t = Transition { side: params.transition_side };
         group.bench_function(BenchmarkId::new("filter", &label), |b| {
             b.iter(|| {

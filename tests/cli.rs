@@ -384,17 +384,26 @@ fn bench_times_runs_that_match_fresh_simulations() {
 /// byte for byte, what they gave when it built its own `RunConfig` (tests/golden/, written by
 /// the binary as it stood then; `sim_edaea_errors.json` rewritten since, when slipping EDAEA
 /// agents began to confirm their visits by their belief, issue 19, and again when EDAEA took
-/// the text's random frontier goal and fixed sequence end points, issue 21; the readings a
-/// run records are checked apart, issue 20).
+/// the text's random frontier goal and fixed sequence end points, issue 21, and when EDAEA
+/// took eq 5.9's unbounded V, O = 1 and the Λ gate and DAEA's second mode its l.1317 words,
+/// issue 37 — `sim_edaea_errors_former.json` is the file before that, which the four former
+/// readings give byte for byte; the readings a run records are checked apart, issue 20).
 #[test]
 fn sim_flags_give_the_runs_they_gave_before_the_run_spec() {
     let base = ["sim", "--size", "33x33", "--generators", "2", "--seed", "4", "--stop", "team-done"];
     let errors = ["--odometry", "15", "--slip", "0.15", "--kidnap", "50", "--max-steps", "5000", "--json"];
+    let former = [
+        errors.as_slice(),
+        &["--reading", "edaea-horizon=two-step", "--reading", "edaea-observation=window-against-memory"],
+        &["--reading", "edaea-reward-gate=lambda-and-new-ground", "--reading", "daea-second-mode=no-gain"],
+    ]
+    .concat();
     let shared = ["--shared-memory", "--neighbourhood", "4", "--battery", "200", "--trace-every", "25", "--max-steps", "3000", "--json"];
-    let cases: [(&str, u32, &[&str], &str); 4] = [
+    let cases: [(&str, u32, &[&str], &str); 5] = [
         ("brick-mortar", 3, &[], "sim_brick_mortar.txt"),
         ("brick-mortar", 3, &["--json"], "sim_brick_mortar.json"),
         ("edaea", 3, &errors, "sim_edaea_errors.json"),
+        ("edaea", 3, &former, "sim_edaea_errors_former.json"),
         ("ant", 4, &shared, "sim_ant_shared_battery.json"),
     ];
     for (algorithm, agents, extra, golden) in cases {
@@ -410,7 +419,11 @@ fn sim_flags_give_the_runs_they_gave_before_the_run_spec() {
             // The goldens predate the readings a run records (issue 20): every default here.
             let mut json: serde_json::Value = serde_json::from_str(&got).unwrap();
             let readings = json.as_object_mut().unwrap().remove("readings").expect("sim --json records its readings");
-            let defaults = usar::scenario::readings::record("sim", &usar::scenario::RunSpec::default());
+            let mut defaults = usar::scenario::readings::record("sim", &usar::scenario::RunSpec::default());
+            for pick in extra.iter().skip_while(|a| **a != "--reading").filter(|a| a.contains('=')) {
+                let (name, value) = pick.split_once('=').unwrap();
+                defaults.insert(name.to_string(), value.to_string());
+            }
             assert_eq!(readings, serde_json::json!(defaults));
             got = json.to_string() + "\n";
         }

@@ -239,7 +239,8 @@ fn kidnap(
 }
 
 /// The kidnapped agent has recovered once its believed pose is its pose again (re-localised
-/// by its strategy: EDAEA's belief matching, a Pebble or a teammate for TeSLiSMA).
+/// by its strategy: a Pebble or a teammate for TeSLiSMA, or EDAEA's belief matching under
+/// `edaea-observation=window-against-memory`; under O = 1 nothing corrects a lone agent's pose).
 fn recovered(clock: Res<RunClock>, mut log: ResMut<KidnapLog>, agents: Query<(&Agent, &Pose, &BelievedPose)>) {
     let Some(id) = log.agent.filter(|&id| log.lost(id)) else { return };
     if agents.iter().any(|(a, pose, believed)| a.id == id && pose.0 == believed.0) {

@@ -201,7 +201,7 @@ pub enum EdaeaHorizon {
 }
 
 /// When an EDAEA agent — alone, or a TeSLiSMA Filler in its frame — has completed its
-/// memory and is done (Alg 8 l.1616: "until ogm is completed"; §6.2.3).
+/// memory and is done (Alg 8 line 25, l.1616: "if ogm is completed then return ogm"; §6.2.3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum EdaeaDone {
     /// usar's: every known free cell stood on and nothing known next to the unknown — the

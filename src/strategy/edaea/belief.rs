@@ -3,10 +3,13 @@
 //!
 //!   Bel(s′) = α O(s′, a, z) Σ_{s ∈ Wv} T(s′, a, s) Bel(s)                    (eq 5.5)
 //!
-//! after every move. The sensors are perfect (§5.4: O = 1 for what is sensed), but the
-//! agent compares what it senses, z, with what its memory says around each candidate cell
-//! s′: a known cell that disagrees with z makes s′ a worse explanation by the factor ε
-//! (`edaea_mismatch`). The most probable cell is the corrected pose.
+//! after every move. Under the text's perfect sensing (§5.4, l.1445: O = 1; Alg 8 line 2:
+//! b0 = 1, `EdaeaObservation::Perfect`) the filter restarts certain at the pose the move left
+//! ([`Belief::restart`]) and only predicts: Bel(s′) = T(s′, a, s) (§5.4.3). Under usar's
+//! former `WindowAgainstMemory` the belief carries over, and the agent compares what it
+//! senses, z, with what its memory says around each candidate cell s′: a known cell that
+//! disagrees with z makes s′ a worse explanation by the factor ε (`edaea_mismatch`), and the
+//! most probable cell is the corrected pose ([`Belief::observe`]).
 
 use crate::agent::{Window, terrain_free};
 use crate::field::{NEIGHBOURS_8, Pos};

@@ -127,19 +127,19 @@ impl Situation<'_> {
         let (ns, nr) = (self.steps, self.unique);
         let first = self.outcomes(k);
         let v = self.expected_reward(near, self.here, &first, ns, nr);
-        let Some(beyond) = self.beyond else { return v + self.two_step(near, &first, ahead) };
+        let Some(beyond) = self.beyond else { return self.two_step(near, &first, ahead, v) };
         let e = &self.effectiveness;
         let gain = e.reward_of_move(ns, nr, 1.0, 1.0) - e.reward_of_move(ns, nr, 0.0, 1.0);
         let gain = if gain.is_finite() && gain > 0.0 { gain } else { 1.0 };
         v + first.iter().filter_map(|&(j, q)| beyond[j].map(|d| q * self.discount.powi(d as i32) * gain)).sum::<f64>()
     }
 
-    /// The two-step V's second term: γ times the best expected reward of a move from where
-    /// the action lands (moves through cells memory knows free). `ahead` keeps that best
-    /// reward for each landing cell, which several actions share.
-    fn two_step(&self, near: &Near, first: &Outcomes, ahead: &mut [Option<f64>; 8]) -> f64 {
+    /// The two-step V: `v`, the action's expected reward, plus γ times the best expected
+    /// reward of a move from where it lands (moves through cells memory knows free), added
+    /// landing by landing in that order. `ahead` keeps that best reward for each landing
+    /// cell, which several actions share.
+    fn two_step(&self, near: &Near, first: &Outcomes, ahead: &mut [Option<f64>; 8], mut v: f64) -> f64 {
         let (ns, nr) = (self.steps, self.unique);
-        let mut v = 0.0;
         for &(j, q) in first.iter().filter(|o| o.1 > 0.0) {
             let best = *ahead[j].get_or_insert_with(|| {
                 let at = self.here + NEIGHBOURS_8[j];

@@ -3,18 +3,27 @@
 //!
 //! - Its moves follow the transition model T (0.70 / 0.15 / 0.15, [`transition`]); the real
 //!   motion is the run's slip model.
-//! - After every move a Bayes filter over a window of belief points (24, 48 or 80 cells,
-//!   [`belief`]) predicts where the move took it and corrects that by comparing what it
-//!   senses with its memory; the most probable cell becomes its believed pose before the
-//!   step's sensing is written to memory.
+//! - After every move the belief over a window of belief points (24, 48 or 80 cells,
+//!   [`belief`]) follows eq 5.5. Under the text's perfect sensing (`EdaeaObservation::Perfect`,
+//!   l.1445, Alg 8 line 2: O = 1, b0 = 1) it restarts certain where the move began and is
+//!   carried by T alone, Bel(s′) = T(s′, a, s) (§5.4.3), so the believed pose is dead
+//!   reckoning's. Under `WindowAgainstMemory`, usar's former filter, it carries over and is
+//!   corrected by comparing what the agent senses with its memory; the most probable cell
+//!   becomes the believed pose before the step's sensing is written to memory.
 //! - Its visit counts Cr and unique cells Nr are fractional: each arrival adds to every cell
 //!   of the window the belief that the agent stands there (§5.4).
 //! - It keeps belief points T per cell, the largest transition probability with which it has
 //!   reached the cell (§5.4.3).
 //! - The dual-mode controller of eq 5.9 ([`controller`]) picks reward or information
-//!   seeking, and falls back to DAEA's frontier mode when no short sequence reaches new
-//!   ground (or, under `EdaeaFallback::Ant`, to ANT's least-visited step). It is done when its memory is complete — under slip, complete in visits its
-//!   belief confirmed (`confirm_visit`), and never merely because what is left was given up.
+//!   seeking; its V is eq 5.9's discounted sum over an unbounded horizon, read from the
+//!   distance to the nearest new ground beyond each landing ([`value`]). It falls back to
+//!   DAEA's frontier mode when no short sequence reaches new ground (or, under
+//!   `EdaeaFallback::Ant`, to ANT's least-visited step). It is done when its memory is
+//!   complete (`EdaeaDone`: every known free cell stood on, or under `Known` every reachable
+//!   cell sensed), or, moving without slip, when its frontier mode has nothing left to reach
+//!   but what it gave up (DAEA's end). A slipping agent never ends merely because what is
+//!   left was given up; under the former filter its visits count once its belief confirmed
+//!   them (`confirm_visit`).
 
 mod belief;
 pub mod controller;

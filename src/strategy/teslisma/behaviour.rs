@@ -211,15 +211,17 @@ fn a_filler_boxed_in_by_rubble_grows_its_frame() {
         p.local_frame = 9;
         p.frame_offset = 2;
     });
-    let mut grew = 0;
+    let (mut grew, mut widest) = (0, 0);
     while sim.stopped().is_none() {
         sim.step();
         let filler = team(&mut sim)[0].4;
         if filler.phase != Phase::None {
             grew = grew.max(filler.growths);
+            widest = widest.max(filler.frame.map_or(0, |(lo, end)| (end - lo).x));
         }
     }
-    assert!(grew >= 1, "the frame grew");
+    // §6.2.6 (l.1897): under half its 9×9 frame explored, it grows by 10 cells and goes on.
+    assert!(grew >= 1 && widest >= 19, "the frame grew from 9 to {widest} cells wide");
     let filler = team(&mut sim)[0].4;
     assert_eq!(filler.phase, Phase::Done);
     assert!(filler.filled.0 > 0, "the rubble it cannot see into is filled as occupied");
