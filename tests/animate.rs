@@ -200,7 +200,9 @@ fn the_mothers_topological_map_is_drawn_once_she_has_one() {
     use usar::mother::Topology;
     use usar::picture::palette::SKELETON;
     let map = Arc::new(generate(&GeneratorParams { generators: 2, ..GeneratorParams::new(40, 40) }, 7).unwrap().field);
-    let config = RunConfig { stop: StopRule::TeamDone, max_steps: 20_000, ..RunConfig::new(vec![Algorithm::Teslisma; 8]) };
+    let mut config = RunConfig { stop: StopRule::TeamDone, max_steps: 20_000, ..RunConfig::new(vec![Algorithm::Teslisma; 8]) };
+    // She makes one to send agents in again (`redispatch=on`, l.1913).
+    config.params.teslisma.redispatch = true;
     let mut sim = Sim::new(map.clone(), config, 3).unwrap();
     while sim.stopped().is_none() && sim.world().get_resource::<Topology>().is_none_or(|t| t.skeleton.is_empty()) {
         sim.step();
@@ -251,7 +253,10 @@ fn a_pebble_is_ringed() {
 #[test]
 fn the_mothers_undecided_cells_are_bluer_the_likelier_eq_6_6_holds_them_occupied() {
     let map = Arc::new(generate(&GeneratorParams { generators: 2, ..GeneratorParams::new(40, 40) }, 7).unwrap().field);
-    let config = RunConfig { stop: StopRule::MaxSteps, max_steps: 3000, ..RunConfig::new(vec![Algorithm::Teslisma; 8]) };
+    let mut config = RunConfig { stop: StopRule::MaxSteps, max_steps: 3000, ..RunConfig::new(vec![Algorithm::Teslisma; 8]) };
+    // The run this test was written on: re-dispatch, and eq 6.5's rear half released.
+    config.params.teslisma.redispatch = true;
+    config.params.teslisma.pair = usar::strategy::teslisma::PairRelease::RearHalf;
     let mut sim = Sim::new(map.clone(), config, 3).unwrap();
     let leaning = |sim: &mut Sim| {
         let world = sim.world_mut();

@@ -251,9 +251,10 @@ fn every_scene_validates_and_the_documented_example_parses() {
 }
 
 /// Every strategy, with each error model, on a 30×30 field until the team is done or 5000
-/// steps: the run ends by the rule it reports; every strategy but BRW, ANT, and TREE and
-/// EANT as the dissertation ran them (a random walk from each exhausted parent, weights
-/// without visit counts: they end only with a complete memory, which may take longer) ends
+/// steps: the run ends by the rule it reports; every strategy but BRW, ANT, and TREE, EANT
+/// and DAEA as the dissertation ran them (a random walk from each exhausted parent, weights
+/// without visit counts, covered ground walked until U ≥ 1: they end only with a complete
+/// memory, which may take longer) ends
 /// by itself without errors — the Oracle at the victim, Frontier knowing every cell, the
 /// others having stood on every reachable cell; and the error models change the runs of memory-based teams
 /// only (SPEC §5: they act on the memory's dead reckoning).
@@ -284,7 +285,12 @@ fn sim_runs_every_strategy_with_each_error_model() {
                 other => panic!("{algorithm} {errors:?}: stopped by {other}"),
             }
             if errors.is_empty() {
-                let knows_when_done = !["brw", "ant", "tree", "eant"].contains(&algorithm);
+                // DAEA by l.1317 leaves its reward mode only once every neighbour earns −1
+                // (U ≥ 1): it ends by itself, with its memory complete, later than 5000 steps.
+                if algorithm == "daea" && reason == "team-done" {
+                    assert_eq!(json["coverage"], 1.0, "daea: done means every reachable cell stood on");
+                }
+                let knows_when_done = !["brw", "ant", "tree", "eant", "daea"].contains(&algorithm);
                 if knows_when_done || ["brw", "ant"].contains(&algorithm) {
                     assert_eq!(reason == "team-done", knows_when_done, "{algorithm} without errors: {reason}");
                 }

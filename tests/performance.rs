@@ -19,6 +19,19 @@ fn field(size: u32, seed: u64) -> Arc<FieldMap> {
     Arc::new(generate(&GeneratorParams { generators: 2, ..GeneratorParams::new(size, size) }, seed).unwrap().field)
 }
 
+/// EDAEA as usar ran it before issue 37: its window-against-memory filter, the two-step V,
+/// the gate that wants new ground. Under the text's O = 1 (the default) nothing corrects a
+/// pose, so the tests of the filter under slip run under this reading.
+fn filtering() -> StrategyParams {
+    use usar::strategy::{EdaeaHorizon, EdaeaObservation, EdaeaRewardGate};
+    StrategyParams {
+        edaea_observation: EdaeaObservation::WindowAgainstMemory,
+        edaea_horizon: EdaeaHorizon::TwoStep,
+        edaea_reward_gate: EdaeaRewardGate::LambdaAndNewGround,
+        ..Default::default()
+    }
+}
+
 fn run(map: Arc<FieldMap>, team: Vec<Algorithm>, stop: StopRule, max_steps: u64, slip: Option<f64>, seed: u64) -> (Sim, RunOutcome) {
     run_with(map, team, stop, max_steps, slip, seed, StrategyParams::default())
 }
@@ -64,7 +77,10 @@ fn the_oracle_earns_the_reward_of_eq_5_1_step_by_step() {
 /// Fig 5.1 without errors: three DAEA agents find the victim far sooner than three BRW
 /// agents (significantly, by Welch's test); heading for the nearest frontier they are within
 /// a small factor of the Oracle, for §5.2's random goal (the default) about 5 × (199 against
-/// 38 steps here).
+/// 38 steps here). Under l.1317's second mode (the default since issue 37: the frontier
+/// only once every eligible neighbour has R = −1) DAEA walks covered ground longer: 482
+/// steps with the nearest goal, 491 with the random one, a third of BRW's 1564, and more
+/// spread (Welch p = 0.01, against < 0.001 under the former `no-gain`, within 0.3 of BRW).
 #[test]
 fn daea_discovers_far_sooner_than_brw() {
     let found = |algorithm, params| -> Vec<f64> {
@@ -76,16 +92,20 @@ fn daea_discovers_far_sooner_than_brw() {
             })
             .collect()
     };
-    let nearest = StrategyParams { frontier_goal: usar::strategy::FrontierGoal::Nearest, ..Default::default() };
+    use usar::strategy::{DaeaSecondMode, FrontierGoal};
     let (oracle, brw) = (found(Algorithm::Oracle, StrategyParams::default()), found(Algorithm::Brw, StrategyParams::default()));
-    let daea = found(Algorithm::Daea, nearest);
-    let (mo, md, mb) = (mean(&oracle), mean(&daea), mean(&brw));
-    let random = mean(&found(Algorithm::Daea, StrategyParams::default()));
-    eprintln!("mean first discovery: Oracle {mo:.1}, DAEA {md:.1} (random goal {random:.1}), BRW {mb:.1}");
-    assert!(md < 0.3 * mb && random < 0.3 * mb, "DAEA {md}, {random} against BRW {mb}");
-    assert!(md < 5.0 * mo, "DAEA {md} against the Oracle {mo}");
-    let (t, _, p) = welch(&daea, &brw).unwrap();
-    assert!(t < 0.0 && p < 0.001, "t {t} p {p}");
+    let (mo, mb) = (mean(&oracle), mean(&brw));
+    for (mode, share, oracles, alpha) in [(DaeaSecondMode::NoGain, 0.3, 5.0, 0.001), (DaeaSecondMode::Penalised, 0.4, 15.0, 0.05)] {
+        let nearest = StrategyParams { frontier_goal: FrontierGoal::Nearest, daea_second_mode: mode, ..Default::default() };
+        let daea = found(Algorithm::Daea, nearest);
+        let md = mean(&daea);
+        let random = mean(&found(Algorithm::Daea, StrategyParams { daea_second_mode: mode, ..Default::default() }));
+        eprintln!("mean first discovery: Oracle {mo:.1}, DAEA ({mode:?}) {md:.1} (random goal {random:.1}), BRW {mb:.1}");
+        assert!(md < share * mb && random < share * mb, "{mode:?}: DAEA {md}, {random} against BRW {mb}");
+        assert!(md < oracles * mo, "{mode:?}: DAEA {md} against the Oracle {mo}");
+        let (t, _, p) = welch(&daea, &brw).unwrap();
+        assert!(t < 0.0 && p < alpha, "{mode:?}: t {t} p {p}");
+    }
 }
 
 /// Without errors DAEA stands on every reachable cell and stops with its memory complete.
@@ -102,7 +122,7 @@ fn daea_alone_covers_the_field_and_completes_its_memory() {
 /// The believed-pose error of a lone agent after `steps` steps with slip `p` (it does not
 /// walk home, so a finished agent keeps the error it ended with).
 fn pose_error(algorithm: Algorithm, seed: u64, p: f64, steps: u64) -> f64 {
-    let mut config = RunConfig { stop: StopRule::MaxSteps, max_steps: steps, ..RunConfig::new(vec![algorithm]) };
+    let mut config = RunConfig { stop: StopRule::MaxSteps, max_steps: steps, params: filtering(), ..RunConfig::new(vec![algorithm]) };
     config.errors.slip = Some(p);
     config.params.return_home = false;
     let mut sim = Sim::new(field(30, seed), config, seed).unwrap();
@@ -114,7 +134,8 @@ fn pose_error(algorithm: Algorithm, seed: u64, p: f64, steps: u64) -> f64 {
 }
 
 /// Slip (0.1 to each side, a fifth of the moves) makes dead reckoning drift; EDAEA's Bayes
-/// filter keeps its believed pose near the true one. Over 24 fields, after 100 and 400
+/// filter under `edaea-observation=window-against-memory` keeps its believed pose near the
+/// true one (under the text's O = 1 its pose is dead reckoning's). Over 24 fields, after 100 and 400
 /// steps: the dead-reckoning agents' mean error grows; EDAEA's stays below half of theirs at
 /// step 100 and below theirs at 400, and in at least half the runs EDAEA ends exactly where
 /// it believes it is. (Since EDAEA confirms its visits by its belief, it walks back over ground it stood
@@ -137,7 +158,7 @@ fn edaea_keeps_its_pose_where_dead_reckoning_drifts() {
     assert!(exact * 2 >= edaea.1.len(), "EDAEA exact in {exact} of {} runs", edaea.1.len());
 }
 
-/// With the same slip, EDAEA completes the coverage of the field (every reachable cell stood
+/// With the same slip and the former filter, EDAEA completes the coverage of the field (every reachable cell stood
 /// on) in many more runs than plain Frontier and DAEA, whose drifted memories end them early
 /// or keep them wandering.
 #[test]
@@ -145,7 +166,7 @@ fn edaea_completes_coverage_where_frontier_and_daea_stall() {
     let completed = |algorithm| {
         (0..24u64)
             .filter(|&seed| {
-                let (_, o) = run(field(30, seed), vec![algorithm], StopRule::Coverage(1.0), 3000, Some(0.1), seed);
+                let (_, o) = run_with(field(30, seed), vec![algorithm], StopRule::Coverage(1.0), 3000, Some(0.1), seed, filtering());
                 o.coverage == 1.0
             })
             .count()
@@ -167,13 +188,13 @@ fn edaea_completes_coverage_where_frontier_and_daea_stall() {
 /// holds under the former frontier goal and sequence end; under the text's (issue 21: a
 /// random frontier goal, sequences to fixed end points) two runs of the 32 end done just
 /// short of full coverage (one at 99.6 %) — a known defect, pinned here so that it cannot
-/// grow unseen.
+/// grow unseen. These are the former filter's runs (`filtering`): under O = 1 a slipping
+/// agent books every arrival where dead reckoning names it, and its end follows its memory.
 #[test]
 fn a_slipping_edaea_agent_is_done_early_only_in_the_pinned_runs() {
     use usar::strategy::{EdaeaSequenceEnd, FrontierGoal};
-    let former =
-        StrategyParams { frontier_goal: FrontierGoal::Nearest, edaea_sequence_end: EdaeaSequenceEnd::FirstNewCell, ..Default::default() };
-    for (params, early_allowed) in [(former, 0), (StrategyParams::default(), 2)] {
+    let former = StrategyParams { frontier_goal: FrontierGoal::Nearest, edaea_sequence_end: EdaeaSequenceEnd::FirstNewCell, ..filtering() };
+    for (params, early_allowed) in [(former, 0), (filtering(), 2)] {
         let (mut covered, mut early) = (0, 0);
         for seed in 0..32u64 {
             let generator = GeneratorParams { victims: 1, generators: 1, ..GeneratorParams::new(33, 33) };

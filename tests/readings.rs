@@ -32,6 +32,20 @@ const EVERY_STRATEGY: &str = "Scenario(name: \"sec4_3_2_estimate_params\", seed:
             Team(algorithm: Teslisma, agents: 8)],
     stop: Coverage(1.0), max_steps: 4000, odometry: Periodic(every: 15))";
 
+/// DAEA alone until its memory is complete: l.1317's second mode (every neighbour at R = −1)
+/// and `own-reward` take over only once U passes 1, which the small campaign's budget never
+/// reaches, so `daea-second-mode` is held against this campaign's runs instead.
+const DAEA_TO_THE_END: &str = "Scenario(name: \"sec4_3_2_estimate_params\", seed: 5,
+    fields: [Generate(size: (20, 20), victims: 1, generators: 2)], runs: 2,
+    teams: [Team(algorithm: Daea, agents: 2)], stop: TeamDone, max_steps: 20000)";
+
+/// EDAEA alone on an open field (ten generators): `filler-done=known` ends an agent that has
+/// sensed every cell it can reach before it has stood on them all, which the Brownian
+/// corridors of the small campaign, sensed only by standing in them, never let happen.
+const EDAEA_IN_THE_OPEN: &str = "Scenario(name: \"sec4_3_2_estimate_params\", seed: 5,
+    fields: [Generate(size: (20, 20), victims: 1, generators: 10)], runs: 2,
+    teams: [Team(algorithm: Edaea, agents: 2)], stop: TeamDone, max_steps: 20000)";
+
 fn run(file: ScenarioFile) -> (Campaign, Results) {
     let campaign = Campaign::prepare(file).unwrap();
     let done = HashSet::new();
@@ -43,14 +57,20 @@ fn run(file: ScenarioFile) -> (Campaign, Results) {
 #[test]
 fn every_value_of_every_reading_runs_is_recorded_and_changes_what_it_acts_on() {
     let base = ScenarioFile::parse(EVERY_STRATEGY.as_bytes(), Path::new("every.ron")).unwrap();
-    let (default_campaign, defaults) = run(base.clone());
+    let (default_campaign, every_default) = run(base.clone());
+    let daea_defaults = run(ScenarioFile::parse(DAEA_TO_THE_END.as_bytes(), Path::new("daea.ron")).unwrap()).1;
+    let open_defaults = run(ScenarioFile::parse(EDAEA_IN_THE_OPEN.as_bytes(), Path::new("open.ron")).unwrap()).1;
     let outcomes = |r: &Results| r.runs.iter().map(|r| format!("{:?}", r.outcome)).collect::<Vec<_>>();
     let same = |a: &Results, b: &Results| outcomes(a) == outcomes(b);
     for reading in READINGS {
+        let (text, defaults) = match reading.name {
+            "daea-second-mode" => (DAEA_TO_THE_END, &daea_defaults),
+            "filler-done" => (EDAEA_IN_THE_OPEN, &open_defaults),
+            _ => (EVERY_STRATEGY, &every_default),
+        };
         // The scene's name only decides which readings act: the runs are the same under any.
         let scene = reading.only_in.map_or("sec4_3_2_estimate_params", |s| s[0]);
-        let named =
-            ScenarioFile::parse(EVERY_STRATEGY.replace("sec4_3_2_estimate_params", scene).as_bytes(), Path::new("every.ron")).unwrap();
+        let named = ScenarioFile::parse(text.replace("sec4_3_2_estimate_params", scene).as_bytes(), Path::new("every.ron")).unwrap();
         for value in 0..reading.values.len() {
             let choice = Choice { reading, value };
             let file = named.clone().picking(&Choices(vec![choice])).unwrap();
@@ -60,8 +80,8 @@ fn every_value_of_every_reading_runs_is_recorded_and_changes_what_it_acts_on() {
             }
             let (campaign, results) = run(file);
             match reading.stage {
-                Stage::Report => assert!(same(&results, &defaults), "{choice}: a report reading changes no run"),
-                Stage::Run => assert!(!same(&results, &defaults), "{choice}: changes no run of the small campaign"),
+                Stage::Report => assert!(same(&results, defaults), "{choice}: a report reading changes no run"),
+                Stage::Run => assert!(!same(&results, defaults), "{choice}: changes no run of the small campaign"),
                 Stage::Field => {
                     let fdp = |c: &Campaign| c.fields.iter().map(|f| f.complexity.fdp).collect::<Vec<_>>();
                     assert_ne!(fdp(&campaign), fdp(&default_campaign), "{choice}: changes no field's complexity");

@@ -19,6 +19,9 @@ fn a_team_of_ten_covers_every_field_comes_home_and_the_mothers_map_is_true_where
         let mut config = RunConfig::new(vec![Algorithm::Teslisma; 10]);
         config.stop = StopRule::TeamDone;
         config.max_steps = 50_000;
+        // Every field covered: the mother sends returned Fillers in again (`redispatch=on`;
+        // the Ch 6 experiments, by default, do not, l.1895–1913).
+        config.params.teslisma.redispatch = true;
         // The Fillers' frontier goal: the nearest, as when this test was written. Under the
         // text's random goal (the default) one agent of field 13 (and of field 1 under the
         // former EDAEA) ends its walk home finding no way through its memory: a known defect
@@ -74,6 +77,7 @@ fn with_rf_teammates_merge_grids_fillers_negotiate_links_and_the_team_still_cove
         config.stop = StopRule::TeamDone;
         config.max_steps = 50_000;
         config.params.teslisma.rf_range = 3;
+        config.params.teslisma.redispatch = true;
         let mut sim = Sim::new(field, config, seed).unwrap();
         let out = sim.run();
         assert_eq!((out.stop_reason, out.coverage), (Some(StopReason::TeamDone), 1.0), "field {seed}");
