@@ -291,6 +291,7 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
     let mut claims = String::new();
     let mut verdicts = Vec::new();
     let mut ablations = Vec::new();
+    let mut unablated = Vec::new();
     let _ = writeln!(index, "{}\n", readings_summary(&args.readings.choices()));
     let _ = writeln!(index, "| scene | runs | wall time (s) | ablation (s) | report |\n| --- | --- | --- | --- | --- |");
     let started = std::time::Instant::now();
@@ -345,6 +346,8 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
         // An ablation in DIR, run now or by `usar ablate` before, is linked as it is.
         if out.join("ablation/ablation.md").is_file() {
             ablations.push(format!("- [{stem}]({stem}/ablation/ablation.md)"));
+        } else if usar::report::has_claims(&campaign.file.scenario.name) {
+            unablated.push(format!("`{stem}`"));
         }
         let ablated = ablation_seconds.map_or(String::new(), |a| format!("{a:.1}"));
         let _ =
@@ -367,12 +370,16 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
             "## Beside the dissertation\n\n{RULE}\n\n| scene | claim | dissertation | usar | difference | verdict |\n| --- | --- | --- | --- | --- | --- |\n{claims}"
         );
     }
-    if !ablations.is_empty() {
+    if !ablations.is_empty() || !unablated.is_empty() {
         let _ = writeln!(
             index,
             "## Readings: what each does to the claims\n\nEach scene under its defaults and under each alternative of every reading that can move its claims (`usar ablate`; the scale is in each):\n\n{}\n",
             ablations.join("\n")
         );
+    }
+    // A scene with claims and no ablation in DIR is named, never left out silently.
+    if !unablated.is_empty() {
+        let _ = writeln!(index, "{NOT_ABLATED} {} (`usar thesis --resume --ablate` adds them).\n", unablated.join(", "));
     }
     write_atomically(&args.out.join("timings.csv"), timings.as_bytes())?;
     // The report opens with the tally of every claim's verdict.
@@ -381,6 +388,9 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
     println!("wrote {}", args.out.join("report.md").display());
     Ok(())
 }
+
+/// How the report names the scenes with claims that have no ablation in its directory.
+const NOT_ABLATED: &str = "Not ablated at this code:";
 
 /// Reads the journals of `dirs` (one campaign, or shards of it) and the scenario they ran:
 /// the campaign, its runs and the shards they came from. Refuses mixed scenarios, a scenario

@@ -99,7 +99,7 @@ impl Horizon {
     }
 
     fn kept(&self, memory: &MemoryGrid, p: Pos) -> Option<u32> {
-        let d = memory.contains(p).then(|| self.dist[Self::index(memory, p)]).unwrap_or(NONE);
+        let d = if memory.contains(p) { self.dist[Self::index(memory, p)] } else { NONE };
         (d != NONE).then_some(d)
     }
 
