@@ -4,7 +4,7 @@
 //! into that dissertation.
 //!
 //! The modules are layers, each importing only from the ones below it (README, Layout;
-//! `tests/layers.rs` checks it): `error`, `limits`, `rng`, `stats`, `brownian` → `schedule` → `field`
+//! `tests/it/layers.rs` checks it): `error`, `limits`, `rng`, `stats`, `brownian` → `schedule` → `field`
 //! → `performance` → `agent` → `memory` → `mother` → `strategy` → `metrics` → `run` →
 //! `scenario` → `campaign` → `report` → `gui`.
 

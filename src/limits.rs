@@ -21,8 +21,10 @@ pub const MAX_AGENTS: u64 = 1024;
 /// cell by cell — the OS backs zeroed memory only where it is written, so a cleared large
 /// memory costs nothing until its agent records something (2048×2048: 4 M cells).
 pub const ZEROED_ANEW: usize = 1 << 20;
-/// Agents × cells of one run: every agent may keep a memory of the whole field.
-pub const MAX_AGENT_CELLS: u64 = 1 << 28;
+/// Cells the memory grids of one run can come to hold (about 14 bytes each, backed only once
+/// written: `ZEROED_ANEW`): each grid at most its field, and at most the 9 cells of its
+/// agent's window a step for the run's steps (`RunConfig::check_memory`).
+pub const MAX_MEMORY_CELLS: u64 = 1 << 30;
 /// Runs of one campaign (fields × goals × runs × teams).
 pub const MAX_RUNS: u64 = 10_000_000;
 /// Cells of all a campaign's fields and victim placements together, kept in memory at once.
@@ -35,6 +37,16 @@ pub const MAX_ATTEMPTS: u64 = 100_000;
 pub const MAX_RESAMPLING: f64 = 1000.0;
 /// Bytes of one line of a campaign journal.
 pub const MAX_JOURNAL_LINE: usize = 16 << 20;
+/// Teams of one campaign: the report compares every pair.
+pub const MAX_TEAMS: u64 = 64;
+/// Worker threads (`--threads`).
+pub const MAX_THREADS: u64 = 256;
+
+/// Bytes a run's traces may take in its journal line, as JSON: three quarters of
+/// [`MAX_JOURNAL_LINE`], the rest for the outcome's other lists, so that what `run` writes
+/// every reader can read. A run whose traces would pass it keeps every other sample and
+/// samples half as often (`metrics`), however long it runs.
+pub const MAX_TRACE_BYTES: usize = MAX_JOURNAL_LINE / 4 * 3;
 
 /// `value` if it is at most `max`, else an input error naming `what`.
 pub fn at_most(what: &str, value: u64, max: u64) -> Result<u64> {

@@ -170,6 +170,22 @@ fn parse_band(s: &str) -> std::result::Result<(f64, f64), String> {
     Ok((num(lo)?, num(hi)?))
 }
 
+/// A positive finite number (a length in metres): NaN, infinities, 0 and below are refused.
+fn parse_positive(s: &str) -> std::result::Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        _ => Err(format!("'{s}' is not a positive number")),
+    }
+}
+
+/// A finite number of at least 0 (a penalty): NaN, infinities and negatives are refused.
+fn parse_non_negative(s: &str) -> std::result::Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err(format!("'{s}' is not a number of at least 0")),
+    }
+}
+
 fn parse_generator_stop(s: &str) -> std::result::Result<GeneratorStop, String> {
     match s {
         "all-victims" => Ok(GeneratorStop::AllVictims),
@@ -219,10 +235,24 @@ fn large_allocations_fresh() {
     }
 }
 
+/// A write past a file-size limit (`ulimit -f`) fails with EFBIG, which every writer turns
+/// into an `error:` line and a clean-up of its temporary file, instead of SIGXFSZ killing
+/// the process with neither.
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+fn file_size_limit_as_an_error() {
+    // SAFETY: sets one signal's disposition to ignore, before any thread is started.
+    unsafe {
+        libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+    }
+}
+
 fn main() -> ExitCode {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    large_allocations_fresh();
-    let cli = Cli::parse();
+    {
+        large_allocations_fresh();
+        file_size_limit_as_an_error();
+    }
+    let cli = Cli::try_parse().unwrap_or_else(|e| help_or_exit(e));
     let result = dispatch(cli.command);
     if let Err(e) = std::io::Write::flush(&mut std::io::stdout()) {
         stdout_failed(e);
@@ -230,19 +260,81 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            note!("error: {e}");
+            note!("error: {}", one_line(&e.to_string()));
             ExitCode::from(e.exit_code() as u8)
         }
     }
 }
 
+/// `--help` and `--version` written to stdout with the write checked (`--help > /dev/full`
+/// fails with exit 1 as any other output does); any other clap error as clap prints it.
+fn help_or_exit(e: clap::Error) -> ! {
+    use clap::error::ErrorKind;
+    if !matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+        e.exit();
+    }
+    let text = e.render().to_string();
+    let mut out = std::io::stdout();
+    if let Err(e) = std::io::Write::write_all(&mut out, text.as_bytes()).and_then(|_| std::io::Write::flush(&mut out)) {
+        stdout_failed(e);
+    }
+    std::process::exit(0);
+}
+
+/// Characters of an `error:` line at most: a message quoting its input (a 64 MiB line of a
+/// file) is cut, and kept to one line.
+const ERROR_LINE: usize = 1000;
+
+fn one_line(message: &str) -> String {
+    let flat: String = message.chars().map(|c| if c.is_control() { ' ' } else { c }).collect();
+    match flat.char_indices().nth(ERROR_LINE) {
+        Some((cut, _)) => format!("{} … ({} more bytes)", &flat[..cut], flat.len() - cut),
+        None => flat,
+    }
+}
+
+/// Why the app cannot open a window here, if it cannot. The app draws through X11 (the gui
+/// feature builds winit's X11 backend alone), and winit panics where `DISPLAY` is unset,
+/// empty or names no X server: so a server must answer on the display `DISPLAY` names, by
+/// its Unix socket (`:N`, `unix:N`) or TCP port 6000 + N (`host:N`). A Wayland session is
+/// served through XWayland's `DISPLAY`.
+#[cfg(feature = "gui")]
+fn no_display() -> Option<String> {
+    let display = std::env::var("DISPLAY").unwrap_or_default();
+    let hint = "use `usar run` for a headless campaign, xvfb-run for a virtual display, or `--no-default-features`";
+    if display.is_empty() {
+        let wayland = std::env::var_os("WAYLAND_DISPLAY").is_some_and(|w| !w.is_empty());
+        let why =
+            if wayland { "WAYLAND_DISPLAY is set, but this build draws through X11 and DISPLAY is not" } else { "DISPLAY is not set" };
+        return Some(format!("no display ({why}): {hint}"));
+    }
+    let unreachable = || Some(format!("no display: no X server answers on DISPLAY={display}: {hint}"));
+    let malformed = || Some(format!("no display: DISPLAY={display} is not of the form [host]:N[.S]: {hint}"));
+    let Some((host, rest)) = display.rsplit_once(':') else { return malformed() };
+    let number: u16 = match rest.split('.').next().map(str::parse) {
+        Some(Ok(n)) if n < 10_000 => n,
+        _ => return malformed(),
+    };
+    let timeout = std::time::Duration::from_secs(2);
+    let answers = if host.is_empty() || host == "unix" {
+        use std::os::unix::net::UnixStream;
+        let path = format!("/tmp/.X11-unix/X{number}");
+        UnixStream::connect(&path).is_ok() || {
+            use std::os::linux::net::SocketAddrExt;
+            std::os::unix::net::SocketAddr::from_abstract_name(path.as_bytes()).is_ok_and(|a| UnixStream::connect_addr(&a).is_ok())
+        }
+    } else {
+        use std::net::ToSocketAddrs;
+        let port = 6000 + number;
+        (host, port).to_socket_addrs().is_ok_and(|mut a| a.any(|a| std::net::TcpStream::connect_timeout(&a, timeout).is_ok()))
+    };
+    if answers { None } else { unreachable() }
+}
+
 /// Where there is no display, the windowing library would panic: say so instead.
 #[cfg(feature = "gui")]
 fn check_display() -> Result<()> {
-    if std::env::var_os("DISPLAY").is_none() && std::env::var_os("WAYLAND_DISPLAY").is_none() {
-        return Err(Error::input("no display: use `--no-default-features` or xvfb-run"));
-    }
-    Ok(())
+    no_display().map_or(Ok(()), |why| Err(Error::input(why)))
 }
 
 fn dispatch(command: Option<Command>) -> Result<()> {
@@ -250,7 +342,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
         None => default_command(),
         #[cfg(feature = "gui")]
         Some(Command::Gui { scenario, screenshot, frames, play, steps, overlays, trace, readings }) => {
-            let file = quickstart_or(scenario.as_deref())?.picking(&readings.choices())?;
+            let file = quickstart_or(scenario.as_deref())?.picking(&readings.choices()?)?;
             let overlays = overlays.parse()?;
             check_display()?;
             let options = usar::gui::GuiOptions {
@@ -347,7 +439,7 @@ fn dispatch(command: Option<Command>) -> Result<()> {
 /// repository, else the copy built into the binary.
 fn default_command() -> Result<()> {
     #[cfg(feature = "gui")]
-    if std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some() {
+    if no_display().is_none() {
         let file = quickstart_or(None)?;
         let options = usar::gui::GuiOptions { scene: Some(file.path.clone()), ..Default::default() };
         return usar::gui::run(usar::gui::Settings::from_scenario(&file), options);

@@ -66,9 +66,29 @@ impl RunConfig {
         self.params.validate()
     }
 
+    /// The memory grids a run keeps: one per agent whose strategy keeps a memory, one for the
+    /// whole team under `memory: Shared`; none for a team that keeps none (BRW, ANT).
+    pub fn memory_grids(&self) -> u64 {
+        let keeping = self.team.iter().filter(|a| a.uses_memory()).count() as u64;
+        if self.memory == MemoryMode::Shared { keeping.min(1) } else { keeping }
+    }
+
+    /// What the run's memories can come to hold on a field of `cells` cells, against
+    /// [`crate::limits::MAX_MEMORY_CELLS`]: each grid at most the field, and at most what its
+    /// agent senses — its 8-cell window and its own cell, 9 a step — in `max_steps` steps (a
+    /// memory is backed only where it is written). The one bound every command checks,
+    /// before a field is generated where it can be.
+    pub fn check_memory(&self, cells: u64) -> Result<()> {
+        let sensed = self.max_steps.saturating_add(1).saturating_mul(9);
+        let held = cells.min(sensed);
+        crate::limits::product("memory grids x cells they can hold:", &[self.memory_grids(), held], crate::limits::MAX_MEMORY_CELLS)
+            .map(|_| ())
+    }
+
     /// Rejects a configuration that cannot run on `field`.
     pub fn validate(&self, field: &FieldMap) -> Result<()> {
         self.validate_rules()?;
+        self.check_memory(field.cell_count() as u64)?;
         if self.team.is_empty() {
             return Err(Error::input("a team needs at least 1 agent"));
         }

@@ -93,6 +93,9 @@ pub struct BenchmarkFit {
 
 /// Fits W for team `team` (by label; default the first BRW team), ridge penalty `lambda`.
 pub fn benchmark_fit(campaign: &Campaign, results: &Results, team: Option<&str>, lambda: f64) -> Result<BenchmarkFit> {
+    if !(lambda.is_finite() && lambda >= 0.0) {
+        return Err(Error::input(format!("--lambda {lambda}: a ridge penalty is a finite number of at least 0")));
+    }
     use crate::metrics::benchmark;
     let teams = &campaign.file.scenario.teams;
     let t = match team {

@@ -34,12 +34,12 @@ impl Campaign {
     /// The journal header of this campaign's `shard`.
     pub fn header(&self, shard: Shard) -> JournalHeader {
         JournalHeader {
+            program: Some(super::journal::PROGRAM.into()),
             scenario_file: self.file.path.clone(),
             scenario_hash: self.file.hash.clone(),
             shard,
             inputs: self.inputs.clone(),
-            readings: Some(crate::scenario::readings::run_stage(&self.file.readings())),
-            picked: !self.file.picked.is_empty(),
+            readings: crate::scenario::readings::run_stage(&self.file.readings()),
         }
     }
 
@@ -55,6 +55,8 @@ impl Campaign {
     /// it, and none is there twice. Line numbers count the header as line 1.
     pub fn check_entries(&self, path: &Path, shard: Option<Shard>, entries: &[Entry]) -> Result<()> {
         let mut seen = HashSet::with_capacity(entries.len());
+        // A field's reachable cells, counted once: every victim placement has the same cells.
+        let mut reachable: Vec<Option<usize>> = vec![None; self.fields.len()];
         for (i, entry) in entries.iter().enumerate() {
             let (key, seed) = match entry {
                 Entry::Run(r) => (r.key, r.seed),
@@ -72,6 +74,13 @@ impl Campaign {
             }
             if !seen.insert(key) {
                 return Err(at(format!("run {key:?} is in the journal twice")));
+            }
+            if let Entry::Run(r) = entry {
+                let field = &self.fields[key.field];
+                let cells = *reachable[key.field].get_or_insert_with(|| field.map.reachable_cells());
+                if let Some(why) = r.outcome.impossible(cells, field.goals[key.goal].victims().len()) {
+                    return Err(at(format!("run {key:?} {why}")));
+                }
             }
         }
         Ok(())

@@ -24,23 +24,25 @@ use crate::scenario::InputFile;
 /// The journal's file name inside a campaign directory.
 pub const JOURNAL: &str = "runs.jsonl";
 
+/// The program that writes journals: recorded in each header, read back as it was.
+pub const PROGRAM: &str = concat!("usar ", env!("CARGO_PKG_VERSION"));
+
 /// The journal's first line.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct JournalHeader {
+    /// The program that started the journal (`usar 0.1.0`); absent in journals written before
+    /// it was recorded.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub program: Option<String>,
     pub scenario_file: PathBuf,
     pub scenario_hash: String,
     pub shard: Shard,
     /// The field files the scenario reads, with their hashes (none for generated fields).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub inputs: Vec<InputFile>,
-    /// The readings that act on the runs (SPEC §8a), by name; `None` in a journal written
-    /// before readings were recorded, whose runs ran under the scenario file's own.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub readings: Option<BTreeMap<String, String>>,
-    /// Whether readings beyond the file's were picked (`--reading`): runs of a journal that
-    /// records none cannot be joined with these. Not written: it only describes `now`.
-    #[serde(skip)]
-    pub picked: bool,
+    /// The readings that act on the runs (SPEC §8a), by name. Required: a header without
+    /// them is refused as `{}` is, never read as the defaults.
+    pub readings: BTreeMap<String, String>,
 }
 
 impl JournalHeader {
@@ -74,24 +76,21 @@ impl JournalHeader {
         self.readings_differ(now)
     }
 
-    /// Why runs under `self`'s readings cannot be joined with runs under `now`'s, naming
-    /// the first reading they differ in.
+    /// Why runs under `self`'s readings cannot be joined with runs under `now`'s.
     fn readings_differ(&self, now: &Self) -> Option<String> {
-        match (&self.readings, &now.readings) {
-            (Some(was), Some(is)) => {
-                let names = was.keys().chain(is.keys()).collect::<std::collections::BTreeSet<_>>();
-                let none = || "unrecorded".to_string();
-                names.into_iter().find(|n| was.get(*n) != is.get(*n)).map(|n| {
-                    let (a, b) = (was.get(n).cloned().unwrap_or_else(none), is.get(n).cloned().unwrap_or_else(none));
-                    format!("holds runs under reading {n}={a}; these would run under {n}={b}: the runs would mix two readings")
-                })
-            }
-            (None, _) if now.picked => {
-                Some("holds runs recorded before readings were, under the scenario file's own; these pick others with --reading".into())
-            }
-            _ => None,
-        }
+        readings_differ(&self.readings, &now.readings)
     }
+}
+
+/// Why runs recorded under the readings `was` cannot be joined with runs under `is`, naming
+/// the first reading they differ in.
+pub fn readings_differ(was: &BTreeMap<String, String>, is: &BTreeMap<String, String>) -> Option<String> {
+    let names = was.keys().chain(is.keys()).collect::<std::collections::BTreeSet<_>>();
+    let none = || "unrecorded".to_string();
+    names.into_iter().find(|n| was.get(*n) != is.get(*n)).map(|n| {
+        let (a, b) = (was.get(n).cloned().unwrap_or_else(none), is.get(n).cloned().unwrap_or_else(none));
+        format!("holds runs under reading {n}={a}; these would run under {n}={b}: the runs would mix two readings")
+    })
 }
 
 /// One line after the header.
@@ -135,9 +134,17 @@ impl Journal {
         Ok((Self { file: Mutex::new(file) }, entries))
     }
 
-    /// Appends one finished run, whole, in one write.
+    /// Appends one finished run, whole, in one write; never a line longer than every reader
+    /// reads (`validate` bounds the traces, so this is the last guard).
     pub fn append(&self, entry: &Entry) -> Result<()> {
         let line = serde_json::to_string(entry).map_err(|e| Error::internal(format!("journal: {e}")))? + "\n";
+        if line.len() > MAX_JOURNAL_LINE {
+            return Err(Error::input(format!(
+                "journal: a run's outcome of {} bytes is over a journal line's limit of {MAX_JOURNAL_LINE} (docs/reliability.md); \
+                 not written",
+                line.len()
+            )));
+        }
         let mut file = self.file.lock().expect("journal lock");
         file.write_all(line.as_bytes()).map_err(|e| Error::internal(format!("journal: {e}")))
     }
@@ -145,11 +152,7 @@ impl Journal {
 
 /// Reads a journal: its header, its complete entries, and the length in bytes they take.
 pub fn read_journal(path: &Path) -> Result<(JournalHeader, Vec<Entry>, u64)> {
-    let unreadable = |e: std::io::Error| Error::input(format!("{}: cannot read the campaign journal: {e}", path.display()));
-    let file = File::open(path).map_err(unreadable)?;
-    if file.metadata().is_ok_and(|m| m.is_dir()) {
-        return Err(Error::input(format!("{}: is a directory, not a journal", path.display())));
-    }
+    let file = crate::error::open_input(path)?;
     read_lines(BufReader::new(file)).map_err(|e| e.in_file(path))
 }
 
@@ -196,8 +199,8 @@ mod tests {
             scenario_hash: "abc".into(),
             shard: Shard::WHOLE,
             inputs: Vec::new(),
-            readings: None,
-            picked: false,
+            program: Some(PROGRAM.into()),
+            readings: BTreeMap::from([("odometry-effect".into(), "false-visits".into())]),
         };
         let journal = Journal::create(&dir, &header).unwrap();
         let failed = |run| Entry::Failed(FailedRun { key: RunKey { field: 0, goal: 0, run, team: 0 }, seed: 7, message: "boom".into() });
@@ -221,5 +224,24 @@ mod tests {
         let other = JournalHeader { scenario_hash: "def".into(), ..header };
         assert_eq!(Journal::resume(&dir, &other).err().unwrap().exit_code(), 2);
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// Every field of a header is checked as the lines after it are: a shard of 0 parts or
+    /// part 0 (a remainder by zero, a wrapped index) and a header with no readings are refused
+    /// with the line they are on, not read as something else.
+    #[test]
+    fn a_header_with_an_impossible_shard_or_no_readings_is_refused() {
+        let read = |header: &str| read_lines(format!("{header}\n").as_bytes()).map(|_| ()).map_err(|e| e.to_string());
+        let ok = r#"{"scenario_file":"s.ron","scenario_hash":"abc","shard":{"index":1,"count":1},"readings":{}}"#;
+        assert_eq!(read(ok), Ok(()));
+        for (what, bad) in [
+            ("count 0", ok.replace(r#""count":1"#, r#""count":0"#)),
+            ("index 0", ok.replace(r#""index":1"#, r#""index":0"#)),
+            ("index over count", ok.replace(r#""index":1"#, r#""index":3"#)),
+            ("no readings", ok.replace(r#","readings":{}"#, "")),
+        ] {
+            let err = read(&bad).expect_err(what);
+            assert!(err.starts_with("1:1: ") && (err.contains("shard") || err.contains("readings")), "{what}: {err}");
+        }
     }
 }

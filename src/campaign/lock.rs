@@ -28,7 +28,22 @@ impl DirLock {
         std::fs::create_dir_all(dir).map_err(|e| Error::internal(format!("{}: cannot create: {e}", dir.display())))?;
         let path = dir.join(LOCK);
         let fail = |e: std::io::Error| Error::internal(format!("{}: {e}", path.display()));
-        let mut file = OpenOptions::new().read(true).write(true).create(true).truncate(false).open(&path).map_err(fail)?;
+        let mut options = OpenOptions::new();
+        options.read(true).write(true).create(true).truncate(false);
+        // Never through a symbolic link planted under the lock's name: its target would be
+        // overwritten with the holder's line.
+        #[cfg(all(target_os = "linux", target_env = "gnu"))]
+        std::os::unix::fs::OpenOptionsExt::custom_flags(&mut options, libc::O_NOFOLLOW);
+        let mut file = options.open(&path).map_err(|e| {
+            if std::fs::symlink_metadata(&path).is_ok_and(|m| m.file_type().is_symlink()) {
+                Error::input(format!("{}: is a symbolic link; usar writes no lock through one: remove it", path.display()))
+            } else {
+                fail(e)
+            }
+        })?;
+        if !file.metadata().is_ok_and(|m| m.is_file()) {
+            return Err(Error::input(format!("{}: is not a regular file; remove it", path.display())));
+        }
         match file.try_lock() {
             Ok(()) => {}
             Err(TryLockError::WouldBlock) => {
@@ -77,6 +92,19 @@ mod tests {
         let again = DirLock::acquire_all([dir.as_path(), dir.join(".").as_path()]).unwrap();
         assert_eq!(again.len(), 1, "one directory, named twice, locked once");
         drop(again);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_symlink_planted_as_the_lock_is_refused_and_its_target_untouched() {
+        let dir = std::env::temp_dir().join(format!("usar-lock-link-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let target = dir.join("precious");
+        std::fs::write(&target, "keep me").unwrap();
+        std::os::unix::fs::symlink(&target, dir.join(LOCK)).unwrap();
+        let err = DirLock::acquire(&dir).unwrap_err();
+        assert!(err.exit_code() == 2 && err.to_string().contains("symbolic link"), "{err}");
+        assert_eq!(std::fs::read_to_string(&target).unwrap(), "keep me");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 
 pub use estimate::{BenchmarkFit, ParamEstimate, benchmark_fit, estimate_params};
 pub use integrity::clear_outputs;
-pub use journal::{Entry, JOURNAL, Journal, JournalHeader, read_journal, read_lines};
+pub use journal::{Entry, JOURNAL, Journal, JournalHeader, read_journal, read_lines, readings_differ};
 pub use lock::{DirLock, LOCK};
 pub(crate) use output::csv_bytes;
 pub use output::{Comparison, Results, write_results};
@@ -85,13 +85,34 @@ pub struct FailedRun {
 /// Part `index` of `count` of a campaign (`--shard I/N`, 1 ≤ I ≤ N): the runs whose ordinal
 /// in key order is `index − 1` modulo `count`. A run's seed and key never depend on it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(try_from = "ShardFields")]
 pub struct Shard {
     pub index: u32,
     pub count: u32,
 }
 
+/// A shard as a journal header spells it, checked into a [`Shard`] as it is read.
+#[derive(Deserialize)]
+struct ShardFields {
+    index: u32,
+    count: u32,
+}
+
+impl TryFrom<ShardFields> for Shard {
+    type Error = String;
+
+    fn try_from(s: ShardFields) -> std::result::Result<Self, String> {
+        Self::new(s.index, s.count).ok_or_else(|| format!("shard {}/{}: expected I/N with 1 <= I <= N", s.index, s.count))
+    }
+}
+
 impl Shard {
     pub const WHOLE: Self = Self { index: 1, count: 1 };
+
+    /// Part `index` of `count`, if 1 ≤ index ≤ count.
+    pub fn new(index: u32, count: u32) -> Option<Self> {
+        (index >= 1 && index <= count).then_some(Self { index, count })
+    }
 
     pub fn holds(self, ordinal: usize) -> bool {
         ordinal % self.count as usize == (self.index - 1) as usize
@@ -111,10 +132,7 @@ impl FromStr for Shard {
         let bad = || Error::input(format!("--shard '{s}': expected I/N with 1 <= I <= N, e.g. 2/8"));
         let (i, n) = s.split_once('/').ok_or_else(bad)?;
         let (index, count) = (i.trim().parse::<u32>().map_err(|_| bad())?, n.trim().parse::<u32>().map_err(|_| bad())?);
-        if index == 0 || count == 0 || index > count {
-            return Err(bad());
-        }
-        Ok(Self { index, count })
+        Self::new(index, count).ok_or_else(bad)
     }
 }
 

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use usar::campaign::{Campaign, Results};
-use usar::error::{Result, write_atomically};
+use usar::error::{Error, Result, write_atomically};
 use usar::report::ablation::{Probe, Variant, ablation_md, disagreements};
 use usar::scenario::ScenarioFile;
 use usar::scenario::readings::{Choice, Choices, READINGS, Stage};
@@ -117,6 +117,21 @@ fn run_variant(f: ScenarioFile, dir: &Path, label: &str, resume: bool, exec: Exe
     run_file(f, &args)
 }
 
+/// With `resume`, a variant directory whose journal holds runs under other readings than
+/// `file`'s is refused.
+fn refuse_other_readings(file: &ScenarioFile, dir: &Path, resume: bool) -> Result<()> {
+    let journal = dir.join(usar::campaign::JOURNAL);
+    if !resume || !journal.exists() {
+        return Ok(());
+    }
+    let (header, _, _) = usar::campaign::read_journal(&journal)?;
+    let now = usar::scenario::readings::run_stage(&file.readings());
+    match usar::campaign::readings_differ(&header.readings, &now) {
+        Some(why) => Err(Error::input(format!("{}: {why}; use --force to start again", journal.display()))),
+        None => Ok(()),
+    }
+}
+
 /// Every variant of `file` at `scale` run into `dir` beside `defaults` (run there too when
 /// not given), and `out/ablation.md` over them with `probes`.
 #[allow(clippy::too_many_arguments)]
@@ -148,6 +163,9 @@ fn ablate_at(
         let variant = if choice.reading.stage == Stage::Report {
             Campaign::prepare(picked).map(|c| (c, None))
         } else {
+            // Runs of other readings in the variant's directory are the user's to settle, not
+            // a variant that cannot run.
+            refuse_other_readings(&picked, &dir.join(&label), resume)?;
             run_variant(picked, dir, &label, resume, exec).map(|(c, r)| (c, Some(r)))
         };
         // A variant that cannot run (e.g. no field in the scene's FDP band under another box
@@ -190,7 +208,7 @@ pub fn spent(dir: &Path, now: f64, resume: bool) -> Result<f64> {
 
 /// `usar ablate`.
 pub fn ablate(args: &AblateArgs) -> Result<()> {
-    let file = ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices())?;
+    let file = ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices()?)?;
     let path = ablate_file(&file, &args.out, args.scale, args.resume, args.exec)?;
     println!("wrote {}", path.display());
     Ok(())

@@ -8,18 +8,16 @@ use std::sync::Arc;
 use usar::campaign::{Campaign, RunKey};
 use usar::error::{Error, Result};
 use usar::field::FieldMap;
-use usar::picture::{self, Animation, FrameFormat, Overlays};
+use usar::picture::{self, FrameFormat, FrameWriter, Overlays};
 use usar::scenario::ScenarioFile;
 use usar::{RunConfig, Sim};
 
 use super::sim::SimSetup;
 
-/// Frames beyond which an animation is refused (as they are drawn, so a run that stops
-/// early is never refused): 2000 frames of 600×600 pixels are 2.9 GB of RGBA, and larger
-/// frames allow fewer (`MAX_PIXELS`).
-const MAX_FRAMES: u64 = 2000;
-/// Pixels of all frames together, held until they are encoded: 2.9 GB of RGBA.
-const MAX_PIXELS: u64 = MAX_FRAMES * 600 * 600;
+/// Frames beyond which an animation is refused, counted before any is drawn (the run is
+/// stepped once undrawn: it is seeded, so it is the run drawn after). Memory holds one frame
+/// whatever the count; this bounds the file (a 600×600 GIF frame of a field is some kB).
+const MAX_FRAMES: u64 = 20_000;
 /// Pixels a frame may have (a side of about 1400).
 const MAX_FRAME_PIXELS: u64 = 2_000_000;
 
@@ -88,10 +86,29 @@ pub fn animate(args: &AnimateArgs) -> Result<()> {
         };
         return Err(Error::input(format!("{chosen} gives frames of {pixels} pixels; at most {MAX_FRAME_PIXELS}")));
     }
-    let max_frames = (MAX_PIXELS / pixels).min(MAX_FRAMES);
+    let drawn = |sim: &Sim| sim.steps().is_multiple_of(args.every) || sim.stopped().is_some();
+    // The frames' count first, from the run stepped undrawn (an APNG names it up front).
+    let frames = match args.still {
+        Some(_) => 1,
+        None => {
+            let mut sim = Sim::new(map.clone(), config.clone(), seed)?;
+            let mut frames = 1u64;
+            while sim.stopped().is_none() {
+                sim.step();
+                frames += drawn(&sim) as u64;
+                if frames > MAX_FRAMES {
+                    return Err(Error::input(format!(
+                        "more than {MAX_FRAMES} frames: a larger --every or a lower --max-steps (the run is at step {})",
+                        sim.steps()
+                    )));
+                }
+            }
+            frames
+        }
+    };
     let mut sim = Sim::new(map.clone(), config, seed)?;
-    let mut animation = Animation { frames: Vec::new(), delay_ms: args.delay_ms };
     let draw = |sim: &mut Sim| picture::paint(sim.world_mut(), &map, &overlays, scale);
+    let size = (map.width() * scale, map.height() * scale);
     if let Some(step) = args.still {
         while sim.steps() < step && sim.stopped().is_none() {
             sim.step();
@@ -99,29 +116,23 @@ pub fn animate(args: &AnimateArgs) -> Result<()> {
         if sim.steps() < step {
             return Err(Error::input(format!("--still {step}: the run stopped at step {}", sim.steps())));
         }
-        animation.frames.push(draw(&mut sim));
-    } else {
-        animation.frames.push(draw(&mut sim));
+    }
+    let mut out = FrameWriter::create(&args.out, frames as u32, size, args.delay_ms)?;
+    out.push(&draw(&mut sim))?;
+    if args.still.is_none() {
         while sim.stopped().is_none() {
             sim.step();
-            if sim.steps().is_multiple_of(args.every) || sim.stopped().is_some() {
-                if animation.frames.len() as u64 >= max_frames {
-                    return Err(Error::input(format!(
-                        "more than {max_frames} frames of {pixels} pixels: a larger --every, a lower --max-steps or --scale (the run is at step {})",
-                        sim.steps()
-                    )));
-                }
-                animation.frames.push(draw(&mut sim));
-                if !args.quiet && animation.frames.len().is_multiple_of(100) {
-                    crate::note!("animate: {} frames, step {}", animation.frames.len(), sim.steps());
+            if drawn(&sim) {
+                out.push(&draw(&mut sim))?;
+                if !args.quiet && out.written().is_multiple_of(100) {
+                    crate::note!("animate: {} of {frames} frames, step {}", out.written(), sim.steps());
                 }
             }
         }
     }
-    animation.write(&args.out)?;
+    out.finish()?;
     if !args.quiet {
-        let (w, h) = animation.frames[0].dimensions();
-        crate::note!("wrote {} ({} frames of {w}×{h}, {} steps)", args.out.display(), animation.frames.len(), sim.steps());
+        crate::note!("wrote {} ({frames} frames of {}×{}, {} steps)", args.out.display(), size.0, size.1, sim.steps());
     }
     Ok(())
 }
@@ -137,7 +148,7 @@ fn run_to_draw(args: &AnimateArgs) -> Result<(Arc<FieldMap>, RunConfig, u64)> {
 }
 
 fn scenario_run(path: &Path, args: &AnimateArgs) -> Result<(Arc<FieldMap>, RunConfig, u64)> {
-    let file = ScenarioFile::load(path)?.picking(&args.setup.readings.choices())?;
+    let file = ScenarioFile::load(path)?.picking(&args.setup.readings.choices()?)?;
     let s = &file.scenario;
     let out_of = |what: &str, i: usize, n: usize| Error::input(format!("--scene-{what} {i}: {} has {n} (from 0)", path.display()));
     if args.scene_team >= s.teams.len() {

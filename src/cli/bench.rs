@@ -21,10 +21,11 @@ pub struct BenchArgs {
     /// The strategy of every agent (the peers have brw and ant).
     #[arg(long = "model", alias = "algorithm", default_value = "brw", value_parser = crate::parse_algorithm)]
     pub algorithm: Algorithm,
-    #[arg(long, default_value_t = 10)]
+    /// Agents of the team (1 to 1024).
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=usar::limits::MAX_AGENTS as i64))]
     pub agents: u32,
-    /// Runs, with seeds seed, seed+1, ...
-    #[arg(long, default_value_t = 1)]
+    /// Runs, with seeds seed, seed+1, ... (1 to 100 000: each keeps its figures).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=100_000))]
     pub runs: u64,
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -56,7 +57,7 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
     let build = t.elapsed().as_secs_f64();
     let runs: Vec<Timed> = (0..args.runs)
         .map(|r| {
-            let seed = args.seed + r;
+            let seed = args.seed.wrapping_add(r);
             let t = Instant::now();
             sim.reset(seed);
             let reset = t.elapsed().as_secs_f64();

@@ -39,7 +39,7 @@ pub struct RunArgs {
 /// How a campaign command runs and writes.
 #[derive(clap::Args, Debug, Clone, Copy)]
 pub struct Execution {
-    /// Worker threads (default: all cores).
+    /// Worker threads (default: all cores; at most 256).
     #[arg(long)]
     pub threads: Option<usize>,
     /// Overwrite results already in DIR.
@@ -88,22 +88,25 @@ pub struct EstimateArgs {
 
 /// Refuses to write into a directory that already holds results, unless forced; forced, the
 /// old outputs are removed before anything new is written (call it with the lock held).
-fn check_out_dir(out: &Path, force: bool) -> Result<()> {
-    refuse_results(out, force)?;
+fn check_out_dir(out: &Path, force: bool, resumable: bool) -> Result<()> {
+    refuse_results(out, force, resumable)?;
     if force {
         clear_outputs(out)?;
     }
     Ok(())
 }
 
-fn refuse_results(out: &Path, force: bool) -> Result<()> {
+/// Refuses a directory that already holds results unless `force`; the hint names `--resume`
+/// only for a command that has it (`resumable`).
+fn refuse_results(out: &Path, force: bool, resumable: bool) -> Result<()> {
     if out.exists() && !out.is_dir() {
         return Err(Error::input(format!("{}: exists and is not a directory", out.display())));
     }
+    let resume = if resumable { "--resume to go on, " } else { "" };
     for held in ["runs.csv", JOURNAL] {
         if out.join(held).exists() && !force {
             return Err(Error::input(format!(
-                "{}: already holds results ({held}); use --resume to go on, --force to overwrite, or another --out",
+                "{}: already holds results ({held}); use {resume}--force to overwrite, or another --out",
                 out.display()
             )));
         }
@@ -112,10 +115,12 @@ fn refuse_results(out: &Path, force: bool) -> Result<()> {
 }
 
 pub(super) fn thread_count(threads: Option<usize>) -> Result<usize> {
-    let threads = threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let cores = || std::thread::available_parallelism().map_or(1, |n| n.get()).min(usar::limits::MAX_THREADS as usize);
+    let threads = threads.unwrap_or_else(cores);
     if threads == 0 {
         return Err(Error::input("--threads must be at least 1"));
     }
+    usar::limits::at_most("--threads", threads as u64, usar::limits::MAX_THREADS)?;
     Ok(threads)
 }
 
@@ -128,7 +133,7 @@ fn execute(campaign: &Campaign, exec: Execution, plan: &RunPlan) -> Result<Resul
 
 /// Runs (or resumes) a campaign into `args.out` and writes its outputs.
 fn run_into(args: &RunArgs) -> Result<(Campaign, Results)> {
-    let file = ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices())?;
+    let file = ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices()?)?;
     run_file(file, args)
 }
 
@@ -144,7 +149,7 @@ pub(super) fn run_file(file: ScenarioFile, args: &RunArgs) -> Result<(Campaign, 
         campaign.check_entries(&args.out.join(JOURNAL), Some(shard), &earlier)?;
         (journal, earlier)
     } else {
-        check_out_dir(&args.out, args.exec.force)?;
+        check_out_dir(&args.out, args.exec.force, true)?;
         (Journal::create(&args.out, &header)?, Vec::new())
     };
     let done: HashSet<RunKey> = earlier
@@ -183,6 +188,34 @@ struct Thesis {
     name: String,
     /// Scene files, relative to the list's folder.
     scenes: Vec<PathBuf>,
+}
+
+impl Thesis {
+    /// A list `thesis` can run: at least one scene, and no two sharing a file stem (each scene
+    /// writes into `OUT/<stem>/`).
+    fn check(&self, path: &Path) -> Result<()> {
+        if self.scenes.is_empty() {
+            return Err(Error::input(format!("{}: scenes: at least one scene is needed", path.display())));
+        }
+        let mut stems = std::collections::HashMap::new();
+        for scene in &self.scenes {
+            let stem = Self::stem(scene);
+            if let Some(first) = stems.insert(stem.clone(), scene) {
+                return Err(Error::input(format!(
+                    "{}: scenes {} and {} would both write into {stem}/: rename one",
+                    path.display(),
+                    first.display(),
+                    scene.display()
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// The directory a scene's results go into, under `--out`.
+    fn stem(scene: &Path) -> String {
+        scene.file_stem().map_or("scene".into(), |s| s.to_string_lossy().into_owned())
+    }
 }
 
 /// Options of `usar thesis`.
@@ -250,6 +283,7 @@ pub fn validate(path: &Path) -> Result<()> {
         println!("ok: {}", validate_scenario(path)?.0);
         return Ok(());
     };
+    list.check(path)?;
     let base = path.parent().unwrap_or(Path::new("."));
     let mut runs = 0;
     for scene in &list.scenes {
@@ -281,6 +315,7 @@ pub fn thesis(args: &ThesisArgs) -> Result<()> {
     let bytes = usar::error::read_input(&args.list)?;
     let text = std::str::from_utf8(&bytes).map_err(|e| Error::input(format!("{}: not UTF-8 text: {e}", args.list.display())))?;
     let list: Thesis = ron::from_str(text).map_err(|e| Error::input(format!("{}: {e}", args.list.display())))?;
+    list.check(&args.list)?;
     let base = args.list.parent().unwrap_or(Path::new("."));
     let mut index = format!("# {}
 
@@ -292,13 +327,13 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
     let mut verdicts = Vec::new();
     let mut ablations = Vec::new();
     let mut unablated = Vec::new();
-    let _ = writeln!(index, "{}\n", readings_summary(&args.readings.choices()));
+    let _ = writeln!(index, "{}\n", readings_summary(&args.readings.choices()?));
     let _ = writeln!(index, "| scene | runs | wall time (s) | ablation (s) | report |\n| --- | --- | --- | --- | --- |");
     let started = std::time::Instant::now();
     let mut total = 0.0;
     for scene in &list.scenes {
         let path = base.join(scene);
-        let stem = path.file_stem().map_or("scene".into(), |s| s.to_string_lossy().into_owned());
+        let stem = Thesis::stem(&path);
         let out = args.out.join(&stem);
         if !args.exec.quiet {
             crate::note!("{stem}: running");
@@ -321,14 +356,14 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
         };
         let (campaign, results) = if done_before {
             let _lock = DirLock::acquire(&out)?;
-            let (c, mut r, shards) = load_runs(std::slice::from_ref(&out), Some(&path), &args.readings.choices())?;
+            let (c, mut r, shards) = load_runs(std::slice::from_ref(&out), Some(&path), &args.readings.choices()?)?;
             (r.wall_seconds, r.threads) = recorded().unwrap_or((f64::NAN, 0));
             write_results(&c, &r, &out, &shards)?;
             (c, r)
         } else {
             // Each scene runs under the picks that act in it.
             let mut file = ScenarioFile::load(&path)?;
-            file.pick(&args.readings.choices());
+            file.pick(&args.readings.choices()?);
             run_file(file, &run)?
         };
         let _lock = DirLock::acquire(&out)?;
@@ -397,7 +432,17 @@ const NOT_ABLATED: &str = "Not ablated at this code:";
 /// changed since, and runs present twice.
 fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>, report_picks: &Choices) -> Result<(Campaign, Results, Vec<Shard>)> {
     let mut parts = Vec::new();
+    let mut seen = Vec::new();
     for dir in dirs {
+        let real = dir.canonicalize().unwrap_or_else(|_| dir.clone());
+        if let Some(first) = seen.iter().find(|(r, _)| *r == real).map(|(_, d): &(PathBuf, &PathBuf)| *d) {
+            return Err(Error::input(format!(
+                "{}: named twice (also as {}): each directory's runs are read once",
+                dir.display(),
+                first.display()
+            )));
+        }
+        seen.push((real, dir));
         let journal = dir.join(JOURNAL);
         if !journal.exists() {
             return Err(Error::input(format!("{}: no campaign journal ({JOURNAL}) in it", dir.display())));
@@ -421,17 +466,16 @@ fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>, report_picks: &Choices) 
     let mut file = ScenarioFile::load(&path)?;
     if file.hash != first.scenario_hash {
         return Err(Error::input(format!(
-            "{}: hash {} differs from the runs' {}: the scenario changed since they ran (--scenario gives its old copy)",
+            "{}: hash {} differs from the runs' {}: the scenario changed since they ran{}",
             path.display(),
             file.hash,
-            first.scenario_hash
+            first.scenario_hash,
+            if scenario.is_none() { " (--scenario gives its old copy)" } else { "" }
         )));
     }
     // The runs' readings, where --reading picked others than the file's when they ran.
-    if let Some(recorded) = &first.readings {
-        let picks = Choices::reaching(&file.scenario.spec, recorded).map_err(|e| e.context(parts[0].0.join(JOURNAL).display()))?;
-        file.pick(&picks);
-    }
+    let picks = Choices::reaching(&file.scenario.spec, &first.readings).map_err(|e| e.context(parts[0].0.join(JOURNAL).display()))?;
+    file.pick(&picks);
     file.pick(report_picks);
     let campaign = Campaign::prepare(file)?;
     for (dir, h, entries) in &parts {
@@ -455,7 +499,7 @@ fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>, report_picks: &Choices) 
 
 /// `usar merge`: the shards' journals joined into the outputs one unsharded run gives.
 pub fn merge(args: &MergeArgs) -> Result<()> {
-    refuse_results(&args.out, args.force)?;
+    refuse_results(&args.out, args.force, false)?;
     let _locks = DirLock::acquire_all(args.dirs.iter().map(PathBuf::as_path).chain([args.out.as_path()]))?;
     let (campaign, results, shards) = load_runs(&args.dirs, args.scenario.as_deref(), &Choices::default())?;
     let missing = campaign.run_count().saturating_sub(results.runs.len() + results.failed.len());
@@ -467,7 +511,7 @@ pub fn merge(args: &MergeArgs) -> Result<()> {
             listed.join(", ")
         )));
     }
-    check_out_dir(&args.out, args.force)?;
+    check_out_dir(&args.out, args.force, false)?;
     let journal = Journal::create(&args.out, &campaign.header(Shard::WHOLE))?;
     for r in &results.runs {
         journal.append(&Entry::Run(Box::new(r.clone())))?;
@@ -497,7 +541,7 @@ pub struct ReportArgs {
 /// `usar report`: report.md and plots/ in the campaign's directory.
 pub fn report(args: &ReportArgs) -> Result<()> {
     let _lock = DirLock::acquire(&args.dir)?;
-    let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref(), &args.readings.choices())?;
+    let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref(), &args.readings.choices()?)?;
     let path = usar::report::write_report(&campaign, &results, &args.dir)?;
     println!("wrote {} ({} runs)", path.display(), results.runs.len());
     Ok(())
@@ -511,8 +555,8 @@ pub struct FitArgs {
     /// The team to fit (its label, e.g. brw-3; default: the first BRW team).
     #[arg(long)]
     pub team: Option<String>,
-    /// Ridge penalty on w1 (0: least squares, eq 4.15).
-    #[arg(long, default_value_t = 0.0)]
+    /// Ridge penalty on w1 (0: least squares, eq 4.15; finite, at least 0).
+    #[arg(long, default_value_t = 0.0, value_parser = crate::parse_non_negative)]
     pub lambda: f64,
     /// The scenario file, if not at the path the runs recorded (its hash must match).
     #[arg(long)]
@@ -528,7 +572,7 @@ pub struct FitArgs {
 pub fn fit_benchmark(args: &FitArgs) -> Result<()> {
     use usar::metrics::benchmark;
     let _lock = DirLock::acquire(&args.dir)?;
-    let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref(), &args.readings.choices())?;
+    let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref(), &args.readings.choices()?)?;
     let fit = benchmark_fit(&campaign, &results, args.team.as_deref(), args.lambda)?;
     let text = serde_json::to_string_pretty(&fit).map_err(|e| Error::internal(format!("JSON: {e}")))? + "\n";
     write_atomically(&args.dir.join("benchmark.json"), text.as_bytes())?;
@@ -556,12 +600,12 @@ pub fn fit_benchmark(args: &FitArgs) -> Result<()> {
 /// `usar estimate-params`.
 pub fn estimate(args: &EstimateArgs) -> Result<()> {
     if let Some(out) = &args.out {
-        refuse_results(out, args.exec.force)?;
+        refuse_results(out, args.exec.force, false)?;
     }
-    let campaign = Campaign::prepare(ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices())?)?;
+    let campaign = Campaign::prepare(ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices()?)?)?;
     let _lock = args.out.as_deref().map(DirLock::acquire).transpose()?;
     if let Some(out) = &args.out {
-        check_out_dir(out, args.exec.force)?;
+        check_out_dir(out, args.exec.force, false)?;
     }
     let done = HashSet::new();
     let journal = args.out.as_ref().map(|out| Journal::create(out, &campaign.header(Shard::WHOLE))).transpose()?;

@@ -15,8 +15,14 @@ pub struct ReadingArgs {
 }
 
 impl ReadingArgs {
-    pub fn choices(&self) -> Choices {
-        Choices(self.readings.clone())
+    /// The picks, in order; one reading picked twice with two values is refused, not read as
+    /// the last.
+    pub fn choices(&self) -> Result<Choices> {
+        let picks = Choices(self.readings.clone());
+        if let Some((a, b)) = picks.conflict() {
+            return Err(usar::error::Error::input(format!("--reading {a} and --reading {b}: one reading, two values")));
+        }
+        Ok(picks)
     }
 }
 

@@ -86,15 +86,6 @@ impl SimSetup {
         if self.field.is_some() && (self.victims.is_some() || self.generators.is_some()) {
             return Err(Error::input("--victims and --generators shape a generated field (--size); a field file brings its own"));
         }
-        let map = match (&self.field, self.size) {
-            (Some(path), _) => files::load(path)?,
-            (None, Some((w, h))) => {
-                let (victims, generators) = (self.victims.unwrap_or(1), self.generators.unwrap_or(1));
-                let params = GeneratorParams { victims, generators, ..GeneratorParams::new(w, h) };
-                generate(&params, derive_seed(self.seed, &[stream::FIELD]))?.field
-            }
-            (None, None) => return Err(Error::input("a field is needed: --field FILE or --size WxH")),
-        };
         let mut spec = RunSpec { stop: self.stop, max_steps: self.max_steps, battery: self.battery, trace_every, ..RunSpec::default() };
         let m = &self.memory;
         spec.odometry = m.odometry.map(|every| Odometry::Periodic { every });
@@ -102,13 +93,24 @@ impl SimSetup {
         spec.kidnap = m.kidnap.map(|step| Kidnap { step, agent: 0, records: 10, draw: None });
         spec.memory = if m.shared_memory { MemoryMode::Shared } else { MemoryMode::Own };
         spec.params.neighbourhood = m.neighbourhood;
-        self.readings.choices().check(command)?;
-        self.readings.choices().apply(command, &mut spec);
+        self.readings.choices()?.check(command)?;
+        self.readings.choices()?.apply(command, &mut spec);
         spec.validate()?;
         let team = Team { algorithm: self.algorithm, agents: self.agents, name: None };
         usar::limits::at_most("--agents", self.agents as u64, usar::limits::MAX_AGENTS)?;
-        usar::limits::product("--agents x cells:", &[self.agents as u64, map.kinds().len() as u64], usar::limits::MAX_AGENT_CELLS)?;
         let config = spec.run_config(&team);
+        // The team's memories against a generated field's size before generating it.
+        let map = match (&self.field, self.size) {
+            (Some(path), _) => files::load(path)?,
+            (None, Some((w, h))) => {
+                config.check_memory(w as u64 * h as u64)?;
+                let (victims, generators) = (self.victims.unwrap_or(1), self.generators.unwrap_or(1));
+                let params = GeneratorParams { victims, generators, ..GeneratorParams::new(w, h) };
+                generate(&params, derive_seed(self.seed, &[stream::FIELD]))?.field
+            }
+            (None, None) => return Err(Error::input("a field is needed: --field FILE or --size WxH")),
+        };
+        config.check_memory(map.cell_count() as u64)?;
         Ok(Setup { map: Arc::new(map), spec, team, config })
     }
 }

@@ -57,17 +57,18 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<FieldMap> {
         FieldFormat::Stage => return Err(Error::input(format!("{}: Stage worlds are written, not read", path.display()))),
         format => {
             let bytes = read_input(path)?;
-            let field = decode(&bytes, format).map_err(|e| e.in_file(path))?;
             if *options == ImportOptions::default() {
-                return Ok(field);
+                return decode(&bytes, format).map_err(|e| e.in_file(path));
             }
-            Raster {
-                width: field.width(),
-                height: field.height(),
-                kinds: field.kinds().to_vec(),
-                resolution: None,
-                entrance: Some(field.entrance()),
+            // Read within the map limit, not a field's: the crop and resampling come after.
+            let (width, height, kinds) = match format {
+                FieldFormat::Png => png_terrain(&bytes),
+                FieldFormat::MovingAi => moving_ai_terrain(&bytes),
+                _ => decode(&bytes, format).map(|f| (f.width(), f.height(), f.kinds().to_vec())),
             }
+            .map_err(|e| e.in_file(path))?;
+            let entrance = Some(nearest_free_to_origin(width, &kinds).map_err(|e| e.in_file(path))?);
+            Raster { width, height, kinds, resolution: None, entrance }
         }
     };
     raster.into_field(options).map_err(|e| e.context(path.display()))
@@ -275,6 +276,13 @@ pub(super) fn decode_image(bytes: &[u8], format: Option<image::ImageFormat>) -> 
 }
 
 fn from_png(bytes: &[u8]) -> Result<FieldMap> {
+    let (w, h, kinds) = png_terrain(bytes)?;
+    from_terrain(w, h, kinds)
+}
+
+/// A PNG's cells (red victim, light free, dark rubble), rows north first in the image, within
+/// the map limit.
+fn png_terrain(bytes: &[u8]) -> Result<(u32, u32, Vec<CellKind>)> {
     let img = decode_image(bytes, Some(image::ImageFormat::Png)).map_err(|e| Error::input(format!("not a readable PNG: {e}")))?.to_rgb8();
     let (w, h) = img.dimensions();
     let mut kinds = vec![CellKind::Obstacle; w as usize * h as usize];
@@ -289,7 +297,7 @@ fn from_png(bytes: &[u8]) -> Result<FieldMap> {
             CellKind::Obstacle
         };
     }
-    from_terrain(w, h, kinds)
+    Ok((w, h, kinds))
 }
 
 fn to_moving_ai(field: &FieldMap) -> String {
@@ -303,6 +311,13 @@ fn to_moving_ai(field: &FieldMap) -> String {
 
 /// MovingAI grid maps: `.` `G` `S` passable, `@` `O` `T` `W` blocked, and usar's `V` victim.
 fn from_moving_ai(bytes: &[u8]) -> Result<FieldMap> {
+    let (width, height, kinds) = moving_ai_terrain(bytes)?;
+    limits::cells(width as u64, height as u64, limits::MAX_FIELD_CELLS).map_err(|e| e.context("3:1"))?;
+    from_terrain(width, height, kinds)
+}
+
+/// A MovingAI map's cells, within the map limit.
+fn moving_ai_terrain(bytes: &[u8]) -> Result<(u32, u32, Vec<CellKind>)> {
     let text = std::str::from_utf8(bytes).map_err(|e| Error::input(format!("not UTF-8 text: {e}")))?;
     let mut lines = text.lines().enumerate();
     let mut header = |key: &str| -> Result<String> {
@@ -320,7 +335,7 @@ fn from_moving_ai(bytes: &[u8]) -> Result<FieldMap> {
     let height = number(header("height")?, "height", 2)?;
     let width = number(header("width")?, "width", 3)?;
     header("map")?;
-    limits::cells(width as u64, height as u64, limits::MAX_FIELD_CELLS).map_err(|e| e.context("3:1"))?;
+    limits::cells(width as u64, height as u64, limits::MAX_MAP_CELLS).map_err(|e| e.context("3:1"))?;
     let mut kinds = vec![CellKind::Obstacle; width as usize * height as usize];
     let mut rows = 0usize;
     for (n, line) in lines {
@@ -350,5 +365,5 @@ fn from_moving_ai(bytes: &[u8]) -> Result<FieldMap> {
     if width == 0 || height == 0 {
         return Err(Error::input(format!("field size {width}x{height}: both sides must be at least 1")));
     }
-    from_terrain(width, height, kinds)
+    Ok((width, height, kinds))
 }

@@ -73,6 +73,9 @@ impl Raster {
             None => self,
         };
         let resolution = raster.resolution.or(options.resolution);
+        if let Some(r) = resolution.filter(|r| !(r.is_finite() && *r > 0.0)) {
+            return Err(Error::input(format!("map resolution {r} m must be a positive number")));
+        }
         let raster = match resolution {
             Some(r) if (r - options.cell_size).abs() > 1e-9 * options.cell_size => raster.resample(r, options.cell_size)?,
             _ => raster,

@@ -133,6 +133,7 @@ fn parse_yaml(text: &str) -> Result<MapYaml> {
         victims: Vec::new(),
     };
     let (mut has_image, mut has_resolution) = (false, false);
+    let mut seen = std::collections::HashMap::new();
     for (n, line) in text.lines().enumerate() {
         let line = line.split('#').next().unwrap_or("").trim();
         if line.is_empty() {
@@ -140,6 +141,10 @@ fn parse_yaml(text: &str) -> Result<MapYaml> {
         }
         let at = |msg: String| Error::input(format!("{}:1: {msg}", n + 1));
         let (key, value) = line.split_once(':').ok_or_else(|| at(format!("expected 'key: value', found '{line}'")))?;
+        // A key given twice is refused, not read as its last line (YAML forbids it too).
+        if let Some(first) = seen.insert(key.trim().to_string(), n + 1) {
+            return Err(at(format!("{} is given twice (first on line {first})", key.trim())));
+        }
         let value = value.trim().trim_matches(|c| c == '"' || c == '\'');
         let number = |v: &str| v.trim().parse::<f64>().map_err(|_| at(format!("{key}: '{v}' is not a number")));
         match key.trim() {

@@ -417,14 +417,17 @@ mod tests {
         let scenes = std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes")).unwrap();
         let mut opened = 0;
         for path in scenes.map(|e| e.unwrap().path()) {
-            // thesis.ron is a list of scenes, not a scenario.
-            let Ok(file) = ScenarioFile::load(&path) else { continue };
+            // thesis.ron is a list of scenes, not a scenario; every other file must load.
+            if path.file_name().is_some_and(|n| n == "thesis.ron") {
+                continue;
+            }
+            let file = ScenarioFile::load(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
             let settings = Settings::from_scenario(&file);
             assert_eq!(settings.to_scenario().spec, file.scenario.spec, "{}", path.display());
             assert_eq!(settings.config(), file.scenario.run_config(&file.scenario.teams[0]), "{}", path.display());
             opened += 1;
         }
-        assert!(opened >= 20, "{opened} scenes");
+        assert_eq!(opened, 22 + 1 + 2, "the experiments, the quickstart and the app's two scenes");
     }
 
     /// BRW on a generated 20×20 field, stopped only by the step budget.

@@ -50,6 +50,11 @@ pub struct RunMetrics {
     pub coverage_trace: Vec<(u64, usize)>,
     /// Σ d_i so far.
     pub agent_steps: u64,
+    /// How many `trace_every` intervals apart samples are now: 1, doubled each time the
+    /// traces reach [`crate::limits::MAX_TRACE_BYTES`].
+    trace_stride: u64,
+    /// The traces' length as JSON in the journal (the coverage trace and every agent's).
+    trace_bytes: usize,
     slot_new: usize,
     slot_start_agent_steps: u64,
 }
@@ -85,9 +90,16 @@ fn record_arrivals(
     let now = clock.step;
     let mut agent_steps = 0u64;
     let frame = (field.map().width(), field.map().height());
-    let trace = rules.trace_every.is_some_and(|every| now.is_multiple_of(every as u64)).then_some(now);
+    let stride = metrics.trace_stride.max(1);
+    let every = rules.trace_every.map(|every| every as u64 * stride);
+    let trace = every.is_some_and(|every| now.is_multiple_of(every)).then_some(now);
     for (agent, pose, believed, state, arrived, taken, mut perf) in &mut agents {
         perf.track(&e, frame, believed.0, arrived.0, taken.0, state.is_done(), trace);
+        if let Some(&(step, u, r)) = perf.trace.last()
+            && Some(step) == trace
+        {
+            metrics.trace_bytes += performance_sample_bytes(step, agent.id, u, r);
+        }
         agent_steps += taken.0 as u64;
         if !arrived.0 {
             continue;
@@ -129,11 +141,35 @@ fn record_arrivals(
         metrics.slot_new = 0;
         metrics.slot_start_agent_steps = agent_steps;
     }
-    if let Some(every) = rules.trace_every
-        && now.is_multiple_of(every as u64)
+    if let Some(every) = every
+        && now.is_multiple_of(every)
     {
         metrics.coverage_trace.push((now, covered));
+        metrics.trace_bytes += json_bytes(&(now, covered)) + 1;
+        // At the cap, every other sample goes and sampling halves: a long run's traces stay
+        // within what a journal line holds. Runs that stay under it are untouched.
+        if metrics.trace_bytes > crate::limits::MAX_TRACE_BYTES {
+            let coarser = every * 2;
+            metrics.trace_stride = stride * 2;
+            metrics.coverage_trace.retain(|&(step, _)| step.is_multiple_of(coarser));
+            let mut bytes: usize = metrics.coverage_trace.iter().map(|s| json_bytes(s) + 1).sum();
+            for (agent, .., mut perf) in &mut agents {
+                perf.trace.retain(|&(step, ..)| step.is_multiple_of(coarser));
+                bytes += perf.trace.iter().map(|&(step, u, r)| performance_sample_bytes(step, agent.id, u, r)).sum::<usize>();
+            }
+            metrics.trace_bytes = bytes;
+        }
     }
+}
+
+/// A value's length as JSON, as the journal writes it.
+fn json_bytes(value: &impl serde::Serialize) -> usize {
+    serde_json::to_string(value).map_or(0, |s| s.len())
+}
+
+/// One `performance_trace` entry's length in the journal, its comma included.
+fn performance_sample_bytes(step: u64, agent: u16, u: f32, r: f32) -> usize {
+    json_bytes(&(step, agent, u, r)) + 1
 }
 
 /// Ends the run when its stop rule holds, when the whole team is done (nothing can change

@@ -212,6 +212,34 @@ impl RunOutcome {
         self.kidnap.and_then(|(_, after)| after).map(|s| s as f64)
     }
 
+    /// Why this outcome cannot be a run's on a field of `reachable` reachable cells and
+    /// `victims` victims (a journal edited or of another field): counts beyond what the field
+    /// holds, steps beyond the run's, a coverage that is not its cells' share.
+    pub fn impossible(&self, reachable: usize, victims: usize) -> Option<String> {
+        let steps = self.steps;
+        let found = self.victim_discovery_steps.iter().flatten().copied();
+        let why = if self.reachable_cells != reachable {
+            format!("{} reachable cells, where its field has {reachable}", self.reachable_cells)
+        } else if self.covered_cells > reachable {
+            format!("{} covered cells of {reachable} reachable", self.covered_cells)
+        } else if self.victim_discovery_steps.len() != victims {
+            format!("discoveries of {} victims, where its field has {victims}", self.victim_discovery_steps.len())
+        } else if self.first_discovery_step != found.clone().min() {
+            format!("a first discovery at {:?} that is not its earliest victim's", self.first_discovery_step)
+        } else if let Some(late) = found.chain(self.coverage_steps.iter().flatten().copied()).find(|&s| s > steps) {
+            format!("an event at step {late} of a run of {steps} steps")
+        } else if let Some(d) = self.agent_steps.iter().find(|&&d| d as u64 > steps) {
+            format!("an agent in the field for {d} steps of a run of {steps}")
+        } else if reachable > 0 && (self.coverage - self.covered_cells as f64 / reachable as f64).abs() > 1e-9 {
+            format!("coverage {} where {} of {reachable} cells were covered", self.coverage, self.covered_cells)
+        } else if self.mother_map.is_some_and(|(right, known)| right > known) {
+            format!("a mother's map with more cells right than decided ({:?})", self.mother_map)
+        } else {
+            return None;
+        };
+        Some(format!("records {why}: not an outcome a run can have"))
+    }
+
     /// The share of EDAEA's information episodes that reached new ground (§5.4.2).
     pub fn frontier_reach_share(&self) -> Option<f64> {
         self.frontier_reach.and_then(|(episodes, reached)| (episodes > 0).then(|| reached as f64 / episodes as f64))

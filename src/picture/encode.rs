@@ -1,13 +1,17 @@
-//! Frames to a file: an animated GIF (the `gif` crate: a frame of at most 256 colours keeps
-//! them exactly, which a drawn field always has unless the visit heat map is on) or an
-//! animated PNG (APNG, the `png` crate: lossless always), or one frame as a still PNG.
+//! Frames to a file as they are drawn: an animated GIF (the `gif` crate: a frame of at most
+//! 256 colours keeps them exactly, which a drawn field always has unless the visit heat map
+//! is on) or an animated PNG (APNG, the `png` crate: lossless always), or one frame as a still
+//! PNG. Each frame is encoded into a temporary file beside the output the moment it is drawn,
+//! so memory holds one frame whatever the run's length; the file appears whole at the end, by
+//! a rename, or not at all.
 
-use std::io::Write;
-use std::path::Path;
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
 
 use image::RgbaImage;
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, create_temporary};
 
 /// The file a run's frames go to, by its extension.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -27,56 +31,109 @@ impl FrameFormat {
     }
 }
 
-/// The frames of a run, all the same size, and how long each is shown.
-#[derive(Debug, Default)]
-pub struct Animation {
-    pub frames: Vec<RgbaImage>,
-    /// Milliseconds per frame.
-    pub delay_ms: u16,
+enum Encoder {
+    Gif(gif::Encoder<BufWriter<File>>),
+    Png(png::Writer<BufWriter<File>>),
 }
 
-impl Animation {
-    /// Writes the animation to `path` (GIF or APNG by its extension), whole or not at all.
-    pub fn write(&self, path: &Path) -> Result<()> {
+/// An animation being written: `frames` frames of `width` × `height` pixels, each shown
+/// `delay_ms` milliseconds. The APNG format names its frame count before the first frame,
+/// so the count is given up front (`usar animate` counts them in a first, undrawn pass of the
+/// same seeded run).
+pub struct FrameWriter {
+    encoder: Option<Encoder>,
+    size: (u32, u32),
+    frames: u32,
+    written: u32,
+    delay_ms: u16,
+    tmp: PathBuf,
+    path: PathBuf,
+}
+
+impl FrameWriter {
+    pub fn create(path: &Path, frames: u32, (width, height): (u32, u32), delay_ms: u16) -> Result<Self> {
         let format = FrameFormat::of_path(path)?;
-        let first = self.frames.first().ok_or_else(|| Error::input("no frames to write"))?;
-        let (w, h) = first.dimensions();
-        if w > u16::MAX as u32 || h > u16::MAX as u32 {
-            return Err(Error::input(format!("frames of {w}×{h} pixels: at most 65535 a side (lower --scale)")));
+        if frames == 0 {
+            return Err(Error::input("no frames to write"));
         }
-        let mut bytes = Vec::new();
-        match format {
-            FrameFormat::Gif => self.gif(&mut bytes, w as u16, h as u16)?,
-            FrameFormat::Png => self.apng(&mut bytes, w, h)?,
+        if width > u16::MAX as u32 || height > u16::MAX as u32 {
+            return Err(Error::input(format!("frames of {width}×{height} pixels: at most 65535 a side (lower --scale)")));
         }
-        crate::error::write_atomically(path, &bytes)
+        let name = path.file_name().ok_or_else(|| Error::input(format!("{}: not a file path", path.display())))?;
+        let (tmp, file) = create_temporary(path, &name.to_string_lossy())?;
+        let mut writer = Self { encoder: None, size: (width, height), frames, written: 0, delay_ms, tmp, path: path.to_path_buf() };
+        let out = BufWriter::new(file);
+        writer.encoder = Some(match format {
+            FrameFormat::Gif => {
+                let mut encoder = gif::Encoder::new(out, width as u16, height as u16, &[]).map_err(encoding)?;
+                encoder.set_repeat(gif::Repeat::Infinite).map_err(encoding)?;
+                Encoder::Gif(encoder)
+            }
+            FrameFormat::Png => {
+                let mut encoder = png::Encoder::new(out, width, height);
+                encoder.set_color(png::ColorType::Rgba);
+                encoder.set_depth(png::BitDepth::Eight);
+                if frames > 1 {
+                    encoder.set_animated(frames, 0).map_err(encoding)?;
+                    encoder.set_frame_delay(delay_ms, 1000).map_err(encoding)?;
+                }
+                Encoder::Png(encoder.write_header().map_err(encoding)?)
+            }
+        });
+        Ok(writer)
     }
 
-    fn gif(&self, out: &mut dyn Write, w: u16, h: u16) -> Result<()> {
-        let mut encoder = gif::Encoder::new(out, w, h, &[]).map_err(encoding)?;
-        encoder.set_repeat(gif::Repeat::Infinite).map_err(encoding)?;
-        for img in &self.frames {
-            let mut pixels = img.as_raw().clone();
-            let mut frame = gif::Frame::from_rgba_speed(w, h, &mut pixels, 10);
-            frame.delay = self.delay_ms.div_ceil(10);
-            encoder.write_frame(&frame).map_err(encoding)?;
+    /// Encodes the next frame.
+    pub fn push(&mut self, img: &RgbaImage) -> Result<()> {
+        if img.dimensions() != self.size || self.written == self.frames {
+            return Err(Error::internal(format!("frame {} of {}x{} does not fit the animation", self.written, img.width(), img.height())));
         }
+        let (w, h) = self.size;
+        match self.encoder.as_mut().expect("open until finished") {
+            Encoder::Gif(encoder) => {
+                let mut pixels = img.as_raw().clone();
+                let mut frame = gif::Frame::from_rgba_speed(w as u16, h as u16, &mut pixels, 10);
+                frame.delay = self.delay_ms.div_ceil(10);
+                encoder.write_frame(&frame).map_err(|e| failed(&self.path, e))?;
+            }
+            Encoder::Png(writer) => writer.write_image_data(img.as_raw()).map_err(|e| failed(&self.path, e))?,
+        }
+        self.written += 1;
         Ok(())
     }
 
-    fn apng(&self, out: &mut dyn Write, w: u32, h: u32) -> Result<()> {
-        let mut encoder = png::Encoder::new(out, w, h);
-        encoder.set_color(png::ColorType::Rgba);
-        encoder.set_depth(png::BitDepth::Eight);
-        if self.frames.len() > 1 {
-            encoder.set_animated(self.frames.len() as u32, 0).map_err(encoding)?;
-            encoder.set_frame_delay(self.delay_ms, 1000).map_err(encoding)?;
+    /// Frames written so far.
+    pub fn written(&self) -> u32 {
+        self.written
+    }
+
+    /// Ends the file and puts it in place; every frame announced must have been written.
+    pub fn finish(mut self) -> Result<()> {
+        if self.written != self.frames {
+            return Err(Error::internal(format!("{} of {} frames written", self.written, self.frames)));
         }
-        let mut writer = encoder.write_header().map_err(encoding)?;
-        for img in &self.frames {
-            writer.write_image_data(img.as_raw()).map_err(encoding)?;
+        match self.encoder.take().expect("open until finished") {
+            Encoder::Gif(encoder) => {
+                let out = encoder.into_inner().map_err(|e| failed(&self.path, e))?;
+                out.into_inner().map_err(|e| failed(&self.path, e.into_error()))?;
+            }
+            // finish writes the last chunk and flushes the buffer into the file.
+            Encoder::Png(writer) => writer.finish().map_err(|e| failed(&self.path, e))?,
         }
-        writer.finish().map_err(encoding)
+        std::fs::rename(&self.tmp, &self.path).map_err(|e| failed(&self.path, e))
+    }
+}
+
+fn failed(path: &Path, e: impl std::fmt::Display) -> Error {
+    Error::internal(format!("{}: cannot write: {e}", path.display()))
+}
+
+impl Drop for FrameWriter {
+    /// An animation not finished (an error, a refusal) leaves no temporary file behind.
+    fn drop(&mut self) {
+        // After a rename the temporary name is gone and this removes nothing.
+        self.encoder = None;
+        let _ = std::fs::remove_file(&self.tmp);
     }
 }
 

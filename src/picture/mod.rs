@@ -6,7 +6,7 @@
 mod encode;
 pub mod palette;
 
-pub use encode::{Animation, FrameFormat};
+pub use encode::{FrameFormat, FrameWriter};
 
 use std::str::FromStr;
 

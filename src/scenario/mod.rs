@@ -419,6 +419,7 @@ impl Scenario {
         if self.teams.is_empty() {
             return Err(Error::input("teams: at least one team is needed"));
         }
+        limits::at_most("teams:", self.teams.len() as u64, limits::MAX_TEAMS)?;
         if self.runs == 0 {
             return Err(Error::input("runs: must be at least 1"));
         }
@@ -465,9 +466,9 @@ impl Scenario {
         Ok(())
     }
 
-    /// A team on a field of `cells` cells: every agent may keep a memory of it.
+    /// A team on a field of `cells` cells: each memory it keeps may grow to the whole field.
     pub fn check_team(&self, team: &Team, cells: u64) -> Result<()> {
-        limits::product("agents x cells:", &[team.agents as u64, cells], limits::MAX_AGENT_CELLS).map(|_| ())
+        self.run_config(team).check_memory(cells)
     }
 
     /// The configuration of every run of `team`.

@@ -211,6 +211,11 @@ impl Algorithm {
 }
 
 impl Algorithm {
+    /// The eleven strategies of the dissertation, whatever else is registered.
+    pub fn builtins() -> Vec<Algorithm> {
+        (0..BUILTINS.len() as u16).map(Algorithm).collect()
+    }
+
     /// Every registered strategy, the built-ins first.
     pub fn all() -> Vec<Algorithm> {
         let n = REGISTRY.read().expect("the registry is never poisoned").len();

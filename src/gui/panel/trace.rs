@@ -1,6 +1,6 @@
 //! `usar gui --trace`: the status bar and the place of every named control, printed on stdout
 //! as they change, one line each, so a script driving the window with synthetic input (the
-//! test `tests/gui_driven.rs` with `xdotool`) knows where to click and sees what each click
+//! test `tests/it/gui_driven.rs` with `xdotool`) knows where to click and sees what each click
 //! did — in the words the status bar shows a user.
 
 use std::collections::BTreeMap;

@@ -161,6 +161,14 @@ impl Choices {
         self.0.is_empty()
     }
 
+    /// Two picks of one reading with different values, if any.
+    pub fn conflict(&self) -> Option<(&Choice, &Choice)> {
+        self.0
+            .iter()
+            .enumerate()
+            .find_map(|(i, a)| self.0[i + 1..].iter().find(|b| b.reading.name == a.reading.name && b.value != a.value).map(|b| (a, b)))
+    }
+
     /// Refuses a pick of a reading that does not act in the scene `scene`.
     pub fn check(&self, scene: &str) -> Result<()> {
         match self.0.iter().find(|c| !c.reading.acts_in(scene)) {
@@ -216,7 +224,11 @@ impl<'de> Deserialize<'de> for Choices {
             fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> std::result::Result<Choices, A::Error> {
                 let mut picks = Vec::new();
                 while let Some((name, value)) = map.next_entry::<String, String>()? {
-                    picks.push(Choice::new(&name, &value).map_err(serde::de::Error::custom)?);
+                    let choice = Choice::new(&name, &value).map_err(serde::de::Error::custom)?;
+                    if picks.iter().any(|c: &Choice| c.reading.name == choice.reading.name) {
+                        return Err(serde::de::Error::custom(format!("readings: {name} is given twice")));
+                    }
+                    picks.push(choice);
                 }
                 Ok(Choices(picks))
             }

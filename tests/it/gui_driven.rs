@@ -4,16 +4,13 @@
 //! --trace` prints it, with where each control is drawn) and what the screen shows (`xwd`).
 #![cfg(feature = "gui")]
 
-#[path = "support/x11.rs"]
-mod x11;
-
 use std::io::{BufRead, BufReader};
 use std::process::{Child, Stdio};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
+use crate::support::x11::{Display, count};
 use usar::picture::palette::{EXPLORED, OBSTACLE, led_colour};
-use x11::{Display, count};
 
 /// The app on `display`, its `--trace` lines gathered as they come.
 struct App {

@@ -8,7 +8,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::io::Cursor;
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use proptest::prelude::*;
 use usar::campaign::{Campaign, Journal, Progress, RunPlan, Shard, read_lines};
@@ -63,13 +63,24 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static ALLOCATOR: Counting = Counting;
 
-/// Runs one case: no panic (proptest reports one), under 256 MB more than before, under 1 s.
+/// CPU time this thread has used: what a case costs whatever else the machine runs (wall
+/// time, on two cores busy with the other tests, measured them too).
+fn thread_cpu() -> Duration {
+    let mut t = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: clock_gettime writes the timespec it is given and nothing else.
+    let ok = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) } == 0;
+    assert!(ok, "the thread's CPU clock");
+    Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
+}
+
+/// Runs one case: no panic (proptest reports one), under 256 MB more than before, under 1 s
+/// of this thread's CPU time.
 fn bounded(what: &str, case: impl FnOnce()) {
     let start = LIVE.with(Cell::get);
     PEAK.with(|p| p.set(start));
-    let began = Instant::now();
+    let began = thread_cpu();
     case();
-    let (peak, took) = (PEAK.with(Cell::get) - start, began.elapsed());
+    let (peak, took) = (PEAK.with(Cell::get) - start, thread_cpu() - began);
     assert!(peak <= 256 << 20, "{what}: {peak} bytes at the peak");
     assert!(took <= Duration::from_secs(1), "{what}: {took:?}");
 }

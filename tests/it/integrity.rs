@@ -73,7 +73,14 @@ fn two_runs_on_one_directory_at_once_one_is_refused_and_the_other_matches_a_lone
         .spawn()
         .unwrap();
     wait_for("the first run's lock", || std::fs::read_to_string(out.join(".usar.lock")).is_ok_and(|t| !t.is_empty()));
+    // The first run is stopped while the second tries, so it cannot have ended first: no race.
+    let signal = |sig| {
+        // SAFETY: kill sends a signal to the child this test started; no memory is involved.
+        assert_eq!(unsafe { libc::kill(first.id() as i32, sig) }, 0);
+    };
+    signal(libc::SIGSTOP);
     let second = usar(&["run", &scenario, "--out", &s(&out), "--resume", "-q"]);
+    signal(libc::SIGCONT);
     let status = first.wait().unwrap();
     let mut stderr = String::new();
     first.stderr.take().unwrap().read_to_string(&mut stderr).unwrap();

@@ -151,8 +151,9 @@ fn without_error_each_reading_covers_what_it_can() {
     use BmMarking::{Connectivity, TwoWalls};
     assert_eq!(coverage(Algorithm::BrickMortar, MemoryWalk, Connectivity), (12, 12));
     let (complete, stopped) = coverage(Algorithm::BrickMortar, Tags, Connectivity);
+    eprintln!("tags: complete {complete}, stopped {stopped} of 12");
     assert_eq!(complete, 12);
-    assert!(stopped >= 3, "{stopped}");
+    assert!((3..12).contains(&stopped), "stopped on {stopped} of 12 (6 here): sometimes, not always");
     let (two, stopped) = coverage(Algorithm::BrickMortar, MemoryWalk, TwoWalls);
     assert!(two <= 6 && stopped == 12, "two walls completed {two} of 12");
     assert_eq!(coverage(Algorithm::HybridBrickMortar, MemoryWalk, TwoWalls), (12, 12));
@@ -161,7 +162,7 @@ fn without_error_each_reading_covers_what_it_can() {
 
 /// Reduced-scale measurement of §5.3 (completion under the 6.6 % error, 33×33, one agent)
 /// and Fig 5.4 (mean discovery steps, 30×30, three agents) under every combination of the
-/// readings: `cargo test --test brick_mortar measure -- --ignored --nocapture` (docs/results.md, §5.3).
+/// readings: `cargo test --test it brick_mortar::measure -- --ignored --nocapture` (docs/results.md, §5.3).
 #[test]
 #[ignore]
 fn measure() {

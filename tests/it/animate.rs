@@ -193,7 +193,7 @@ fn bad_animation_options_are_refused_with_one_line() {
 }
 
 /// The topological map overlay, once the mother has made one to send an agent in again
-/// (§6.2.5): every skeleton cell off the critical lines and routes shows the skeleton's dot,
+/// (§6.2.5): every skeleton cell off the critical lines shows the skeleton's dot,
 /// and the regions are tinted apart.
 #[test]
 fn the_mothers_topological_map_is_drawn_once_she_has_one() {
@@ -213,11 +213,8 @@ fn the_mothers_topological_map_is_drawn_once_she_has_one() {
     let drawn = paint(sim.world_mut(), &map, &"topology".parse().unwrap(), SCALE);
     let on_lines: Vec<Pos> = topology.graph.edge_weights().flat_map(|d| d.line.clone()).collect();
     let dots = topology.skeleton.iter().filter(|p| !on_lines.contains(p)).filter(|&&p| pixel(&drawn, centre(&map, p)) == SKELETON).count();
-    assert!(
-        dots * 2 > topology.skeleton.len() - on_lines.len().min(topology.skeleton.len()),
-        "{dots} of {} skeleton dots",
-        topology.skeleton.len()
-    );
+    let off = topology.skeleton.iter().filter(|p| !on_lines.contains(p)).count();
+    assert_eq!(dots, off, "every skeleton cell off the critical lines shows its dot ({} cells in all)", topology.skeleton.len());
     let tinted = (0..map.cell_count())
         .map(|i| map.pos(i))
         .filter(|&p| topology.region_of(p).is_some() && pixel(&drawn, corner(&map, p)) != pixel(&plain, corner(&map, p)))

@@ -1,7 +1,7 @@
 //! A strategy written outside the crate (examples/nearest_unvisited/) registers itself and
 //! runs in a campaign beside a built-in one, with every output and the report.
 
-#[path = "../examples/nearest_unvisited/main.rs"]
+#[path = "../../examples/nearest_unvisited/main.rs"]
 mod example;
 
 use usar::strategy::Algorithm;
@@ -14,7 +14,8 @@ fn a_strategy_from_outside_the_crate_runs_in_a_campaign_beside_frontier() {
     let custom: Algorithm = "nearest-unvisited".parse().expect("registered under its command-line name");
     assert_eq!(campaign.file.scenario.teams[0].algorithm, custom);
     assert_eq!(format!("{custom:?}"), "NearestUnvisited");
-    assert!(custom.uses_memory() && !Algorithm::all().is_empty());
+    assert!(custom.uses_memory());
+    assert!(Algorithm::all().contains(&custom) && !Algorithm::builtins().contains(&custom), "listed beside the eleven built-ins");
 
     // Every run of both teams, and the new one sweeps every reachable cell of every field.
     assert_eq!(results.runs.len(), campaign.run_count());

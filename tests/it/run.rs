@@ -24,7 +24,8 @@ fn corridor() -> Arc<FieldMap> {
 #[test]
 fn the_step_schedule_has_no_ambiguous_systems() {
     let mut app = App::empty();
-    app.add_plugins(usar::SimPlugin::default());
+    // The built-ins, whatever another test of this binary has registered.
+    app.add_plugins(usar::SimPlugin { algorithms: Some(Algorithm::builtins()), ..Default::default() });
     let strict = ScheduleBuildSettings { ambiguity_detection: LogLevel::Error, ..default() };
     for label in [SimStep.intern(), SimReset.intern()] {
         app.edit_schedule(label, |s| {
@@ -184,7 +185,7 @@ proptest! {
     fn agents_never_collide_or_enter_rubble(
         field_seed in 0u64..10_000,
         run_seed in any::<u64>(),
-        team in prop::collection::vec(prop::sample::select(Algorithm::all()), 1..12),
+        team in prop::collection::vec(prop::sample::select(Algorithm::builtins()), 1..12),
         errors in 0usize..4,
         shared in any::<bool>(),
     ) {

@@ -63,10 +63,17 @@ fn three_shards_merged_give_the_unsharded_runs_byte_for_byte() {
     for file in ["runs.csv", "summary.csv", "comparisons.csv", "correlations.csv", "pmf.csv", "fields.csv"] {
         assert!(read(whole.join(file)) == read(merged.join(file)), "{file} differs");
     }
-    // A shard missing, or given twice, is refused with a one-line error.
+    // A shard missing, or given twice (its directory named twice, or a copy of it), is
+    // refused with a one-line error.
     let twice = usar(&["merge", &parts[0], &parts[0], &parts[1], &parts[2], "--out", dir.join("m2").to_str().unwrap()]);
     assert_eq!(twice.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&twice.stderr).contains("more than one"));
+    assert!(String::from_utf8_lossy(&twice.stderr).contains("named twice"));
+    let copy = dir.join("copy");
+    std::fs::create_dir_all(&copy).unwrap();
+    std::fs::copy(Path::new(&parts[0]).join("runs.jsonl"), copy.join("runs.jsonl")).unwrap();
+    let again = usar(&["merge", &parts[0], copy.to_str().unwrap(), &parts[1], &parts[2], "--out", dir.join("m2").to_str().unwrap()]);
+    assert_eq!(again.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&again.stderr).contains("more than one"), "{}", String::from_utf8_lossy(&again.stderr));
     let short = usar(&["merge", &parts[0], &parts[1], "--out", dir.join("m3").to_str().unwrap()]);
     assert_eq!(short.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&short.stderr).contains("in none of the directories"));

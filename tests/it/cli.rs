@@ -223,6 +223,35 @@ fn no_arguments_without_a_display_runs_the_quickstart_headless() {
     assert!(stdout.contains("brw-3"));
 }
 
+/// A `DISPLAY` that is empty or names no X server, or a Wayland socket alone (this build
+/// draws through X11), is no display: `usar gui` says so in one line (exit 2) and bare
+/// `usar` runs the quickstart headless, where winit used to panic (exit 101).
+#[cfg(feature = "gui")]
+#[test]
+fn a_display_that_answers_nowhere_is_no_display() {
+    let quickstart = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/quickstart.ron");
+    for (display, wayland) in [(Some(""), None), (Some(":987"), None), (Some("unix:986.0"), None), (None, Some("wayland-nowhere"))] {
+        let with = |args: &[&str]| {
+            let mut c = Command::new(env!("CARGO_BIN_EXE_usar"));
+            c.args(args).env_remove("DISPLAY").env_remove("WAYLAND_DISPLAY");
+            if let Some(d) = display {
+                c.env("DISPLAY", d);
+            }
+            if let Some(w) = wayland {
+                c.env("WAYLAND_DISPLAY", w);
+            }
+            c.output().unwrap()
+        };
+        let gui = with(&["gui", quickstart.to_str().unwrap()]);
+        let stderr = String::from_utf8_lossy(&gui.stderr);
+        assert_eq!(gui.status.code(), Some(2), "DISPLAY={display:?} WAYLAND_DISPLAY={wayland:?}: {stderr}");
+        assert!(stderr.starts_with("error: no display") && stderr.lines().count() == 1, "{stderr}");
+        let bare = with(&[]);
+        assert!(bare.status.success(), "bare usar, DISPLAY={display:?}: {}", String::from_utf8_lossy(&bare.stderr));
+        assert!(String::from_utf8_lossy(&bare.stdout).contains("scenario quickstart"));
+    }
+}
+
 #[test]
 fn every_scene_validates_and_the_documented_example_parses() {
     let scenes = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
@@ -235,7 +264,8 @@ fn every_scene_validates_and_the_documented_example_parses() {
             count += 1;
         }
     }
-    assert!(count >= 9, "{count} scenes");
+    // 22 experiments, thesis.ron, the quickstart and the app's two.
+    assert_eq!(count, 22 + 1 + 1 + 2, "every .ron of scenes/ validated");
     // The thesis list names every experiment scene (all but the quickstart and the app's).
     let thesis = std::fs::read_to_string(scenes.join("thesis.ron")).unwrap();
     for entry in std::fs::read_dir(&scenes).unwrap() {

@@ -137,10 +137,9 @@ fn pose_error(algorithm: Algorithm, seed: u64, p: f64, steps: u64) -> f64 {
 /// filter under `edaea-observation=window-against-memory` keeps its believed pose near the
 /// true one (under the text's O = 1 its pose is dead reckoning's). Over 24 fields, after 100 and 400
 /// steps: the dead-reckoning agents' mean error grows; EDAEA's stays below half of theirs at
-/// step 100 and below theirs at 400, and in at least half the runs EDAEA ends exactly where
-/// it believes it is. (Since EDAEA confirms its visits by its belief, it walks back over ground it stood
-/// on unsure, and its mean error at step 400 rose from 0.88 to 1.58 cells — 0.5 of DAEA's
-/// 3.17, 0.66 of Frontier's 2.38 — and its exact runs fell from 19 to 12 of 24.)
+/// step 100 and below theirs at 400, at most 1.5 cells on average, and in more than half the
+/// runs EDAEA ends exactly where it believes it is (here: 0.54 and 0.79 cells against DAEA's
+/// 1.88 and 2.29, ANT's 1.92 and 2.79, Frontier's 2.12 and 4.58; exact in 17 of 24).
 #[test]
 fn edaea_keeps_its_pose_where_dead_reckoning_drifts() {
     let errors = |algorithm, steps| -> Vec<f64> { (0..24).map(|seed| pose_error(algorithm, seed, 0.1, steps)).collect() };
@@ -152,15 +151,16 @@ fn edaea_keeps_its_pose_where_dead_reckoning_drifts() {
         assert!(mean(&edaea.1) < late, "EDAEA {} against {reckoner} {late}", mean(&edaea.1));
         assert!(edaea.0 < 0.5 * early, "EDAEA {} against {reckoner} {early} at step 100", edaea.0);
     }
-    assert!(mean(&edaea.1) <= 2.0, "EDAEA mean error {}", mean(&edaea.1));
+    assert!(mean(&edaea.1) <= 1.5, "EDAEA mean error {}", mean(&edaea.1));
     let exact = edaea.1.iter().filter(|&&e| e == 0.0).count();
     eprintln!("EDAEA exact at step 400 in {exact} of {} runs", edaea.1.len());
-    assert!(exact * 2 >= edaea.1.len(), "EDAEA exact in {exact} of {} runs", edaea.1.len());
+    assert!(exact * 2 > edaea.1.len(), "EDAEA exact in {exact} of {} runs", edaea.1.len());
 }
 
-/// With the same slip and the former filter, EDAEA completes the coverage of the field (every reachable cell stood
-/// on) in many more runs than plain Frontier and DAEA, whose drifted memories end them early
-/// or keep them wandering.
+/// With the same slip and the former filter, EDAEA completes the coverage of the field (every
+/// reachable cell stood on) in most runs, at least three times as many as plain Frontier and
+/// DAEA, whose drifted memories end them early or keep them wandering (here 18 of 24 against
+/// 2 and 4).
 #[test]
 fn edaea_completes_coverage_where_frontier_and_daea_stall() {
     let completed = |algorithm| {
@@ -175,9 +175,9 @@ fn edaea_completes_coverage_where_frontier_and_daea_stall() {
     for stalls in [Algorithm::Frontier, Algorithm::Daea] {
         let other = completed(stalls);
         eprintln!("coverage completed under slip 0.1: EDAEA {edaea} of 24, {stalls} {other}");
-        assert!(edaea >= 2 * other.max(1), "EDAEA {edaea} of 24, {stalls} {other}");
+        assert!(edaea >= 3 * other.max(1), "EDAEA {edaea} of 24, {stalls} {other}");
     }
-    assert!(edaea >= 8, "EDAEA completed {edaea} of 24");
+    assert!(edaea * 2 > 24, "EDAEA completed {edaea} of 24");
 }
 
 /// "EDAEA finishes what it believes" (issue 19): one EDAEA agent under slip 0.15 on 32
@@ -188,8 +188,9 @@ fn edaea_completes_coverage_where_frontier_and_daea_stall() {
 /// holds under the former frontier goal and sequence end; under the text's (issue 21: a
 /// random frontier goal, sequences to fixed end points) two runs of the 32 end done just
 /// short of full coverage (one at 99.6 %) — a known defect, pinned here so that it cannot
-/// grow unseen. These are the former filter's runs (`filtering`): under O = 1 a slipping
-/// agent books every arrival where dead reckoning names it, and its end follows its memory.
+/// grow unseen. More than half the runs reach full coverage (19 and 20 of 32 here). These are
+/// the former filter's runs (`filtering`): under O = 1 a slipping agent books every arrival
+/// where dead reckoning names it, and its end follows its memory.
 #[test]
 fn a_slipping_edaea_agent_is_done_early_only_in_the_pinned_runs() {
     use usar::strategy::{EdaeaSequenceEnd, FrontierGoal};
@@ -205,6 +206,6 @@ fn a_slipping_edaea_agent_is_done_early_only_in_the_pinned_runs() {
         }
         eprintln!("slip 0.15: full coverage in {covered} of 32 runs, {early} done early, the rest still exploring at 5000 steps");
         assert!(early <= early_allowed, "{early} of 32 done before standing on every cell");
-        assert!(covered >= 16, "full coverage in {covered} of 32");
+        assert!(covered * 2 > 32, "full coverage in {covered} of 32");
     }
 }

@@ -20,7 +20,7 @@ fn field(size: u32, generators: u32, seed: u64) -> Arc<FieldMap> {
 
 /// usar's former Hybrid B&M fallback (ANT only once B&M is done), which the tests that use it
 /// were written for; B&M's marking and loop walk are the defaults (SPEC §6), and
-/// `tests/brick_mortar.rs` tests the others.
+/// `tests/it/brick_mortar.rs` tests the others.
 fn hybrid_when_done() -> StrategyParams {
     StrategyParams { hybrid_fallback: HybridFallback::WhenDone, ..Default::default() }
 }
@@ -156,15 +156,15 @@ proptest! {
     }
 }
 
-/// Teams of three cover every reachable cell, with own or shared memories, and nearly
-/// always all make it home. (Agents of separate memories, each wanting the cells the other
-/// stands on, can jam a corridor: that congestion is real, and is what TeSLiSMA's chains are
-/// for, §7.1.)
+/// Teams of three cover every reachable cell, with own or shared memories, and all make it
+/// home but on one field: TREE's team of own memories on field 0, pinned here. (Agents of
+/// separate memories, each wanting the cells the other stands on, can jam a corridor: that
+/// congestion is real, and is what TeSLiSMA's chains are for, §7.1.)
 #[test]
 fn teams_of_every_memory_strategy_cover_fields_and_go_home() {
+    let mut jammed = Vec::new();
     for algorithm in [Algorithm::Tree, Algorithm::BrickMortar, Algorithm::HybridBrickMortar, Algorithm::Eant] {
         for memory in [MemoryMode::Own, MemoryMode::Shared] {
-            let mut home = 0;
             for f in 0..6 {
                 let mut c = RunConfig { params: hybrid_when_done(), ..config(algorithm, 3, StopRule::TeamDone, 100_000) };
                 c.memory = memory;
@@ -173,11 +173,13 @@ fn teams_of_every_memory_strategy_cover_fields_and_go_home() {
                 let mut sim = Sim::new(field(33, 2, 500 + f), c, f).unwrap();
                 let o = sim.run();
                 assert_eq!(o.covered_cells, o.reachable_cells, "{algorithm} {memory:?} field {f}");
-                home += states(&mut sim).iter().all(|s| *s == AgentState::Docked) as u32;
+                if !states(&mut sim).iter().all(|s| *s == AgentState::Docked) {
+                    jammed.push(format!("{algorithm} {memory:?} field {f}"));
+                }
             }
-            assert!(home >= 5, "{algorithm} {memory:?}: all home on {home} of 6 fields");
         }
     }
+    assert_eq!(jammed, ["tree Own field 0"], "teams not all home");
 }
 
 /// Without errors a memory records exactly the arrivals of the agents using it: one shared
@@ -217,7 +219,8 @@ fn completion(algorithm: Algorithm, stop: StopRule, errors: ErrorModels, fields:
 }
 
 /// §5.3: with the 6.6 % odometry error B&M completes only 17 of 100 fields, its wrongly laid
-/// walls shutting off part of the field; Hybrid B&M and ANT still cover everything.
+/// walls shutting off part of the field (at most half here: 8 of 30); Hybrid B&M and ANT
+/// still cover every field.
 #[test]
 fn periodic_odometry_error_defeats_brick_and_mortar_but_not_hybrid_or_ant() {
     let error = ErrorModels { odometry: Some(Odometry::Periodic { every: 15 }), ..Default::default() };
@@ -229,8 +232,8 @@ fn periodic_odometry_error_defeats_brick_and_mortar_but_not_hybrid_or_ant() {
     assert!(bm * 2 <= fields, "B&M with error completed {bm} of {fields}");
     let (hybrid, _) = completion(Algorithm::HybridBrickMortar, StopRule::TeamDone, error, fields);
     let (ant, _) = completion(Algorithm::Ant, StopRule::Coverage(1.0), error, fields);
-    assert!(hybrid * 10 >= fields * 9, "Hybrid B&M completed {hybrid} of {fields}");
-    assert!(ant * 10 >= fields * 9, "ANT completed {ant} of {fields}");
+    eprintln!("under the 6.6 % error: B&M completed {bm}, Hybrid B&M {hybrid}, ANT {ant} of {fields}");
+    assert_eq!((hybrid, ant), (fields, fields), "Hybrid B&M and ANT completed {hybrid} and {ant} of {fields}");
 }
 
 /// A lone Hybrid B&M without error is never trapped, so it runs exactly as B&M.

@@ -4,27 +4,29 @@
 #![cfg(feature = "gui")]
 
 use std::path::Path;
-use std::process::Command;
 
-/// Runs `usar gui ARGS --screenshot PATH` under Xvfb (1280×800): its stdout and the picture.
+use crate::support::x11::Display;
+
+/// Runs `usar gui ARGS --screenshot PATH` on an Xvfb display of its own (1280×800): its stdout
+/// and the picture.
 fn screenshot(args: &[&str], path: &Path) -> (String, image::RgbImage) {
-    let out = Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1280x800x24"])
-        .arg(env!("CARGO_BIN_EXE_usar"))
+    let display = Display::start();
+    let out = display
+        .command(env!("CARGO_BIN_EXE_usar"))
         .arg("gui")
         .args(args)
         .arg("--screenshot")
         .arg(path)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
-        .expect("xvfb-run is installed (scripts/test installs it: Debian packages xvfb, mesa-vulkan-drivers)");
+        .expect("usar runs");
     assert!(out.status.success(), "the app failed under Xvfb ({args:?}):\n{}", String::from_utf8_lossy(&out.stderr));
     (String::from_utf8_lossy(&out.stdout).into_owned(), image::open(path).expect("a screenshot").to_rgb8())
 }
 
-/// Pixels of `img` within `x0..x1` equal to `rgb` (within a small tolerance).
+/// Pixels of `img` within columns `x0..x1` equal to `rgb` (within a small tolerance).
 fn count(img: &image::RgbImage, x0: u32, x1: u32, rgb: [u8; 3]) -> usize {
-    img.enumerate_pixels().filter(|(x, _, p)| *x >= x0 && *x < x1 && p.0.iter().zip(rgb).all(|(&a, b)| a.abs_diff(b) <= 6)).count()
+    crate::support::x11::count(img, (x0, x1), (0, img.height()), rgb)
 }
 
 #[test]
@@ -64,7 +66,7 @@ fn the_app_draws_the_field_an_agent_and_the_side_panel() {
 /// animation: its chain on the wall, Fillers in their frames), each overlay's colour is in
 /// the field only with the overlays on — the chain's magenta links and the Head's dark-red
 /// ring, the Fillers' teal frame borders, the mother's dimmed undecided cells. (This run has
-/// no Pebble and no topological map yet at step 240: `tests/animate.rs` checks those, and
+/// no Pebble and no topological map yet at step 240: `tests/it/animate.rs` checks those, and
 /// every overlay at its exact pixels, through the same drawing.)
 #[test]
 fn each_overlay_shows_in_the_window_only_when_it_is_on() {
