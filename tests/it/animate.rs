@@ -4,9 +4,10 @@
 //! writes decode to the frames asked for, in which the agents move.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 use std::sync::Arc;
 
+use crate::support::usar;
 use usar::agent::Pose;
 use usar::field::{CellKind, Field, FieldMap, GeneratorParams, Pos, generate};
 use usar::picture::palette::{self, CHAIN_LINK, FILLER_FRAME, HEAD_RING};
@@ -16,10 +17,6 @@ use usar::strategy::teslisma::{FillerState, Role, Teslisma};
 use usar::{RunConfig, Sim, StopRule};
 
 const SCALE: u32 = 5;
-
-fn usar(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_usar")).args(args).output().expect("usar runs")
-}
 
 fn tmp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("usar-animate-{}-{name}", std::process::id()));

@@ -1,26 +1,10 @@
 //! Campaigns beyond one process (issue 6): shards merged give exactly the unsharded rows, and
 //! a campaign killed with SIGKILL and resumed loses and duplicates nothing.
 
+use crate::support::{ok, scratch, usar};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-
-fn usar(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_usar")).args(args).output().expect("usar runs")
-}
-
-fn ok(args: &[&str]) {
-    let out = usar(args);
-    assert!(out.status.success(), "usar {args:?}: {}", String::from_utf8_lossy(&out.stderr));
-}
-
-/// A scratch directory under the target directory, empty.
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
 
 /// A campaign of BRW and ANT teams on small fields, `runs` runs per field.
 fn scenario(dir: &Path, runs: u32) -> String {

@@ -1,12 +1,9 @@
 //! The command line as users and other tools meet it (SPEC §10): outputs, determinism across
 //! thread counts, and bad input (one `error:` line, exit 2, nothing half-written).
 
+use crate::support::usar;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-
-fn usar(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_usar")).args(args).output().expect("usar runs")
-}
 
 fn tmp(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("usar-cli-{}-{name}", std::process::id()));

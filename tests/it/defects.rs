@@ -374,3 +374,73 @@ fn every_command_that_writes_a_campaign_directory_takes_its_lock() {
     assert_eq!(before, after);
     drop((held, thesis_lock));
 }
+
+/// docs/reliability.md's journal checks in `fit-benchmark` and `thesis`, merge refusing
+/// another scenario, and a ROS map's image caught by its hash: promises that had no test.
+#[test]
+fn every_reader_checks_the_journal_and_the_inputs_it_ran_on() {
+    let dir = scratch("defects-journal-readers");
+    let (scenario, out) = ran(&dir);
+    // A run twice in the journal: fit-benchmark refuses it as report and merge do.
+    let journal = out.join("runs.jsonl");
+    let good = std::fs::read_to_string(&journal).unwrap();
+    let second = good.lines().nth(1).unwrap().to_string();
+    std::fs::write(&journal, format!("{good}{second}\n")).unwrap();
+    bad(&usar(&["fit-benchmark", &s(&out)]), "twice");
+    std::fs::write(&journal, &good).unwrap();
+    // thesis --resume over a scene whose journal was edited.
+    let list = dir.join("list.ron");
+    std::fs::write(&list, "Thesis(name: \"t\", scenes: [\"c.ron\"])").unwrap();
+    let thesis = dir.join("thesis");
+    ok(&["thesis", &s(&list), "--out", &s(&thesis), "--quiet"]);
+    let scene_journal = thesis.join("c/runs.jsonl");
+    let text = std::fs::read_to_string(&scene_journal).unwrap();
+    std::fs::write(&scene_journal, format!("{text}{}\n", text.lines().nth(1).unwrap())).unwrap();
+    bad(&usar(&["thesis", &s(&list), "--out", &s(&thesis), "--resume", "--quiet"]), "twice");
+    // Shards of two scenarios do not merge.
+    let other_dir = dir.join("other");
+    std::fs::create_dir_all(&other_dir).unwrap();
+    std::fs::write(other_dir.join("c.ron"), std::fs::read_to_string(&scenario).unwrap().replace("seed: 5", "seed: 6")).unwrap();
+    ok(&["run", &s(&other_dir.join("c.ron")), "--out", &s(&other_dir.join("out")), "--quiet"]);
+    bad(&usar(&["merge", &s(&out), &s(&other_dir.join("out")), "--out", &s(&dir.join("m"))]), "scenario hash");
+    // A ROS map whose image changed after the runs: caught by the image's hash.
+    let ros = dir.join("ros");
+    std::fs::create_dir_all(&ros).unwrap();
+    ok(&["generate", "--size", "20x20", "--out", &s(&ros.join("f.ron"))]);
+    ok(&["export", &s(&ros.join("f.ron")), "--format", "ros", "--out", &s(&ros.join("m.yaml"))]);
+    std::fs::write(
+        ros.join("c.ron"),
+        "Scenario(name: \"r\", seed: 1, fields: [File(\"m.yaml\")], runs: 2, teams: [Team(algorithm: Brw, agents: 1)], stop: FirstVictim)",
+    )
+    .unwrap();
+    ok(&["run", &s(&ros.join("c.ron")), "--out", &s(&ros.join("out")), "--quiet"]);
+    let image = std::fs::read_dir(&ros).unwrap().map(|e| e.unwrap().path()).find(|p| p.extension().is_some_and(|e| e == "pgm")).unwrap();
+    let mut bytes = std::fs::read(&image).unwrap();
+    *bytes.last_mut().unwrap() ^= 0xff;
+    std::fs::write(&image, bytes).unwrap();
+    bad(&usar(&["report", &s(&ros.join("out"))]), "changed");
+}
+
+/// The caps of docs/reliability.md's table that no test reached: victims of a field, the
+/// cells of all fields × goals, a map's cells before resampling, and a journal line.
+#[test]
+fn each_cap_refuses_what_passes_it() {
+    let dir = scratch("defects-caps");
+    let scene = |fields: &str, rest: &str| {
+        let path = dir.join("s.ron");
+        std::fs::write(&path, format!("Scenario(name: \"s\", fields: [{fields}], teams: [Team(algorithm: Brw, agents: 1)]{rest})"))
+            .unwrap();
+        s(&path)
+    };
+    bad(&usar(&["validate", &scene("Generate(size: (100, 100), victims: 65)", "")]), "victims");
+    bad(&usar(&["validate", &scene("Generate(size: (2048, 2048), count: 40)", ", goals: 2")]), "cells of fields x goals");
+    let map = dir.join("m.map");
+    std::fs::write(&map, "type octile\nheight 8192\nwidth 4097\nmap\n").unwrap();
+    bad(&usar(&["fd", &s(&map)]), "limit");
+    // A journal line longer than the readers' 16 MiB.
+    let (_, out) = ran(&dir);
+    let journal = out.join("runs.jsonl");
+    let header = std::fs::read_to_string(&journal).unwrap().lines().next().unwrap().to_string();
+    std::fs::write(&journal, format!("{header}\n{}\n", "x".repeat(usar::limits::MAX_JOURNAL_LINE + 1))).unwrap();
+    bad(&usar(&["report", &s(&out)]), "longer than");
+}

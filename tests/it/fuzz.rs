@@ -124,10 +124,7 @@ fn field() -> usar::field::FieldMap {
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("fuzz-{name}"));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    crate::support::scratch(&format!("fuzz-{name}"))
 }
 
 fn scenario_seeds() -> Vec<Vec<u8>> {

@@ -1,40 +1,18 @@
 //! Issue 18's hostile inputs, one test each: a tiny file or flag that claimed gigabytes, wrapped
 //! a number or panicked now gets one `error:` line and exit 2, at once (docs/reliability.md).
 
+use crate::support::{bad, bad_flag, usar};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn usar(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_usar")).args(args).output().expect("usar runs")
-}
+use std::process::Command;
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("hostile-{name}"));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    crate::support::scratch(&format!("hostile-{name}"))
 }
 
 fn write(dir: &Path, name: &str, bytes: impl AsRef<[u8]>) -> String {
     let path = dir.join(name);
     std::fs::write(&path, bytes).unwrap();
     path.display().to_string()
-}
-
-/// Exit 2 with an `error:` line mentioning `needle` first (clap adds a usage hint below).
-fn bad_flag(out: &Output, needle: &str) {
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "stderr: {stderr}");
-    assert!(stderr.starts_with("error: ") && stderr.lines().next().unwrap().contains(needle), "'{needle}' in: {stderr}");
-}
-
-/// Exit 2 with a single `error:` line mentioning `needle`.
-fn bad(out: &Output, needle: &str) {
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "stderr: {stderr}");
-    let lines: Vec<&str> = stderr.lines().collect();
-    assert_eq!(lines.len(), 1, "one line: {stderr}");
-    assert!(lines[0].starts_with("error: ") && lines[0].contains(needle), "'{needle}' in: {stderr}");
 }
 
 fn scenario(fields: &str, rest: &str) -> String {

@@ -1,38 +1,14 @@
 //! Campaign directories under concurrency, changed inputs, corrupted journals, `--force`, a
 //! full disk and closed streams (issue 18; docs/reliability.md).
 
+use crate::support::{bad, ok, s, usar};
 use std::io::Read;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-fn usar(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_usar")).args(args).output().expect("usar runs")
-}
-
-fn ok(args: &[&str]) -> Output {
-    let out = usar(args);
-    assert!(out.status.success(), "usar {args:?}: {}", String::from_utf8_lossy(&out.stderr));
-    out
-}
-
 fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("integrity-{name}"));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn s(p: &Path) -> String {
-    p.display().to_string()
-}
-
-/// Exit 2 with a single `error:` line mentioning `needle`.
-fn bad(out: &Output, needle: &str) {
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "stderr: {stderr}");
-    assert_eq!(stderr.lines().count(), 1, "one line: {stderr}");
-    assert!(stderr.starts_with("error: ") && stderr.contains(needle), "'{needle}' in: {stderr}");
+    crate::support::scratch(&format!("integrity-{name}"))
 }
 
 /// A campaign of `runs` BRW runs per field on generated fields, or on `field` if given.

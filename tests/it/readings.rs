@@ -3,23 +3,12 @@
 //! of two readings; `usar readings`, `--reading` and `usar ablate` from the command line.
 
 use std::collections::HashSet;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
+use crate::support::{scratch, usar};
 use usar::campaign::{Campaign, Progress, Results, RunPlan, Shard};
 use usar::scenario::ScenarioFile;
 use usar::scenario::readings::{Choice, Choices, READINGS, Stage};
-
-fn usar(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_usar")).args(args).output().expect("usar runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
 
 /// One small field, every strategy a reading touches, under the 6.6 % odometry error; named
 /// as §4.3.2's scene so that `estimate-stop` acts too (and as another where a reading acts
@@ -54,19 +43,66 @@ fn run(file: ScenarioFile) -> (Campaign, Results) {
     (campaign, results)
 }
 
+/// The teams of the small campaigns (by strategy) each value of a reading that acts on runs
+/// changes (`name=value`, or `name` for every value): their runs change, and every other
+/// team's stay as they were.
+fn acts_on(choice: &str) -> &'static [&'static str] {
+    const MEMORY: &[&str] = &["ant", "eant", "tree", "brick-mortar", "hybrid-brick-mortar", "frontier", "daea", "edaea", "teslisma"];
+    const EDAEA: &[&str] = &["edaea", "teslisma"];
+    const TESLISMA: &[&str] = &["teslisma"];
+    let name = choice.split('=').next().unwrap();
+    match (choice, name) {
+        (_, "odometry-effect") => MEMORY,
+        // The teams that find the victim before they cover every cell: the others' runs end
+        // the same way under either stop (at the step budget, or done).
+        (_, "estimate-stop") => &["ant", "tree", "brick-mortar", "hybrid-brick-mortar", "daea", "edaea"],
+        // Ants read each other's marks: only ANT's runs change.
+        ("team-memory=shared-ant-marks", _) => &["ant"],
+        // The Ch 7 teams share, Hybrid B&M keeps its own (§7.1's aside); EANT's runs stay as
+        // they were in this campaign.
+        ("team-memory=shared-except-hybrid", _) => &["ant", "tree", "brick-mortar", "frontier", "daea", "edaea"],
+        (_, "brw-turn" | "brw-segment-units") => &["brw"],
+        (_, "tree-random-step") => &["tree"],
+        (_, "eant-weights" | "eant-scatter") => &["eant"],
+        // DAEA's frontier mode (l.1317) is not reached within this campaign's budget.
+        (_, "frontier-goal") => &["frontier", "edaea", "teslisma"],
+        (_, "daea-second-mode") => &["daea"],
+        (_, "edaea-fallback" | "edaea-reward-gate" | "edaea-horizon" | "edaea-observation" | "edaea-sequence-end") => EDAEA,
+        (_, "filler-done") => &["edaea"],
+        (_, "bm-loop-detection" | "bm-marking") => &["brick-mortar", "hybrid-brick-mortar"],
+        (_, "hybrid-fallback") => &["hybrid-brick-mortar"],
+        (
+            _,
+            "technique1-agents" | "filler-frame-anchor" | "filler-subspaces" | "wall-follow-directions" | "redispatch" | "sealed-check",
+        ) => TESLISMA,
+        _ => panic!("{choice}: no teams listed for it here"),
+    }
+}
+
 #[test]
 fn every_value_of_every_reading_runs_is_recorded_and_changes_what_it_acts_on() {
     let base = ScenarioFile::parse(EVERY_STRATEGY.as_bytes(), Path::new("every.ron")).unwrap();
-    let (default_campaign, every_default) = run(base.clone());
-    let daea_defaults = run(ScenarioFile::parse(DAEA_TO_THE_END.as_bytes(), Path::new("daea.ron")).unwrap()).1;
-    let open_defaults = run(ScenarioFile::parse(EDAEA_IN_THE_OPEN.as_bytes(), Path::new("open.ron")).unwrap()).1;
-    let outcomes = |r: &Results| r.runs.iter().map(|r| format!("{:?}", r.outcome)).collect::<Vec<_>>();
-    let same = |a: &Results, b: &Results| outcomes(a) == outcomes(b);
+    let every = run(base.clone());
+    let daea = run(ScenarioFile::parse(DAEA_TO_THE_END.as_bytes(), Path::new("daea.ron")).unwrap());
+    let open = run(ScenarioFile::parse(EDAEA_IN_THE_OPEN.as_bytes(), Path::new("open.ron")).unwrap());
+    // Each team's outcomes, in run order, by the team's strategy.
+    let by_team = |(c, r): &(Campaign, Results)| -> Vec<(String, Vec<String>)> {
+        let teams = &c.file.scenario.teams;
+        let runs = |t: usize| r.runs.iter().filter(|x| x.key.team == t).map(|x| format!("{:?}", x.outcome)).collect();
+        teams.iter().enumerate().map(|(t, team)| (team.algorithm.to_string(), runs(t))).collect()
+    };
+    let report = |c: &Campaign, r: &Results, dir: &Path| {
+        let path = usar::report::write_report(c, r, dir).unwrap();
+        // The readings line names every reading's value: what else the report says is compared.
+        std::fs::read_to_string(path).unwrap().lines().filter(|l| !l.contains("q-ee-units=")).collect::<Vec<_>>().join("\n")
+    };
+    let scratch_dir = scratch("readings_every");
+    let mut wrong = Vec::new();
     for reading in READINGS {
         let (text, defaults) = match reading.name {
-            "daea-second-mode" => (DAEA_TO_THE_END, &daea_defaults),
-            "filler-done" => (EDAEA_IN_THE_OPEN, &open_defaults),
-            _ => (EVERY_STRATEGY, &every_default),
+            "daea-second-mode" => (DAEA_TO_THE_END, &daea),
+            "filler-done" => (EDAEA_IN_THE_OPEN, &open),
+            _ => (EVERY_STRATEGY, &every),
         };
         // The scene's name only decides which readings act: the runs are the same under any.
         let scene = reading.only_in.map_or("sec4_3_2_estimate_params", |s| s[0]);
@@ -78,17 +114,45 @@ fn every_value_of_every_reading_runs_is_recorded_and_changes_what_it_acts_on() {
             if reading.value_of(&named.scenario.spec) == choice.value() {
                 continue; // the defaults' campaign
             }
-            let (campaign, results) = run(file);
+            let picked = run(file);
             match reading.stage {
-                Stage::Report => assert!(same(&results, defaults), "{choice}: a report reading changes no run"),
-                Stage::Run => assert!(!same(&results, defaults), "{choice}: changes no run of the small campaign"),
+                Stage::Report => {
+                    if by_team(&picked) != by_team(defaults) {
+                        wrong.push(format!("{choice}: a report reading changed runs"));
+                    }
+                    // Its report, on a reduced copy of the first scene whose claims it moves.
+                    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("scenes/{}.ron", reading.scenes[0]));
+                    let scene = ScenarioFile::load(&path).unwrap().scaled(0.02).unwrap();
+                    let (ours, theirs) = (run(scene.clone()), run(scene.picking(&Choices(vec![choice])).unwrap()));
+                    if by_team(&ours) != by_team(&theirs) {
+                        wrong.push(format!("{choice}: a report reading changed {}'s runs", reading.scenes[0]));
+                    }
+                    let a = report(&ours.0, &ours.1, &scratch_dir.join("a"));
+                    let b = report(&theirs.0, &theirs.1, &scratch_dir.join("b"));
+                    if a == b {
+                        wrong.push(format!("{choice}: {}'s report says nothing else", reading.scenes[0]));
+                    }
+                }
+                Stage::Run => {
+                    let changed: Vec<String> =
+                        by_team(&picked).into_iter().zip(by_team(defaults)).filter(|(a, b)| a != b).map(|(a, _)| a.0).collect();
+                    let present: Vec<String> = by_team(defaults).into_iter().map(|t| t.0).collect();
+                    let want: Vec<String> =
+                        acts_on(&choice.to_string()).iter().map(|s| s.to_string()).filter(|s| present.contains(s)).collect();
+                    if changed != want {
+                        wrong.push(format!("{choice}: changed {changed:?}, acts on {want:?}"));
+                    }
+                }
                 Stage::Field => {
                     let fdp = |c: &Campaign| c.fields.iter().map(|f| f.complexity.fdp).collect::<Vec<_>>();
-                    assert_ne!(fdp(&campaign), fdp(&default_campaign), "{choice}: changes no field's complexity");
+                    if fdp(&picked.0) == fdp(&every.0) {
+                        wrong.push(format!("{choice}: changes no field's complexity"));
+                    }
                 }
             }
         }
     }
+    assert!(wrong.is_empty(), "readings that do not act as listed:\n{}", wrong.join("\n"));
 }
 
 /// A small campaign file in `dir`.
@@ -138,36 +202,15 @@ fn readings_list_as_json_with_every_field() {
     assert!(out.status.success());
     let all: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(all.len(), READINGS.len());
-    for name in [
-        "q-ee-units",
-        "benchmark-h",
-        "odometry-effect",
-        "estimate-stop",
-        "fd-edge-boxes",
-        "team-memory",
-        "brw-turn",
-        "brw-segment-units",
-        "frontier-goal",
-        "daea-second-mode",
-        "edaea-fallback",
-        "edaea-reward-gate",
-        "edaea-sequence-end",
-        "technique1-agents",
-        "filler-frame-anchor",
-        "filler-subspaces",
-        "wall-follow-directions",
-        "redispatch",
-        "tree-random-step",
-        "eant-weights",
-        "eant-scatter",
-        "bm-loop-detection",
-        "bm-marking",
-        "hybrid-fallback",
-    ] {
-        let r = all.iter().find(|r| r["name"] == name).unwrap_or_else(|| panic!("{name} listed"));
-        for key in ["default", "alternatives", "sections", "rationale", "scenes", "stage"] {
-            assert!(!r[key].is_null(), "{name}: {key}");
-        }
+    // Every reading of the registry, as the registry holds it.
+    for reading in READINGS {
+        let r = all.iter().find(|r| r["name"] == reading.name).unwrap_or_else(|| panic!("{} listed", reading.name));
+        assert_eq!(r["default"], reading.values[0], "{}", reading.name);
+        assert_eq!(r["alternatives"], serde_json::json!(reading.values[1..]), "{}", reading.name);
+        assert_eq!(r["sections"], reading.sections, "{}", reading.name);
+        assert_eq!(r["rationale"], reading.rationale, "{}", reading.name);
+        assert_eq!(r["scenes"], serde_json::json!(reading.scenes), "{}", reading.name);
+        assert!(r["stage"].as_str().is_some_and(|s| !s.is_empty()), "{}: stage", reading.name);
     }
     let bad = usar(&["sim", "--size", "20x20", "--reading", "brw-turn=sideways"]);
     assert_eq!(bad.status.code(), Some(2));

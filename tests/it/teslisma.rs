@@ -23,9 +23,9 @@ fn a_team_of_ten_covers_every_field_comes_home_and_the_mothers_map_is_true_where
         // the Ch 6 experiments, by default, do not, l.1895–1913).
         config.params.teslisma.redispatch = true;
         // The Fillers' frontier goal: the nearest, as when this test was written. Under the
-        // text's random goal (the default) one agent of field 13 (and of field 1 under the
-        // former EDAEA) ends its walk home finding no way through its memory: a known defect
-        // (docs/interpretations.md, issue 21).
+        // text's random goal (the default) one agent of field 1 ends its walk home finding no
+        // way through its memory: a known defect (docs/interpretations.md, issue 21), pinned
+        // by `under_the_random_frontier_goal_only_field_1_leaves_an_agent_out`.
         config.params.frontier_goal = usar::strategy::FrontierGoal::Nearest;
         let mut sim = Sim::new(field.clone(), config, seed).unwrap();
         let out = sim.run();
@@ -151,13 +151,13 @@ fn the_runs_that_stalled_at_the_cap_now_end() {
     let key = |field, run, team| RunKey { field, goal: 0, run, team };
     let cases = [
         // A lost Filler resting in a corridor never saw the teammate that came up to it.
-        ("scenes/fig7_1_multiagent.ron", 66, key(65, 6, 4), StopReason::FirstVictim),
+        ("scenes/fig7_1_multiagent.ron", 66, key(65, 6, 4), StopReason::TeamDone),
         // A Filler one cell from home by its drifted belief, walking into the border for ever.
         ("scenes/fig7_1_multiagent.ron", 39, key(38, 31, 4), StopReason::FirstVictim),
         // A belief the filter moved back and forth on the way home: the mother waited for it.
         ("scenes/sec8_1_1_pvalues.ron", 20, key(10, 63, 1), StopReason::FirstVictim),
         // A lost agent at a corridor's mouth and a wall walk giving way to it step after step.
-        ("scenes/sec8_1_1_pvalues.ron", 20, key(35, 83, 1), StopReason::FirstVictim),
+        ("scenes/sec8_1_1_pvalues.ron", 20, key(35, 83, 1), StopReason::TeamDone),
         // A chain of four circling a one-cell island, each Head handing over to the next.
         ("scenes/fig6_14_tech2_50.ron", 61, key(60, 0, 1), StopReason::Coverage),
         // A wall walk whose way on changed at every step.
@@ -168,12 +168,12 @@ fn the_runs_that_stalled_at_the_cap_now_end() {
         // A Filler exploring from its frame's edge in a one-cell corridor by the entrance,
         // every cell to give way to beyond its virtual wall, and teammates walking home
         // queued behind it.
-        ("scenes/fig7_1_multiagent.ron", 60, key(59, 8, 4), StopReason::FirstVictim),
-        ("scenes/fig7_1_multiagent.ron", 60, key(59, 34, 4), StopReason::FirstVictim),
+        ("scenes/fig7_1_multiagent.ron", 60, key(59, 8, 4), StopReason::TeamDone),
+        ("scenes/fig7_1_multiagent.ron", 60, key(59, 34, 4), StopReason::TeamDone),
         // Four agents in a dead-end corridor, three lost by phantom rubble on the way home
         // with their wall walks spent. No rule is aimed at it: it ends because a Filler
         // earlier in the run now gives way out of its frame, and the run took another course.
-        ("scenes/fig7_1_multiagent.ron", 31, key(30, 46, 4), StopReason::FirstVictim),
+        ("scenes/fig7_1_multiagent.ron", 31, key(30, 46, 4), StopReason::TeamDone),
         // A Filler beyond its frame, steered to and fro outside its edge by a way through
         // memory that starts inside it.
         ("scenes/fig6_16_kidnap.ron", 12, key(11, 28, 0), StopReason::TeamDone),
@@ -182,15 +182,76 @@ fn the_runs_that_stalled_at_the_cap_now_end() {
         // A lost agent stepping between the two cells of a pocket, each step into the cell a
         // Filler beside it aimed at. It ends either way now: a Filler beyond its frame
         // earlier in the run walks back in, and the run takes another course.
-        ("scenes/fig6_15_tech1_100.ron", 72, key(71, 1, 0), StopReason::Coverage),
+        ("scenes/fig6_15_tech1_100.ron", 72, key(71, 1, 0), StopReason::TeamDone),
         // A Filler sent in again, travelling for 40 000 steps round a few cells by the east
         // border: its drifted belief turned its way round at every step.
         ("scenes/fig6_15_tech1_100.ron", 1, key(0, 3, 1), StopReason::TeamDone),
     ];
-    // Each ends before the cap. `stop` is the reason it ended with when it was fixed, kept for
-    // the message: issue 21's readings changed some of these courses and their stops.
+    // Each ends before the cap, by the reason pinned beside it. Issue 21's readings and issue
+    // 37's defaults changed some of these courses: with no re-dispatch (l.1895–1913) six of
+    // these teams now end done, every agent released having finished and docked before the
+    // victim was found or every cell stood on (Fig 7.1's four, §8.1.1's second, Fig 6.15's
+    // first). A change of any is made here by hand, with its cause.
+    let mut ended = Vec::new();
     for (scene, fields, key, stop) in cases {
-        let (reason, steps, _) = replay(scene, fields, key, |_| {});
-        assert!(reason.is_some_and(|r| r != StopReason::MaxSteps), "{scene} {key:?}: {reason:?} after {steps} steps (was {stop:?})");
+        let (reason, steps, lost) = replay(scene, fields, key, |_| {});
+        ended.push((scene, key, reason, stop, steps, lost));
     }
+    for (scene, key, reason, stop, steps, lost) in ended {
+        assert_eq!(reason, Some(stop), "{scene} {key:?}: after {steps} steps, {lost} lost");
+    }
+}
+
+/// The first test's frontier goal is the nearest: under the text's random goal (the default)
+/// one agent of field 1 ends short of home, having found no way through its memory (a known
+/// defect, docs/interpretations.md, issue 21; field 13 before issue 37's EDAEA). Pinned, as
+/// the EDAEA one is, so that it cannot grow unseen: every other field of the 24 covers and
+/// comes home under the default too.
+#[test]
+fn under_the_random_frontier_goal_only_field_1_leaves_an_agent_out() {
+    let mut short = Vec::new();
+    for seed in 0..24u64 {
+        let field = Arc::new(generate(&GeneratorParams { victims: 4, ..GeneratorParams::new(50, 50) }, seed).unwrap().field);
+        let mut config = RunConfig::new(vec![Algorithm::Teslisma; 10]);
+        config.stop = StopRule::TeamDone;
+        config.max_steps = 50_000;
+        config.params.teslisma.redispatch = true;
+        let mut sim = Sim::new(field, config, seed).unwrap();
+        let out = sim.run();
+        let world = sim.world_mut();
+        let out_of_home = world.query::<&AgentState>().iter(world).filter(|s| **s != AgentState::Docked).count();
+        if out_of_home > 0 || out.stop_reason != Some(StopReason::TeamDone) || out.coverage < 1.0 {
+            short.push((seed, out_of_home));
+        }
+    }
+    assert_eq!(short, [(1, 1)], "fields whose teams did not all come home");
+}
+
+/// Fig 6.16's kidnap draw (every other test kidnaps at a fixed step): over 40 runs of its
+/// setting the kidnap falls on one of 15, 25, … 145, on more than five of them, and the same
+/// seed draws the same step and agent.
+#[test]
+fn fig_6_16s_kidnap_is_drawn_from_its_time_limits() {
+    use usar::memory::{Kidnap, KidnapDraw};
+    let field = Arc::new(generate(&GeneratorParams { victims: 1, generators: 2, ..GeneratorParams::new(50, 50) }, 616).unwrap().field);
+    let kidnapped = |seed: u64| {
+        let mut config = RunConfig::new(vec![Algorithm::Teslisma; 10]);
+        (config.stop, config.max_steps) = (StopRule::MaxSteps, 160);
+        config.params.teslisma.pebbles = 0.2;
+        config.errors.kidnap = Some(Kidnap { step: 15, agent: 0, records: 10, draw: Some(KidnapDraw { every: 10, last: 145 }) });
+        let mut sim = Sim::new(field.clone(), config, seed).unwrap();
+        let out = sim.run();
+        let agent = sim.world().resource::<usar::memory::KidnapLog>().agent;
+        (out.kidnap.map(|k| k.0), agent)
+    };
+    let mut steps = std::collections::BTreeSet::new();
+    for seed in 0..40 {
+        let (step, agent) = kidnapped(seed);
+        let step = step.unwrap_or_else(|| panic!("seed {seed}: a kidnap by step 160"));
+        assert!((15..=145).contains(&step) && (step - 15) % 10 == 0, "seed {seed}: kidnapped at {step}");
+        assert!(agent.is_some_and(|a| a < 10), "seed {seed}: {agent:?}");
+        assert_eq!(kidnapped(seed), (Some(step), agent), "seed {seed}: the same draw again");
+        steps.insert(step);
+    }
+    assert!(steps.len() > 5, "drawn steps {steps:?}");
 }
