@@ -11,17 +11,23 @@ use usar::strategy::Algorithm;
 use usar::strategy::teslisma::{Docking, Teslisma};
 use usar::{RunConfig, Sim, StopRule};
 
+/// Field `seed` of the first two tests (50×50, four victims) and a TeSLiSMA team of ten run
+/// until it is done. Every field is covered: the mother sends returned Fillers in again
+/// (`redispatch=on`; the Ch 6 experiments, by default, do not, l.1895–1913).
+fn team_of_ten(seed: u64) -> (Arc<usar::field::FieldMap>, RunConfig) {
+    let field = Arc::new(generate(&GeneratorParams { victims: 4, ..GeneratorParams::new(50, 50) }, seed).unwrap().field);
+    let mut config = RunConfig::new(vec![Algorithm::Teslisma; 10]);
+    config.stop = StopRule::TeamDone;
+    config.max_steps = 50_000;
+    config.params.teslisma.redispatch = true;
+    (field, config)
+}
+
 #[test]
 fn a_team_of_ten_covers_every_field_comes_home_and_the_mothers_map_is_true_where_it_went() {
     let mut regions = 0;
     for seed in 0..24u64 {
-        let field = Arc::new(generate(&GeneratorParams { victims: 4, ..GeneratorParams::new(50, 50) }, seed).unwrap().field);
-        let mut config = RunConfig::new(vec![Algorithm::Teslisma; 10]);
-        config.stop = StopRule::TeamDone;
-        config.max_steps = 50_000;
-        // Every field covered: the mother sends returned Fillers in again (`redispatch=on`;
-        // the Ch 6 experiments, by default, do not, l.1895–1913).
-        config.params.teslisma.redispatch = true;
+        let (field, mut config) = team_of_ten(seed);
         // The Fillers' frontier goal: the nearest, as when this test was written. Under the
         // text's random goal (the default) one agent of field 1 ends its walk home finding no
         // way through its memory: a known defect (docs/interpretations.md, issue 21), pinned
@@ -211,11 +217,7 @@ fn the_runs_that_stalled_at_the_cap_now_end() {
 fn under_the_random_frontier_goal_only_field_1_leaves_an_agent_out() {
     let mut short = Vec::new();
     for seed in 0..24u64 {
-        let field = Arc::new(generate(&GeneratorParams { victims: 4, ..GeneratorParams::new(50, 50) }, seed).unwrap().field);
-        let mut config = RunConfig::new(vec![Algorithm::Teslisma; 10]);
-        config.stop = StopRule::TeamDone;
-        config.max_steps = 50_000;
-        config.params.teslisma.redispatch = true;
+        let (field, config) = team_of_ten(seed);
         let mut sim = Sim::new(field, config, seed).unwrap();
         let out = sim.run();
         let world = sim.world_mut();
