@@ -57,9 +57,11 @@ pub fn ablate_file(file: &ScenarioFile, out: &Path, scale: f64, resume: bool, ex
     ablate_at(file, out, out, scale, None, &[], resume, exec)
 }
 
-/// The scales `usar thesis --ablate` tries: from `start`, doubling, up to `max` (and 1).
+/// The scales `usar thesis --ablate` tries: from `start`, doubling, up to `max` (both in
+/// (0, 1], checked by `usar thesis` before any scene runs).
 fn scales(start: f64, max: f64) -> Vec<f64> {
-    let (max, mut s, mut out) = (max.min(1.0), start.min(1.0), Vec::new());
+    debug_assert!(start > 0.0 && start <= max && max <= 1.0, "scales({start}, {max})");
+    let (mut s, mut out) = (start, Vec::new());
     while s < max {
         out.push(s);
         s *= 2.0;

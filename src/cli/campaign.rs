@@ -249,6 +249,22 @@ pub struct ThesisArgs {
     pub exec: Execution,
 }
 
+impl ThesisArgs {
+    /// The ablations' shares as given, refused before any scene runs: each in (0, 1], the
+    /// start at most the largest (a share out of range is never run as its nearest bound).
+    fn check_scales(&self) -> Result<()> {
+        for (flag, share) in [("--ablate-scale", self.ablate_scale), ("--ablate-max-scale", self.ablate_max_scale)] {
+            if !(share > 0.0 && share <= 1.0) {
+                return Err(Error::input(format!("{flag} {share}: must be in (0, 1]")));
+            }
+        }
+        if self.ablate_scale > self.ablate_max_scale {
+            return Err(Error::input(format!("--ablate-scale {} is over --ablate-max-scale {}", self.ablate_scale, self.ablate_max_scale)));
+        }
+        Ok(())
+    }
+}
+
 /// Checks one scenario file: its schema, and that its field files load; returns its summary.
 fn validate_scenario(path: &Path) -> Result<(String, usize)> {
     let file = ScenarioFile::load(path)?;
@@ -312,6 +328,7 @@ fn readings_summary(picks: &Choices) -> String {
 /// report.md over them with every scene's wall time and its claims beside the dissertation's.
 pub fn thesis(args: &ThesisArgs) -> Result<()> {
     use std::fmt::Write as _;
+    args.check_scales()?;
     let bytes = usar::error::read_input(&args.list)?;
     let text = std::str::from_utf8(&bytes).map_err(|e| Error::input(format!("{}: not UTF-8 text: {e}", args.list.display())))?;
     let list: Thesis = ron::from_str(text).map_err(|e| Error::input(format!("{}: {e}", args.list.display())))?;

@@ -153,6 +153,29 @@ fn two_thesis_scenes_with_one_stem_or_none_at_all_are_refused_by_validate_and_th
     bad(&usar(&["validate", &s(&list)]), "at least one scene");
 }
 
+/// `thesis --ablate` refuses an ablation share out of (0, 1] before any scene runs, where 3
+/// and 7 (and NaN) ran and were reported as 1, and 0 doubled for ever.
+#[test]
+fn thesis_ablation_shares_out_of_range_are_refused_not_run_as_their_bound() {
+    let dir = scratch("defects-ablate-scale");
+    campaign(&dir, "");
+    let list = dir.join("list.ron");
+    std::fs::write(&list, "Thesis(name: \"t\", scenes: [\"c.ron\"])").unwrap();
+    let (out, list) = (dir.join("out"), s(&list));
+    for (flags, needle) in [
+        (vec!["--ablate-scale", "3"], "--ablate-scale 3: must be in (0, 1]"),
+        (vec!["--ablate-scale", "0"], "--ablate-scale 0: must be in (0, 1]"),
+        (vec!["--ablate-scale=nan"], "--ablate-scale NaN"),
+        (vec!["--ablate-max-scale", "7"], "--ablate-max-scale 7: must be in (0, 1]"),
+        (vec!["--ablate-scale", "0.5", "--ablate-max-scale", "0.25"], "--ablate-scale 0.5 is over --ablate-max-scale 0.25"),
+    ] {
+        let target = s(&out);
+        let args = [vec!["thesis", list.as_str(), "--out", target.as_str(), "--ablate"], flags].concat();
+        bad(&usar(&args), needle);
+        assert!(!out.exists(), "{args:?}: nothing run");
+    }
+}
+
 /// Under `ulimit -f` a write past the limit is an `error:` line and exit 1, and no temporary
 /// file is left, where SIGXFSZ used to kill usar silently.
 #[test]

@@ -238,6 +238,9 @@ impl<'de> Deserialize<'de> for Choices {
 }
 
 #[cfg(test)]
+mod behaviour;
+
+#[cfg(test)]
 mod tests {
     use std::path::Path;
 
