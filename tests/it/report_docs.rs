@@ -1,8 +1,7 @@
 //! The committed report cannot contradict itself or docs/results.md: results.md's claim
 //! table is the report's, row for row; every scene's claims.csv has the report's verdicts
 //! and runs; the report opens with the tally of its own rows; and every scene with claims
-//! has a current ablation with an interval for every variant, or is named in the report as
-//! not ablated at its code.
+//! has a current ablation with an interval for every variant.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -92,18 +91,12 @@ fn every_scene_with_claims_has_an_ablation_with_an_interval_for_every_variant() 
     let rows = report_rows();
     let scenes: std::collections::BTreeSet<String> = rows[2..].iter().map(|r| cells(r)[0].to_string()).collect();
     let report = read(&docs().join("report/report.md"));
-    // The scenes the report names as not ablated at its code (src/cli/campaign.rs).
-    let unablated: Vec<String> = report
-        .lines()
-        .find_map(|l| l.strip_prefix("Not ablated at this code: "))
-        .map(|l| l.split(" (").next().unwrap().split(", ").map(|s| s.trim_matches('`').to_string()).collect())
-        .unwrap_or_default();
+    // The report names scenes not ablated at its code (src/cli/campaign.rs): the committed
+    // one has none.
+    let unablated = report.lines().find(|l| l.starts_with("Not ablated at this code: "));
+    assert_eq!(unablated, None, "every scene with claims is ablated at this code");
     for scene in &scenes {
         let path = docs().join("report").join(scene).join("ablation/ablation.md");
-        if unablated.contains(scene) {
-            assert!(!path.exists(), "{scene}: named as not ablated, yet an ablation is there");
-            continue;
-        }
         let md = read(&path);
         let (_, steps) = md.split_once("## Steps to the stop, per team").unwrap_or_else(|| panic!("{scene}: no steps table"));
         let variants: Vec<&str> = steps
