@@ -14,7 +14,7 @@ use crate::{Sim, StopRule};
 
 /// The default run rules under the one reading `choice` (`name=value`), picked in the scene
 /// `scene` as a scenario's `readings:` or `--reading` picks it.
-pub(crate) fn under(choice: &str, scene: &str) -> RunSpec {
+fn under(choice: &str, scene: &str) -> RunSpec {
     let mut spec = RunSpec::default();
     Choices(vec![choice.parse().unwrap()]).apply(scene, &mut spec);
     spec
