@@ -127,7 +127,12 @@ impl RunConfig {
         world.insert_resource(self.memory);
         world.insert_resource(self.errors);
         let t = self.params.teslisma;
-        world.insert_resource(Dispatching { merge_confidence: t.merge_confidence, redispatch: t.redispatch, frame: t.frame_shape() });
+        world.insert_resource(Dispatching {
+            merge_confidence: t.merge_confidence,
+            redispatch: t.redispatch,
+            frame: t.frame_shape(),
+            coverage: t.coverage,
+        });
         world.insert_resource(self.params);
         world.insert_resource(Team(self.team));
     }

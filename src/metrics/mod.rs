@@ -12,7 +12,7 @@ pub use outcome::{COVERAGE_MILESTONES, RunOutcome};
 
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Pose, StepsTaken};
 use crate::field::{Discovered, Discovery, Field};
-use crate::mother::Mother;
+use crate::mother::{Dispatching, GlobalMap, Mother, Reporter, TeamCoverage};
 use crate::performance::Effectiveness;
 use crate::performance::Performance;
 use crate::schedule::{ClearSet, RecordSet, RunClock, SimReset, SimStep, StepSet, StopReason};
@@ -38,7 +38,8 @@ impl Plugin for MetricsPlugin {
 /// What the Record systems have gathered so far in this run.
 #[derive(Resource, Debug, Clone, Default)]
 pub struct RunMetrics {
-    /// Reachable cells stood on by any agent.
+    /// Reachable cells covered: stood on by any agent, or for a team that reports to a
+    /// mother under `TeamCoverage::MotherMap` (the default), held free by her merged map.
     pub covered: usize,
     /// Step at which coverage first reached each of [`COVERAGE_MILESTONES`].
     pub coverage_steps: [Option<u64>; 5],
@@ -76,18 +77,37 @@ fn clear(mut metrics: ResMut<RunMetrics>) {
     *metrics = RunMetrics::default();
 }
 
+/// The mother's map where it is what counts as the team's coverage (`TeamCoverage`).
+#[derive(bevy::ecs::system::SystemParam)]
+struct MotherCoverage<'w, 's> {
+    global: Option<Res<'w, GlobalMap>>,
+    dispatching: Option<Res<'w, Dispatching>>,
+    reporters: Query<'w, 's, (), With<Reporter>>,
+}
+
+impl MotherCoverage<'_, '_> {
+    /// The map, if the team reports to a mother and her map is what counts.
+    fn map(&self) -> Option<&Res<'_, GlobalMap>> {
+        let by_map = self.dispatching.as_ref().is_some_and(|d| d.coverage == TeamCoverage::MotherMap);
+        (by_map && !self.reporters.is_empty()).then_some(self.global.as_ref()).flatten()
+    }
+}
+
 /// Counts arrivals (coverage, visits), victim discoveries, milestones, pmf slots and traces,
 /// and scores each agent's step ([`Performance::track`]).
+#[allow(clippy::too_many_arguments)]
 fn record_arrivals(
     mut field: ResMut<Field>,
     clock: Res<RunClock>,
     rules: Res<RunRules>,
     e: Res<Effectiveness>,
     mut metrics: ResMut<RunMetrics>,
+    mother: MotherCoverage,
     mut agents: Query<(&Agent, &Pose, &BelievedPose, &AgentState, &Arrived, &StepsTaken, &mut Performance)>,
     mut victims: Query<&mut Discovered>,
 ) {
     let now = clock.step;
+    let map = mother.map();
     let mut agent_steps = 0u64;
     let frame = (field.map().width(), field.map().height());
     let stride = metrics.trace_stride.max(1);
@@ -105,7 +125,7 @@ fn record_arrivals(
             continue;
         }
         if field.record_visit(pose.0) {
-            metrics.covered += 1;
+            metrics.covered += usize::from(map.is_none());
             metrics.slot_new += 1;
         }
         let mut in_view = field.victims_in_view(pose.0);
@@ -129,6 +149,10 @@ fn record_arrivals(
         }
     }
     metrics.agent_steps = agent_steps;
+    // The map changes only when the mother merges a delivery (or claims a target).
+    if let Some(global) = map.filter(|g| g.is_changed()) {
+        metrics.covered = global.mapped(|p| field.is_reachable(p));
+    }
     let (covered, reachable) = (metrics.covered, field.reachable_count());
     for (reached, &fraction) in metrics.coverage_steps.iter_mut().zip(&COVERAGE_MILESTONES) {
         if reached.is_none() && covered as f64 >= (fraction * reachable as f64).ceil() {

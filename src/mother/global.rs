@@ -167,6 +167,12 @@ impl GlobalMap {
         (right, known)
     }
 
+    /// The cells for which `counts` holds (the field's reachable ones) that the map holds
+    /// free: the team's coverage as the mother knows it (`TeamCoverage::MotherMap`).
+    pub fn mapped(&self, counts: impl Fn(Pos) -> bool) -> usize {
+        self.cells().filter(|&p| counts(p) && self.belief(p) == Some(true)).count()
+    }
+
     /// Cells some agent stood on that the map does not hold as free (for tests: 0).
     pub fn visited_but_not_free(&self) -> usize {
         self.cells().filter(|&p| self.visited(p) && self.belief(p) != Some(true)).count()

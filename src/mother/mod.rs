@@ -13,7 +13,7 @@ use std::collections::VecDeque;
 use bevy::prelude::*;
 
 pub use global::{GlobalMap, Report, bayes_update};
-pub use reports::{Delivery, Dispatching, Orders, Reporter, team_map, team_reports};
+pub use reports::{Delivery, Dispatching, Orders, Reporter, TeamCoverage, team_map, team_reports};
 pub use topology::Topology;
 
 use crate::agent::{Agent, AgentRng, AgentState, Arrived, Battery, BelievedPose, Pose};

@@ -12,6 +12,7 @@
 use std::collections::VecDeque;
 
 use bevy::prelude::*;
+use serde::{Deserialize, Serialize};
 
 use super::{GlobalMap, Mother, Report, Topology};
 use crate::agent::{Agent, AgentState};
@@ -41,12 +42,30 @@ pub struct Dispatching {
     /// The local frame an agent she sends in will explore around its target: she claims it
     /// for that agent at once.
     pub frame: FrameShape,
+    /// What counts as her team's coverage.
+    pub coverage: TeamCoverage,
 }
 
 impl Default for Dispatching {
     fn default() -> Self {
-        Self { merge_confidence: 0.95, redispatch: true, frame: FrameShape { side: 33, offset: 6 } }
+        Self { merge_confidence: 0.95, redispatch: true, frame: FrameShape { side: 33, offset: 6 }, coverage: TeamCoverage::MotherMap }
     }
+}
+
+/// What counts as covered for a team that reports to a mother (the run's coverage, its
+/// milestones and its Coverage stop).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum TeamCoverage {
+    /// The reachable cells her merged map holds free (eq 6.6): a cell counts once an agent
+    /// has delivered it. The rescue team "compare the size of this composite memory grid to
+    /// the size of the search field frame size" (§6.6, l.1983); Robots "should also report
+    /// back their findings … cover the complete search field (metric: 'coverage time')"
+    /// (§1, l.303).
+    #[default]
+    MotherMap,
+    /// The reachable cells some agent has stood on (SPEC §8, eq 4.1's visited cells): usar's
+    /// former count for every team.
+    StoodOn,
 }
 
 /// What an agent that reports to the mother shows her; its strategy keeps it up to date

@@ -19,8 +19,8 @@ pub mod tree;
 use bevy::prelude::*;
 
 pub use params::{
-    BmLoopDetection, BmMarking, BrwSegment, BrwTurn, DaeaSecondMode, EdaeaDone, EdaeaFallback, EdaeaHorizon, EdaeaObservation,
-    EdaeaRewardGate, EdaeaSequenceEnd, FrontierGoal, HybridFallback, StrategyParams, TieBreak,
+    BmLoopDetection, BmMarking, BrwSegment, BrwTurn, DaeaSecondMode, EdaeaFallback, EdaeaHorizon, EdaeaObservation, EdaeaRewardGate,
+    EdaeaSequenceEnd, FrontierGoal, HybridFallback, StrategyParams, TieBreak,
 };
 pub use params::{EantScatter, EantWeights, TreeRandomStep};
 pub use registry::{Algorithm, Strategy, add_once, register};

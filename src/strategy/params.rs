@@ -200,22 +200,6 @@ pub enum EdaeaHorizon {
     TwoStep,
 }
 
-/// When an EDAEA agent — alone, or a TeSLiSMA Filler in its frame — has completed its
-/// memory and is done (Alg 8 line 25, l.1616: "if ogm is completed then return ogm"; §6.2.3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-pub enum EdaeaDone {
-    /// usar's: every known free cell stood on and nothing known next to the unknown — the
-    /// completeness every memory-based strategy shares, and what SPEC §8's coverage (free
-    /// cells stood on) counts.
-    #[default]
-    StoodOn,
-    /// The occupancy grid's letter: every cell the memory can reach known, free or
-    /// occupied, whether stood on or not (`MemoryGrid::is_known`). The agent then stops
-    /// short of standing on cells it has only sensed, so the team's coverage must be read
-    /// from the merged map (l.1983) rather than from cells stood on.
-    Known,
-}
-
 /// EDAEA's observation model O(s′, a, z) in eq 5.5 (§5.4, §5.4.3, Alg 8 line 2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum EdaeaObservation {
@@ -371,8 +355,6 @@ pub struct StrategyParams {
     pub edaea_horizon: EdaeaHorizon,
     /// EDAEA's O of eq 5.5.
     pub edaea_observation: EdaeaObservation,
-    /// When an EDAEA agent's memory is complete.
-    pub edaea_done: EdaeaDone,
     /// TeSLiSMA's chain, Fillers and mother (Ch 6).
     pub teslisma: super::teslisma::TeslismaParams,
 }
@@ -411,7 +393,6 @@ impl Default for StrategyParams {
             edaea_sequence_end: EdaeaSequenceEnd::FixedEndpoints,
             edaea_horizon: EdaeaHorizon::Unbounded,
             edaea_observation: EdaeaObservation::Perfect,
-            edaea_done: EdaeaDone::StoodOn,
             teslisma: Default::default(),
         }
     }

@@ -192,6 +192,11 @@ fn the_runs_that_stalled_at_the_cap_now_end() {
         // A Filler sent in again, travelling for 40 000 steps round a few cells by the east
         // border: its drifted belief turned its way round at every step.
         ("scenes/fig6_15_tech1_100.ron", 1, key(0, 3, 1), StopReason::TeamDone),
+        // Two groups of Fillers walking home head-on in a one-cell corridor, four with the
+        // long way round in their memories, two with the short way the other side: each
+        // gave way to the other for ever (issue 37's `filler-done=known`); their walks home
+        // now end for good once they have outlasted the bound twice.
+        ("scenes/table6_3_6_4_efficiency.ron", 2, key(1, 9, 0), StopReason::TeamDone),
     ];
     // Each ends before the cap, by the reason pinned beside it. Issue 21's readings and issue
     // 37's defaults changed some of these courses: with no re-dispatch (l.1895–1913) six of

@@ -3,11 +3,13 @@
 
 use super::{Reading, Stage};
 use crate::metrics::StopRule;
+use crate::mother::TeamCoverage;
+use crate::strategy::teslisma::FillerDone;
 use crate::strategy::teslisma::{PairRelease, WallMoves};
 use crate::strategy::{BmLoopDetection, BmMarking, HybridFallback};
 use crate::strategy::{BrwSegment, BrwTurn, DaeaSecondMode, EdaeaFallback, EdaeaRewardGate, EdaeaSequenceEnd, FrontierGoal};
 use crate::strategy::{EantScatter, EantWeights, TreeRandomStep};
-use crate::strategy::{EdaeaDone, EdaeaHorizon, EdaeaObservation};
+use crate::strategy::{EdaeaHorizon, EdaeaObservation};
 
 use super::kinds::{BenchmarkH, OdometryEffect, QeeUnits, TeamMemory};
 
@@ -337,14 +339,25 @@ pub static READINGS: &[Reading] = &[
     },
     Reading {
         name: "filler-done",
-        values: &["stood-on", "known"],
-        sections: "Alg 8 line 25: \"if ogm is completed then return ogm\" (l.1616); §6.2.3 (a Filler explores its frame with EDAEA); l.1983: \"less than 95 % of the passable search environment is explored\"; SPEC §8: coverage is free reachable cells stood on",
-        rationale: "stood-on keeps the completeness every memory-based strategy shares — every known free cell stood on, nothing known next to the unknown — because SPEC §8's coverage, and so every Coverage stop and claim, counts cells stood on; known is the occupancy grid's letter (every reachable cell sensed, free or occupied), under which an agent ends before standing on what it has only sensed, so it belongs with a coverage read from the mother's merged map (l.1983), which usar does not yet measure",
-        scenes: EDAEA_SCENES,
+        values: &["known", "stood-on"],
+        sections: "Alg 8 line 19–25: \"if the selected cell is not revisited then Fill the ogm … if ogm is completed then return ogm\" (l.1616); §6.2.3 (a Filler explores its frame with EDAEA); §6.2.6: \"every agent fills more than 50% of the available cells in its predefined local memory\" (l.1897); §5.5: \"Whenever our agent fills its occupancy grid memory, it switches … and report back its grid memory\" (l.1632)",
+        rationale: "an occupancy grid is completed when every cell it can reach holds a value, free or occupied, stood on or not: known, the default, ends a Filler there, and its team's coverage is what the mother's map holds (team-coverage); stood-on is usar's former end, every known free cell of the frame also stood on; a lone EDAEA agent keeps stood-on either way, as Ch 5 counts its coverage by eq 4.1's visited cells (l.1081)",
+        scenes: TESLISMA_SCENES,
         stage: Stage::Run,
         only_in: None,
-        get: |s| Some(s.params.edaea_done as usize),
-        set: |s, i| s.params.edaea_done = [EdaeaDone::StoodOn, EdaeaDone::Known][i],
+        get: |s| Some(s.params.teslisma.filler_done as usize),
+        set: |s, i| s.params.teslisma.filler_done = [FillerDone::Known, FillerDone::StoodOn][i],
+    },
+    Reading {
+        name: "team-coverage",
+        values: &["mother-map", "stood-on"],
+        sections: "§6.6: the rescue team \"need to compare the size of this composite memory grid to the size of the search field frame size\", more agents are sent \"when less than 95% of the passable search environment is explored\" (l.1983); §1: robots \"should also report back their findings (recorded occupancy grid memory) to their base station … cover the complete search field (metric: 'coverage time')\" (l.303); eq 4.1: A_Ac approximated \"by the number of visited cells\" (l.1081); SPEC §8",
+        rationale: "Ch 6 judges a team's coverage by the mother's merged map: mother-map, the default, counts a reachable cell once a delivery has merged it into her map as free (eq 6.6), so coverage time includes the way home and a cell only sensed counts; stood-on is SPEC §8's and eq 4.1's count, cells some agent stood on, usar's former count; teams without a mother always count stood-on",
+        scenes: TESLISMA_SCENES,
+        stage: Stage::Run,
+        only_in: None,
+        get: |s| Some(s.params.teslisma.coverage as usize),
+        set: |s, i| s.params.teslisma.coverage = [TeamCoverage::MotherMap, TeamCoverage::StoodOn][i],
     },
     Reading {
         name: "edaea-sequence-end",

@@ -19,8 +19,9 @@
 //!   distance to the nearest new ground beyond each landing ([`value`]). It falls back to
 //!   DAEA's frontier mode when no short sequence reaches new ground (or, under
 //!   `EdaeaFallback::Ant`, to ANT's least-visited step). It is done when its memory is
-//!   complete (`EdaeaDone`: every known free cell stood on, or under `Known` every reachable
-//!   cell sensed), or, moving without slip, when its frontier mode has nothing left to reach
+//!   complete — alone, every known free cell stood on (§5.5, the cells eq 4.1 counts); as a
+//!   TeSLiSMA Filler, by `filler-done` (by default every reachable cell of its frame sensed,
+//!   [`Edaea::ends_when_known`]) — or, moving without slip, when its frontier mode has nothing left to reach
 //!   but what it gave up (DAEA's end). A slipping agent never ends merely because what is
 //!   left was given up; under the former filter its visits count once its belief confirmed
 //!   them (`confirm_visit`).
@@ -32,7 +33,7 @@ pub mod value;
 
 use bevy::prelude::*;
 
-use crate::strategy::{EdaeaDone, EdaeaFallback, EdaeaHorizon, EdaeaObservation, StrategyParams};
+use crate::strategy::{EdaeaFallback, EdaeaHorizon, EdaeaObservation, StrategyParams};
 
 pub use belief::Belief;
 pub use controller::{Choice, Situation};
@@ -91,6 +92,12 @@ pub struct Edaea {
     /// Another behaviour drives the agent for now (a TeSLiSMA chain member, or a Filler on
     /// its way): EDAEA localises it but does not decide.
     pub paused: bool,
+    /// Its memory is complete once every cell it can reach is known, free or occupied, stood
+    /// on or not (Alg 8 line 25, l.1616: "if ogm is completed"; `MemoryGrid::is_known`): set
+    /// by the behaviour that hands over, a TeSLiSMA Filler under `filler-done=known`. A lone
+    /// agent's memory is complete when it has stood on every known free cell (§5.5's
+    /// coverage is eq 4.1's, "the number of visited cells", l.1081).
+    pub ends_when_known: bool,
 }
 
 impl Edaea {
@@ -207,7 +214,7 @@ fn decide(
             continue;
         }
         let Some(memory) = a.begin(&memories, params) else { continue };
-        if params.edaea_done == EdaeaDone::Known && memory.is_known() {
+        if e.ends_when_known && memory.is_known() {
             a.done(params);
             continue;
         }

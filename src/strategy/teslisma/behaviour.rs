@@ -5,11 +5,11 @@ use std::sync::Arc;
 use bevy::prelude::*;
 
 use super::filler::Phase;
-use super::{Docking, FillerState, Role, Teslisma, TeslismaParams};
+use super::{Docking, FillerDone, FillerState, Role, Teslisma, TeslismaParams};
 use crate::agent::{Agent, AgentState, Led, Pose};
 use crate::field::{Field, Pos, files};
 use crate::memory::{Memories, MemorySlot};
-use crate::mother::GlobalMap;
+use crate::mother::{GlobalMap, TeamCoverage};
 use crate::strategy::Algorithm;
 use crate::{RunConfig, Sim, StopRule};
 
@@ -228,17 +228,23 @@ fn a_filler_boxed_in_by_rubble_grows_its_frame() {
     assert_eq!(sim.outcome().coverage, 1.0);
 }
 
-/// `filler-done=known` (Alg 8 l.1616, "ogm is completed"): in an open room a lone Filler's
-/// frame is known all over — every cell sensed — long before it has stood on every free
-/// cell, and it is done then; under `stood-on` it goes on until it has stood on them all.
+/// An open 24×7 room.
+const ROOM: [&str; 7] = ["........................"; 7];
+
+/// `filler-done=known`, the default (Alg 8 l.1616, "ogm is completed"): in an open room a
+/// lone Filler's frame is known all over — every cell sensed — long before it has stood on
+/// every free cell, and it is done then; under `stood-on` it goes on until it has stood on
+/// them all.
 #[test]
-fn a_filler_is_done_when_its_frame_is_known_under_filler_done_known() {
-    let rows = vec!["........................"; 7];
-    let run = |done: crate::strategy::EdaeaDone| {
+fn a_filler_is_done_when_its_frame_is_known_by_default() {
+    let run = |done: Option<FillerDone>| {
         let mut config = RunConfig::new(vec![Algorithm::Teslisma]);
-        (config.stop, config.max_steps, config.params.edaea_done) = (StopRule::TeamDone, 5000, done);
+        (config.stop, config.max_steps) = (StopRule::TeamDone, 5000);
         config.params.teslisma.local_frame = 12;
-        let mut sim = Sim::new(Arc::new(files::from_rows(&rows).unwrap()), config, 7).unwrap();
+        if let Some(done) = done {
+            config.params.teslisma.filler_done = done;
+        }
+        let mut sim = Sim::new(Arc::new(files::from_rows(&ROOM).unwrap()), config, 7).unwrap();
         // Free cells of its frame never stood on, on the step before it was done.
         let (mut unvisited, mut was) = (usize::MAX, 0);
         while sim.stopped().is_none() {
@@ -255,9 +261,53 @@ fn a_filler_is_done_when_its_frame_is_known_under_filler_done_known() {
         let filler = team(&mut sim)[0].4;
         (filler.phase, unvisited)
     };
-    assert_eq!(run(crate::strategy::EdaeaDone::StoodOn), (Phase::Done, 0), "stood-on: every free cell of the frame stood on");
-    let (phase, unvisited) = run(crate::strategy::EdaeaDone::Known);
+    assert_eq!(run(Some(FillerDone::StoodOn)), (Phase::Done, 0), "stood-on: every free cell of the frame stood on");
+    let (phase, unvisited) = run(None);
     assert!(phase == Phase::Done && unvisited > 0, "known: done with {unvisited} cells of its frame never stood on");
+}
+
+/// A lone EDAEA agent keeps Ch 5's end whatever `filler-done` says: in the same room it
+/// stands on every free cell before it is done (eq 4.1's visited cells).
+#[test]
+fn a_lone_edaea_agent_is_done_only_when_it_has_stood_on_every_free_cell() {
+    for done in [FillerDone::Known, FillerDone::StoodOn] {
+        let mut config = RunConfig::new(vec![Algorithm::Edaea]);
+        (config.stop, config.max_steps, config.params.teslisma.filler_done) = (StopRule::TeamDone, 5000, done);
+        let mut sim = Sim::new(Arc::new(files::from_rows(&ROOM).unwrap()), config, 7).unwrap();
+        let outcome = sim.run();
+        assert_eq!(outcome.stop_reason, Some(crate::schedule::StopReason::TeamDone), "{done:?}");
+        assert_eq!(outcome.coverage, 1.0, "{done:?}: every free cell stood on");
+    }
+}
+
+/// `team-coverage=mother-map`, the default: a TeSLiSMA team's coverage is the reachable cells
+/// its mother's merged map holds free — nothing before the first delivery, all of the room
+/// once the Fillers are home — where `stood-on` counts cells as agents stand on them.
+#[test]
+fn a_reporting_teams_coverage_is_what_its_mothers_map_holds() {
+    let run = |coverage: Option<TeamCoverage>| {
+        let mut config = RunConfig::new(vec![Algorithm::Teslisma; 4]);
+        (config.stop, config.max_steps, config.trace_every) = (StopRule::TeamDone, 5000, Some(1));
+        if let Some(coverage) = coverage {
+            config.params.teslisma.coverage = coverage;
+        }
+        let mut sim = Sim::new(Arc::new(files::from_rows(&ROOM).unwrap()), config, 7).unwrap();
+        let outcome = sim.run();
+        let world = sim.world();
+        let global = world.resource::<GlobalMap>();
+        let field = world.resource::<Field>();
+        let first_report = global.reports.first().map(|r| r.step).expect("a delivery");
+        let mapped = global.mapped(|p| field.is_reachable(p));
+        (outcome, first_report, mapped)
+    };
+    let (by_map, first, mapped) = run(None);
+    assert_eq!(by_map.covered_cells, mapped, "the count is the map's");
+    assert_eq!(by_map.coverage, 1.0, "the whole room is in her map at the end");
+    let before = |o: &crate::metrics::RunOutcome| o.coverage_trace.iter().filter(|s| s.0 < first).map(|s| s.1).max().unwrap_or(0);
+    assert_eq!(before(&by_map), 0, "nothing counts before the first delivery (step {first})");
+    let (stood, first, _) = run(Some(TeamCoverage::StoodOn));
+    assert!(before(&stood) > 0, "stood-on counts cells before the first delivery (step {first})");
+    assert!(by_map.coverage_steps[4].unwrap() > stood.coverage_steps[4].unwrap_or(0), "full once delivered, not once stood on");
 }
 
 /// A generated 50×50 field (Alg 1) and a team of 10 that leaves 20 % as Pebbles.
@@ -644,10 +694,13 @@ fn a_filler_confirms_a_false_sealed_area_by_its_wall_and_does_not_fill_it() {
 }
 
 /// A lone Filler on `rows`, once it is filling, put at `at` beyond its frame `frame` with the
-/// memory `load` gives (occupancy and whether stood on, per cell); and its memory's slot.
+/// memory `load` gives (occupancy and whether stood on, per cell; under `filler-done=stood-on`),
+/// and its memory's slot.
 fn beyond_its_frame(rows: &[&str], frame: (Pos, Pos), at: Pos, load: impl Fn(Pos) -> (f32, bool)) -> (Sim, usize) {
     use crate::memory::{Memories, MemorySlot};
-    let mut sim = sim(rows, vec![Algorithm::Teslisma], |_| {});
+    // Cells known but not stood on are left under `filler-done=known`: these tests give a
+    // Filler such cells to stand on.
+    let mut sim = sim(rows, vec![Algorithm::Teslisma], |t| t.filler_done = FillerDone::StoodOn);
     while team(&mut sim)[0].4.phase != Phase::Filling {
         sim.step();
     }
@@ -717,7 +770,8 @@ fn a_filler_cut_off_from_its_frame_by_rubble_walks_home() {
 
 /// A lost agent that has given up rests in a pocket of two cells; beside it a Filler has
 /// only those two cells left to stand on. Giving way, the lost agent steps aside into the
-/// cell the Filler aims at, and wins it (the lower id); were it free to step back, it would
+/// cell the Filler aims at, and wins it (the lower id; `filler-done=stood-on`, under which
+/// the Filler must stand on them); were it free to step back, it would
 /// step between the two cells for good and the Filler never stand on either (Fig 6.15 field
 /// 71 run 1 did so until the cap). It steps on instead, and the Filler finishes.
 #[test]
@@ -726,7 +780,7 @@ fn a_lost_agent_giving_way_in_a_pocket_does_not_step_back_and_forth() {
     // The pocket is (4, 3)–(5, 3), the Filler's cell (5, 2) below its east end.
     let rows = ["@@@@..", "@@@...", "@@@.@@", "......"];
     let (lost, filler, pocket) = (Pos::new(4, 3), Pos::new(5, 2), [Pos::new(4, 3), Pos::new(5, 3)]);
-    let mut sim = sim(&rows, vec![Algorithm::Teslisma; 2], |_| {});
+    let mut sim = sim(&rows, vec![Algorithm::Teslisma; 2], |t| t.filler_done = FillerDone::StoodOn);
     while team(&mut sim).iter().any(|a| a.2 != AgentState::Active) {
         sim.step();
     }

@@ -11,7 +11,7 @@ use bevy::prelude::*;
 
 use crate::strategy::StrategyParams;
 
-use super::{Role, Route, Teslisma, TeslismaParams};
+use super::{FillerDone, Role, Route, Teslisma, TeslismaParams};
 use crate::agent::{AgentState, Battery};
 use crate::field::{NEIGHBOURS_8, Pos};
 use crate::memory::frame::grown;
@@ -86,6 +86,7 @@ pub(super) fn act(
     for (mut a, mut t, mut filler, mut doors, mut check, mut e) in &mut agents {
         let filling = t.role == Role::Filler && filler.phase == Phase::Filling && a.is_active();
         e.paused = !filling;
+        e.ends_when_known = tp.filler_done == FillerDone::Known;
         if t.role != Role::Filler || !a.is_active() {
             continue;
         }

@@ -34,7 +34,7 @@ use crate::agent::Led;
 use crate::error::{Error, Result};
 use crate::field::Pos;
 use crate::memory::KnowsWhenLost;
-use crate::mother::Reporter;
+use crate::mother::{Reporter, TeamCoverage};
 use crate::schedule::{DispatchSet, RecordSet, SimStep, StepSet};
 
 pub(super) fn plugin(app: &mut App) {
@@ -142,6 +142,9 @@ pub struct Teslisma {
     pub aside_from: Option<Pos>,
     /// Times it left its frame in a Link chain (§6.3.1).
     pub links: u32,
+    /// Its walk home outlasted `pebble::walk_lost`'s bound a second time with no
+    /// re-localisation between: it rests for good, giving way no more.
+    pub gave_up: bool,
 }
 
 /// What a Head keeps of its chain's walk (Alg 11): when and where the chain last released
@@ -203,6 +206,21 @@ pub enum PairRelease {
     RearHalf,
 }
 
+/// When a Filler's memory of its frame is complete and it is done (Alg 8 line 25, l.1616:
+/// "if ogm is completed then return ogm"; §6.2.3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum FillerDone {
+    /// The occupancy grid's letter: every cell of the frame it can reach known, free or
+    /// occupied, stood on or not (`MemoryGrid::is_known`). What it has only sensed it leaves;
+    /// the team's coverage is then what the mother's merged map holds
+    /// (`TeamCoverage::MotherMap`, l.1983).
+    #[default]
+    Known,
+    /// usar's former end: every known free cell of the frame stood on as well, the
+    /// completeness a lone EDAEA agent keeps (§5.5, eq 4.1's visited cells).
+    StoodOn,
+}
+
 /// TeSLiSMA's parameters (Table 6.2 and §6.2.3–6.2.6).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -260,6 +278,11 @@ pub struct TeslismaParams {
     /// The mother sends agents in again toward what her map leaves unexplored (§6.3 "in
     /// practice", §6.6); off, the Ch 6 experiments' own (§6.2.6: frames grow instead).
     pub redispatch: bool,
+    /// When a Filler is done with its frame.
+    pub filler_done: FillerDone,
+    /// What counts as the team's coverage: the cells the mother's merged map holds (§6.6),
+    /// or the cells stood on (SPEC §8).
+    pub coverage: TeamCoverage,
     /// The share of the team left as Pebbles, pna = share · tna (§6.3.2: 20 %; 0 leaves none).
     pub pebbles: f64,
     /// RF range in cells (Chebyshev); within it agents merge grids and Fillers negotiate
@@ -289,6 +312,8 @@ impl Default for TeslismaParams {
             virtual_wall: 0.75,
             merge_confidence: 0.95,
             redispatch: false,
+            filler_done: FillerDone::Known,
+            coverage: TeamCoverage::MotherMap,
             pebbles: 0.0,
             rf_range: 0,
         }

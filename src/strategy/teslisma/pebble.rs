@@ -70,7 +70,8 @@ pub(super) fn relocalise(
 /// `give_way`, a teammate in its window is one it may be blocking: it steps away from it
 /// (whatever its memory says of the cell, its window shows it open), and never gives up
 /// while one is in sight — it keeps sensing where it rests, so a teammate that comes up to
-/// it later is seen too, and a lost agent never seals a corridor.
+/// it later is seen too, and a lost agent never seals a corridor — unless its walk home has
+/// outlasted the bound twice (`Teslisma::gave_up`).
 pub(super) fn walk_lost(
     params: Res<StrategyParams>,
     field: Res<Field>,
@@ -99,11 +100,16 @@ pub(super) fn walk_lost(
         match *state {
             // A walk home through memory longer than any way home — a belief the filter
             // keeps moving between two places, each with its own way home — is no way home:
-            // it rests (and gives way, and re-localises) as a lost agent does.
+            // it rests (and gives way, and re-localises) as a lost agent does. A second such
+            // walk, lost in between and never re-localised, ends it for good: two groups
+            // of teammates head-on in a one-cell corridor, each group with its own way home
+            // in its memories, give way to each other for ever (Tables 6.3–6.4, field 1,
+            // run 9 of TeSLiSMA-24 under `filler-done=known`, until the cap).
             AgentState::Returning if tp.relocalise_lost => {
                 t.homing += 1;
                 if t.homing > cap {
                     t.homing = 0;
+                    t.gave_up = t.lost_steps >= cap;
                     t.lost_steps = t.lost_steps.max(cap);
                     *state = AgentState::Finished;
                     intent.0 = None;
@@ -134,13 +140,13 @@ pub(super) fn walk_lost(
                 && believed.0 != their_belief + (pose.0 - at)
             {
                 believed.0 = their_belief + (pose.0 - at);
-                t.homing = 0;
+                (t.homing, t.gave_up) = (0, false);
                 *state = AgentState::Returning;
                 intent.0 = None;
                 continue;
             }
         }
-        if t.lost_steps >= cap && !blocking {
+        if t.gave_up || (t.lost_steps >= cap && !blocking) {
             t.aside_from = None;
             continue;
         }
