@@ -107,6 +107,9 @@ fn a_scenario_with_two_teams_opens_side_by_side() {
     let dir = std::env::temp_dir().join(format!("usar-gui-sides-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let (_, img) = screenshot(&["scenes/app_teslisma_vs_hybrid.ron", "--steps", "150", "--frames", "10"], &dir.join("sides.png"));
+    // Above the status bar, whose anti-aliased text crosses the middle (its greys and whites
+    // move with what it says: "coverage 0.0 %" put 3 px of the field's colours there).
+    let img = image::imageops::crop_imm(&img, 0, 0, img.width(), img.height() - 40).to_image();
     let (w, panel_end) = (img.width(), 330);
     let middle = (panel_end + w) / 2;
     let left = count(&img, panel_end, middle - 4, [48, 48, 52]);

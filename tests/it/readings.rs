@@ -28,12 +28,13 @@ const DAEA_TO_THE_END: &str = "Scenario(name: \"sec4_3_2_estimate_params\", seed
     fields: [Generate(size: (20, 20), victims: 1, generators: 2)], runs: 2,
     teams: [Team(algorithm: Daea, agents: 2)], stop: TeamDone, max_steps: 20000)";
 
-/// EDAEA and a TeSLiSMA team on an open field (ten generators): `filler-done=known` ends a
+/// EDAEA and a TeSLiSMA team on an open 30×30 field (ten generators; on 20×20 a frame is the
+/// whole field, and both ends give the same runs): `filler-done=known` ends a
 /// Filler that has sensed every cell of its frame before it has stood on them all, which the
 /// Brownian corridors of the small campaign, sensed only by standing in them, never let
 /// happen; a lone EDAEA agent keeps its end under either value.
 const EDAEA_IN_THE_OPEN: &str = "Scenario(name: \"sec4_3_2_estimate_params\", seed: 5,
-    fields: [Generate(size: (20, 20), victims: 1, generators: 10)], runs: 2,
+    fields: [Generate(size: (30, 30), victims: 1, generators: 10)], runs: 2,
     teams: [Team(algorithm: Edaea, agents: 2), Team(algorithm: Teslisma, agents: 4)], stop: TeamDone, max_steps: 20000)";
 
 fn run(file: ScenarioFile) -> (Campaign, Results) {

@@ -28,10 +28,8 @@ fn a_team_of_ten_covers_every_field_comes_home_and_the_mothers_map_is_true_where
     let mut regions = 0;
     for seed in 0..24u64 {
         let (field, mut config) = team_of_ten(seed);
-        // The Fillers' frontier goal: the nearest, as when this test was written. Under the
-        // text's random goal (the default) one agent of field 1 ends its walk home finding no
-        // way through its memory: a known defect (docs/interpretations.md, issue 21), pinned
-        // by `under_the_random_frontier_goal_only_field_1_leaves_an_agent_out`.
+        // The Fillers' frontier goal: the nearest, as when this test was written. The text's
+        // random goal (the default) is held by `under_the_random_frontier_goal_every_team_comes_home`.
         config.params.frontier_goal = usar::strategy::FrontierGoal::Nearest;
         let mut sim = Sim::new(field.clone(), config, seed).unwrap();
         let out = sim.run();
@@ -214,12 +212,13 @@ fn the_runs_that_stalled_at_the_cap_now_end() {
 }
 
 /// The first test's frontier goal is the nearest: under the text's random goal (the default)
-/// one agent of field 1 ends short of home, having found no way through its memory (a known
-/// defect, docs/interpretations.md, issue 21; field 13 before issue 37's EDAEA). Pinned, as
-/// the EDAEA one is, so that it cannot grow unseen: every other field of the 24 covers and
-/// comes home under the default too.
+/// every team of the 24 fields covers and comes home too. One agent of field 1 used to end
+/// short of home, having found no way through its memory (a known defect,
+/// docs/interpretations.md, issue 21; field 13 before issue 37's EDAEA); with a Filler done
+/// once its frame is known (`filler-done=known`) none does. Pinned, so that it cannot come
+/// back unseen.
 #[test]
-fn under_the_random_frontier_goal_only_field_1_leaves_an_agent_out() {
+fn under_the_random_frontier_goal_every_team_comes_home() {
     let mut short = Vec::new();
     for seed in 0..24u64 {
         let (field, config) = team_of_ten(seed);
@@ -231,7 +230,7 @@ fn under_the_random_frontier_goal_only_field_1_leaves_an_agent_out() {
             short.push((seed, out_of_home));
         }
     }
-    assert_eq!(short, [(1, 1)], "fields whose teams did not all come home");
+    assert_eq!(short, [], "fields whose teams did not all come home");
 }
 
 /// Fig 6.16's kidnap draw (every other test kidnaps at a fixed step): over 40 runs of its
