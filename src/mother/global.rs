@@ -30,7 +30,8 @@ pub struct GlobalMap {
     width: i32,
     height: i32,
     log_odds: Vec<f64>,
-    /// The log-odds of the direct readings alone (sensed 0s and 1s, no virtual walls).
+    /// The log-odds of the memories' 0s and 1s alone — what was sensed, and the 1s of areas
+    /// a Filler sealed and filled automatically (§6.2.3) — without the virtual walls' 0.75.
     direct: Vec<f64>,
     visited: Vec<bool>,
     /// The log-odds at and above which a cell is held occupied: that of one direct reading.
@@ -96,7 +97,8 @@ impl GlobalMap {
         self.index(p).map_or(1.0, |i| 1.0 - 1.0 / (1.0 + self.log_odds[i].exp()))
     }
 
-    /// What the map decides of `p`: free, occupied, or unknown. The sensed readings decide — at least one reading's worth of
+    /// What the map decides of `p`: free, occupied, or unknown. The 0s and 1s decide (sensed,
+    /// or filled automatically as 1) — at least one reading's worth of
     /// eq 6.6 either way; the virtual walls' 0.75s alone never do (Fig 6.11: "extra data must
     /// be provided from another agent"), so such a cell stays unknown and attracts a new
     /// team (their weight is in [`Self::probability`] all the same); a cell some agent

@@ -19,7 +19,7 @@
 //!   distance to the nearest new ground beyond each landing ([`value`]). It falls back to
 //!   DAEA's frontier mode when no short sequence reaches new ground (or, under
 //!   `EdaeaFallback::Ant`, to ANT's least-visited step). It is done when its memory is
-//!   complete — alone, every known free cell stood on (§5.5, the cells eq 4.1 counts); as a
+//!   complete — alone, every known free cell stood on (Ch 5's coverage, l.1338); as a
 //!   TeSLiSMA Filler, by `filler-done` (by default every reachable cell of its frame sensed,
 //!   [`Edaea::ends_when_known`]) — or, moving without slip, when its frontier mode has nothing left to reach
 //!   but what it gave up (DAEA's end). A slipping agent never ends merely because what is
@@ -95,8 +95,9 @@ pub struct Edaea {
     /// Its memory is complete once every cell it can reach is known, free or occupied, stood
     /// on or not (Alg 8 line 25, l.1616: "if ogm is completed"; `MemoryGrid::is_known`): set
     /// by the behaviour that hands over, a TeSLiSMA Filler under `filler-done=known`. A lone
-    /// agent's memory is complete when it has stood on every known free cell (§5.5's
-    /// coverage is eq 4.1's, "the number of visited cells", l.1081).
+    /// agent's memory is complete when it has stood on every known free cell (Ch 5 measures
+    /// coverage as "all the free passable cells … visited at least once", l.1338; eq 4.1's
+    /// "number of visited cells", l.1081).
     pub ends_when_known: bool,
 }
 

@@ -211,13 +211,15 @@ pub enum PairRelease {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum FillerDone {
     /// The occupancy grid's letter: every cell of the frame it can reach known, free or
-    /// occupied, stood on or not (`MemoryGrid::is_known`). What it has only sensed it leaves;
-    /// the team's coverage is then what the mother's merged map holds
-    /// (`TeamCoverage::MotherMap`, l.1983).
+    /// occupied, stood on or not (`MemoryGrid::is_known`; l.1823: automatic filling "makes
+    /// the agent think its memory grid is completely filled"). What it has only sensed it
+    /// leaves: counted by cells stood on (`TeamCoverage::StoodOn`) such cells never count,
+    /// so it belongs with `TeamCoverage::MotherMap`, the default (the two are set apart).
     #[default]
     Known,
     /// usar's former end: every known free cell of the frame stood on as well, the
-    /// completeness a lone EDAEA agent keeps (§5.5, eq 4.1's visited cells).
+    /// completeness a lone EDAEA agent keeps (Ch 5's coverage: "all the free passable cells
+    /// … visited at least once", l.1338).
     StoodOn,
 }
 
