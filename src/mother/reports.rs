@@ -60,7 +60,7 @@ pub enum TeamCoverage {
     /// has delivered it. The rescue team "compare the size of this composite memory grid to
     /// the size of the search field frame size" (§6.6, l.1983); Robots "should also report
     /// back their findings … cover the complete search field (metric: 'coverage time')"
-    /// (§1, l.303).
+    /// (§1.3, l.303).
     #[default]
     MotherMap,
     /// The reachable cells some agent has stood on (SPEC §8, eq 4.1's visited cells): usar's
