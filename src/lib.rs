@@ -4,13 +4,15 @@
 //! into that dissertation.
 //!
 //! The modules are layers, each importing only from the ones below it (README, Layout;
-//! `tests/it/layers.rs` checks it): `error`, `limits`, `rng`, `stats`, `brownian` → `schedule` → `field`
+//! `tests/it/layers.rs` checks it): `error`, `limits`, `rng`, `stats`, `brownian`, `canvas` → `schedule` → `field`
 //! → `performance` → `agent` → `memory` → `mother` → `strategy` → `metrics` → `run` →
-//! `scenario` → `campaign` → `report` → `gui`.
+//! `scenario` → `campaign` → `report` → `gui` → `cli`.
 
 pub mod agent;
 pub mod brownian;
 pub mod campaign;
+pub mod canvas;
+pub mod cli;
 pub mod error;
 pub mod field;
 #[cfg(feature = "gui")]

@@ -2,6 +2,7 @@
 //! runs, one single-threaded world per worker), with results that never depend on the thread
 //! count: every run's seed comes from its place in the campaign alone.
 
+mod directory;
 mod estimate;
 mod integrity;
 mod journal;
@@ -18,6 +19,7 @@ use std::sync::Arc;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+pub use directory::{Execution, Thesis, check_out_dir, load_runs, merge_into, refuse_results, run_into};
 pub use estimate::{BenchmarkFit, ParamEstimate, benchmark_fit, estimate_params};
 pub use integrity::clear_outputs;
 pub use journal::{Entry, JOURNAL, Journal, JournalHeader, read_journal, read_lines, readings_differ};

@@ -11,8 +11,9 @@ use serde_json::json;
 use super::{Campaign, Entry, FailedRun, RunKey, RunRecord, Shard};
 use crate::error::{Error, Result, write_atomically};
 use crate::field::{Complexity, files};
-use crate::metrics::RunOutcome;
+use crate::metrics::{MEASURES, RunOutcome, csv_headers, measure, strategy_columns};
 use crate::stats::{Summary, pearson, welch};
+use crate::strategy::OutcomeColumn;
 
 /// The finished runs of a campaign, in key order.
 pub struct Results {
@@ -47,14 +48,6 @@ impl Results {
     }
 }
 
-fn opt<T: ToString>(v: Option<T>) -> String {
-    v.map_or(String::new(), |v| v.to_string())
-}
-
-fn joined<T>(xs: &[T], f: impl Fn(&T) -> String) -> String {
-    xs.iter().map(f).collect::<Vec<_>>().join(";")
-}
-
 pub(crate) fn csv_bytes(header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> Result<Vec<u8>> {
     let mut w = csv::Writer::from_writer(Vec::new());
     let fail = |e: csv::Error| Error::internal(format!("CSV: {e}"));
@@ -65,72 +58,19 @@ pub(crate) fn csv_bytes(header: &[&str], rows: impl IntoIterator<Item = Vec<Stri
     w.into_inner().map_err(|e| Error::internal(format!("CSV: {e}")))
 }
 
-/// A metric of a run as a number, where the run has it.
-type Metric = (&'static str, fn(&RunOutcome) -> Option<f64>);
-
-const METRICS: [Metric; 12] = [
-    ("first_discovery_step", |o| o.first_discovery_step.map(|s| s as f64)),
-    ("steps", |o| Some(o.steps as f64)),
-    ("coverage", |o| Some(o.coverage)),
-    ("p_ea", |o| Some(o.p_ea)),
-    ("q_ee", |o| Some(o.q_ee)),
-    ("r_sc_m2_per_hour", |o| o.r_sc_m2_per_hour),
-    ("reward", RunOutcome::mean_reward),
-    ("reward_per_step", RunOutcome::reward_per_step),
-    ("pose_error", RunOutcome::mean_pose_error),
-    ("frontier_reach", RunOutcome::frontier_reach_share),
-    ("mother_map_accuracy", RunOutcome::mother_map_accuracy),
-    ("kidnap_recovery_steps", RunOutcome::kidnap_recovery_steps),
-];
-
 impl Campaign {
+    /// The own columns of the campaign's strategies, in the teams' order.
+    pub fn own_columns(&self) -> Vec<&'static OutcomeColumn> {
+        strategy_columns(self.file.scenario.teams.iter().map(|t| t.algorithm))
+    }
+
     fn runs_csv(&self, results: &Results) -> Result<Vec<u8>> {
         let s = &self.file.scenario;
-        let header = [
-            "scenario",
-            "field",
-            "goal",
-            "run",
-            "team",
-            "team_name",
-            "algorithm",
-            "agents",
-            "seed",
-            "steps",
-            "stop_reason",
-            "first_discovery_step",
-            "victim_discovery_steps",
-            "covered_cells",
-            "reachable_cells",
-            "coverage",
-            "coverage_50",
-            "coverage_60",
-            "coverage_90",
-            "coverage_95",
-            "coverage_100",
-            "agent_steps",
-            "p_ea",
-            "q_ee",
-            "hours",
-            "area_m2",
-            "q_ee_m2_per_hour",
-            "r_sc_m2_per_hour",
-            "pmf",
-            "reward",
-            "reward_per_step",
-            "effectiveness",
-            "pose_error",
-            "max_visits",
-            "frontier_episodes",
-            "frontier_reached",
-            "mother_map_right",
-            "mother_map_known",
-            "kidnap_step",
-            "kidnap_recovery_steps",
-        ];
+        let own = self.own_columns();
+        let mut header = vec!["scenario", "field", "goal", "run", "team", "team_name", "algorithm", "agents", "seed"];
+        header.extend(csv_headers(&own));
         let rows = results.runs.iter().map(|r| {
             let team = &s.teams[r.key.team];
-            let o = &r.outcome;
             let mut row = vec![
                 s.name.clone(),
                 r.key.field.to_string(),
@@ -141,39 +81,19 @@ impl Campaign {
                 team.algorithm.name().to_string(),
                 team.agents.to_string(),
                 r.seed.to_string(),
-                o.steps.to_string(),
-                o.stop_reason.map_or("", |s| s.name()).to_string(),
-                opt(o.first_discovery_step),
-                joined(&o.victim_discovery_steps, |v| opt(*v)),
-                o.covered_cells.to_string(),
-                o.reachable_cells.to_string(),
-                o.coverage.to_string(),
             ];
-            row.extend(o.coverage_steps.iter().map(|c| opt(*c)));
-            row.extend([
-                joined(&o.agent_steps, u32::to_string),
-                o.p_ea.to_string(),
-                o.q_ee.to_string(),
-                o.hours.to_string(),
-                o.area_m2.to_string(),
-                opt(o.q_ee_m2_per_hour),
-                opt(o.r_sc_m2_per_hour),
-                joined(&o.pmf, f64::to_string),
-                joined(&o.reward, f64::to_string),
-                opt(o.reward_per_step()),
-                joined(&o.effectiveness, f64::to_string),
-                joined(&o.pose_error, u32::to_string),
-                o.max_visits.to_string(),
-                opt(o.frontier_reach.map(|f| f.0)),
-                opt(o.frontier_reach.map(|f| f.1)),
-                opt(o.mother_map.map(|m| m.0)),
-                opt(o.mother_map.map(|m| m.1)),
-                opt(o.kidnap.map(|k| k.0)),
-                opt(o.kidnap.and_then(|k| k.1)),
-            ]);
+            row.extend(r.outcome.csv_cells(&own));
             row
         });
         csv_bytes(&header, rows)
+    }
+
+    /// The measures `summary.csv` summarises: the built-in ones, then the strategies' own
+    /// columns.
+    fn measures(&self) -> Vec<(&'static str, Box<dyn Fn(&RunOutcome) -> Option<f64>>)> {
+        let builtin = MEASURES.iter().map(|&(name, m)| (name, Box::new(m) as Box<dyn Fn(&RunOutcome) -> Option<f64>>));
+        let own = self.own_columns().into_iter().map(|c| (c.name, Box::new(move |o: &RunOutcome| o.column(c.name)) as Box<_>));
+        builtin.chain(own).collect()
     }
 
     fn fields_csv(&self) -> Result<Vec<u8>> {
@@ -223,8 +143,8 @@ impl Campaign {
             let scopes = std::iter::once(None).chain((0..self.fields.len()).map(Some));
             for field in scopes {
                 let group = self.group(results, t, field);
-                for (name, metric) in METRICS {
-                    let xs: Vec<f64> = group.iter().filter_map(|o| metric(o)).collect();
+                for (name, measure) in self.measures() {
+                    let xs: Vec<f64> = group.iter().filter_map(|o| measure(o)).collect();
                     let Some(s) = Summary::of(&xs) else { continue };
                     rows.push(vec![
                         field.map_or("all".to_string(), |f| f.to_string()),
@@ -460,10 +380,7 @@ impl Campaign {
         );
         for (t, team) in s.teams.iter().enumerate() {
             let g = self.group(results, t, None);
-            let stat = |name: &str| {
-                let (_, metric) = METRICS.iter().find(|m| m.0 == name).expect("a listed metric");
-                Summary::of(&g.iter().filter_map(|o| metric(o)).collect::<Vec<_>>())
-            };
+            let stat = |name: &str| Summary::of(&g.iter().filter_map(|o| measure(name)(o)).collect::<Vec<_>>());
             let found = g.iter().filter(|o| o.first_discovery_step.is_some()).count();
             let disc = stat("first_discovery_step").map_or("-".into(), |d| format!("{:.1} ({:.1}) [{found}/{}]", d.mean, d.std, g.len()));
             let mean = |name: &str| stat(name).map_or(f64::NAN, |d| d.mean);
@@ -479,6 +396,14 @@ impl Campaign {
                 mean("q_ee"),
                 mean("reward_per_step")
             );
+        }
+        for c in self.own_columns() {
+            let _ = writeln!(out, "{} ({}), mean per team:", c.name, c.doc);
+            for (t, team) in s.teams.iter().enumerate() {
+                let xs: Vec<f64> = self.group(results, t, None).iter().filter_map(|o| o.column(c.name)).collect();
+                let mean = Summary::of(&xs).map_or("-".into(), |d| format!("{:.3} ({} runs)", d.mean, d.n));
+                let _ = writeln!(out, "  {:<21} {mean}", team.label());
+            }
         }
         let pairs = self.comparisons(results);
         if !pairs.is_empty() {

@@ -4,13 +4,13 @@
 
 use std::path::{Path, PathBuf};
 
-use usar::campaign::{Campaign, Results};
-use usar::error::{Error, Result, write_atomically};
-use usar::report::ablation::{Probe, Variant, ablation_md, disagreements};
-use usar::scenario::ScenarioFile;
-use usar::scenario::readings::{Choice, Choices, READINGS, Stage};
+use crate::campaign::{Campaign, Results};
+use crate::error::{Error, Result, write_atomically};
+use crate::report::ablation::{Probe, Variant, ablation_md, disagreements};
+use crate::scenario::ScenarioFile;
+use crate::scenario::readings::{Choice, Choices, READINGS, Stage};
 
-use super::campaign::{Execution, RunArgs, run_file};
+use super::campaign::{ExecArgs, RunArgs, run_file};
 use super::readings::ReadingArgs;
 
 /// Options of `usar ablate`.
@@ -32,7 +32,7 @@ pub struct AblateArgs {
     #[command(flatten)]
     pub readings: ReadingArgs,
     #[command(flatten)]
-    pub exec: Execution,
+    pub exec: ExecArgs,
 }
 
 /// Whether some reading lists the scene of `file` as one whose claims it can move.
@@ -53,7 +53,7 @@ fn variants(file: &ScenarioFile) -> Vec<Choice> {
 }
 
 /// Runs the ablation of `file` into `out` at `scale`; returns the path of ablation.md.
-pub fn ablate_file(file: &ScenarioFile, out: &Path, scale: f64, resume: bool, exec: Execution) -> Result<PathBuf> {
+pub fn ablate_file(file: &ScenarioFile, out: &Path, scale: f64, resume: bool, exec: ExecArgs) -> Result<PathBuf> {
     ablate_at(file, out, out, scale, None, &[], resume, exec)
 }
 
@@ -83,7 +83,7 @@ pub fn ablate_against(
     start: f64,
     max: f64,
     resume: bool,
-    exec: Execution,
+    exec: ExecArgs,
 ) -> Result<PathBuf> {
     let mut probes = Vec::new();
     for scale in scales(start, max) {
@@ -96,7 +96,7 @@ pub fn ablate_against(
         let disagree = disagreements((&copy, &copy_results), full);
         let agrees = disagree.is_empty();
         if !exec.quiet {
-            crate::note!(
+            note!(
                 "{}: scale {scale} {}",
                 file.scenario.name,
                 if agrees { "agrees with the full scene" } else { "disagrees with the full scene" }
@@ -111,10 +111,10 @@ pub fn ablate_against(
 }
 
 /// One campaign of an ablation, run (or resumed) into `dir/label`.
-fn run_variant(f: ScenarioFile, dir: &Path, label: &str, resume: bool, exec: Execution) -> Result<(Campaign, Results)> {
+fn run_variant(f: ScenarioFile, dir: &Path, label: &str, resume: bool, exec: ExecArgs) -> Result<(Campaign, Results)> {
     let args = RunArgs { scenario: f.path.clone(), out: dir.join(label), shard: None, resume, readings: ReadingArgs::default(), exec };
     if !exec.quiet {
-        crate::note!("{}: {label}", f.scenario.name);
+        note!("{}: {label}", f.scenario.name);
     }
     run_file(f, &args)
 }
@@ -122,13 +122,13 @@ fn run_variant(f: ScenarioFile, dir: &Path, label: &str, resume: bool, exec: Exe
 /// With `resume`, a variant directory whose journal holds runs under other readings than
 /// `file`'s is refused.
 fn refuse_other_readings(file: &ScenarioFile, dir: &Path, resume: bool) -> Result<()> {
-    let journal = dir.join(usar::campaign::JOURNAL);
+    let journal = dir.join(crate::campaign::JOURNAL);
     if !resume || !journal.exists() {
         return Ok(());
     }
-    let (header, _, _) = usar::campaign::read_journal(&journal)?;
-    let now = usar::scenario::readings::run_stage(&file.readings());
-    match usar::campaign::readings_differ(&header.readings, &now) {
+    let (header, _, _) = crate::campaign::read_journal(&journal)?;
+    let now = crate::scenario::readings::run_stage(&file.readings());
+    match crate::campaign::readings_differ(&header.readings, &now) {
         Some(why) => Err(Error::input(format!("{}: {why}; use --force to start again", journal.display()))),
         None => Ok(()),
     }
@@ -145,7 +145,7 @@ fn ablate_at(
     defaults: Option<(&Campaign, &Results)>,
     probes: &[Probe],
     resume: bool,
-    exec: Execution,
+    exec: ExecArgs,
 ) -> Result<PathBuf> {
     let scaled = file.scaled(scale)?;
     let ran;
@@ -174,7 +174,7 @@ fn ablate_at(
         // counting) is reported as such; the others still are.
         match variant {
             Ok((c, r)) => runs.push((label, c, r)),
-            Err(e @ usar::error::Error::Input(_)) => failed.push((label, e.to_string())),
+            Err(e @ crate::error::Error::Input(_)) => failed.push((label, e.to_string())),
             Err(e) => return Err(e),
         }
     }

@@ -5,12 +5,12 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use usar::campaign::{Campaign, RunKey};
-use usar::error::{Error, Result};
-use usar::field::FieldMap;
-use usar::picture::{self, FrameFormat, FrameWriter, Overlays};
-use usar::scenario::ScenarioFile;
-use usar::{RunConfig, Sim};
+use crate::campaign::{Campaign, RunKey};
+use crate::error::{Error, Result};
+use crate::field::FieldMap;
+use crate::picture::{self, FrameFormat, FrameWriter, Overlays};
+use crate::scenario::ScenarioFile;
+use crate::{RunConfig, Sim};
 
 use super::sim::SimSetup;
 
@@ -52,7 +52,8 @@ pub struct AnimateArgs {
     /// Pixels per cell side (default: as many as keep the frame within 600 pixels, at least 2).
     #[arg(long)]
     pub scale: Option<u32>,
-    /// Overlays: all, none, or a comma list of chain, frames, pebbles, mother, visits, topology.
+    /// Overlays: all, none, or a comma list of chain, frames, pebbles, mother, visits, topology
+    /// and those of any strategy registered from outside the crate.
     #[arg(long, default_value = "none")]
     pub overlays: String,
     /// Milliseconds each frame is shown.
@@ -125,14 +126,14 @@ pub fn animate(args: &AnimateArgs) -> Result<()> {
             if drawn(&sim) {
                 out.push(&draw(&mut sim))?;
                 if !args.quiet && out.written().is_multiple_of(100) {
-                    crate::note!("animate: {} of {frames} frames, step {}", out.written(), sim.steps());
+                    note!("animate: {} of {frames} frames, step {}", out.written(), sim.steps());
                 }
             }
         }
     }
     out.finish()?;
     if !args.quiet {
-        crate::note!("wrote {} ({frames} frames of {}×{}, {} steps)", args.out.display(), size.0, size.1, sim.steps());
+        note!("wrote {} ({frames} frames of {}×{}, {} steps)", args.out.display(), size.0, size.1, sim.steps());
     }
     Ok(())
 }

@@ -7,10 +7,10 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
-use usar::error::Result;
-use usar::field::files;
-use usar::strategy::Algorithm;
-use usar::{RunConfig, Sim, StopRule};
+use crate::error::Result;
+use crate::field::files;
+use crate::strategy::Algorithm;
+use crate::{RunConfig, Sim, StopRule};
 
 /// Options of `usar bench`.
 #[derive(clap::Args, Debug)]
@@ -19,10 +19,10 @@ pub struct BenchArgs {
     #[arg(long = "map", alias = "field")]
     pub map: PathBuf,
     /// The strategy of every agent (the peers have brw and ant).
-    #[arg(long = "model", alias = "algorithm", default_value = "brw", value_parser = crate::parse_algorithm)]
+    #[arg(long = "model", alias = "algorithm", default_value = "brw", value_parser = super::parse_algorithm)]
     pub algorithm: Algorithm,
     /// Agents of the team (1 to 1024).
-    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=usar::limits::MAX_AGENTS as i64))]
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..=crate::limits::MAX_AGENTS as i64))]
     pub agents: u32,
     /// Runs, with seeds seed, seed+1, ... (1 to 100 000: each keeps its figures).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=100_000))]
@@ -30,7 +30,7 @@ pub struct BenchArgs {
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// first-victim, or max-steps for a fixed step budget.
-    #[arg(long, default_value = "first-victim", value_parser = crate::parse_stop)]
+    #[arg(long, default_value = "first-victim", value_parser = super::parse_stop)]
     pub stop: StopRule,
     #[arg(long, default_value_t = 1_000_000)]
     pub max_steps: u64,
@@ -69,7 +69,7 @@ pub fn bench(args: &BenchArgs) -> Result<()> {
             let o = sim.outcome();
             let agent_steps = o.agent_steps.iter().map(|&s| s as u64).sum();
             if !args.json && args.runs >= 10 && (r + 1) % (args.runs / 10) == 0 {
-                crate::note!("usar bench: {} of {} runs", r + 1, args.runs);
+                note!("usar bench: {} of {} runs", r + 1, args.runs);
             }
             Timed { seed, steps: o.steps, agent_steps, discovery: o.first_discovery_step, reset, seconds }
         })

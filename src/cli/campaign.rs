@@ -1,17 +1,15 @@
 //! `usar run`, `usar merge` and `usar estimate-params`: campaigns, their shards and resumption
 //! (SPEC §10).
 
-use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
-use usar::campaign::{
-    Campaign, DirLock, Entry, JOURNAL, Journal, Progress, Results, RunKey, RunPlan, Shard, benchmark_fit, clear_outputs, estimate_params,
-    read_journal, write_results,
+use crate::campaign::{
+    Campaign, DirLock, Execution, Results, Shard, Thesis, benchmark_fit, estimate_params, load_runs, merge_into, run_into, write_results,
 };
-use usar::error::{Error, Result, write_atomically};
-use usar::report::{RULE, tally};
-use usar::scenario::ScenarioFile;
-use usar::scenario::readings::Choices;
+use crate::error::{Error, Result, write_atomically};
+use crate::report::{RULE, tally};
+use crate::scenario::ScenarioFile;
+use crate::scenario::readings::Choices;
 
 use super::readings::ReadingArgs;
 
@@ -33,12 +31,12 @@ pub struct RunArgs {
     #[command(flatten)]
     pub readings: ReadingArgs,
     #[command(flatten)]
-    pub exec: Execution,
+    pub exec: ExecArgs,
 }
 
 /// How a campaign command runs and writes.
 #[derive(clap::Args, Debug, Clone, Copy)]
-pub struct Execution {
+pub struct ExecArgs {
     /// Worker threads (default: all cores; at most 256).
     #[arg(long)]
     pub threads: Option<usize>,
@@ -83,139 +81,40 @@ pub struct EstimateArgs {
     #[command(flatten)]
     pub readings: ReadingArgs,
     #[command(flatten)]
-    pub exec: Execution,
-}
-
-/// Refuses to write into a directory that already holds results, unless forced; forced, the
-/// old outputs are removed before anything new is written (call it with the lock held).
-fn check_out_dir(out: &Path, force: bool, resumable: bool) -> Result<()> {
-    refuse_results(out, force, resumable)?;
-    if force {
-        clear_outputs(out)?;
-    }
-    Ok(())
-}
-
-/// Refuses a directory that already holds results unless `force`; the hint names `--resume`
-/// only for a command that has it (`resumable`).
-fn refuse_results(out: &Path, force: bool, resumable: bool) -> Result<()> {
-    if out.exists() && !out.is_dir() {
-        return Err(Error::input(format!("{}: exists and is not a directory", out.display())));
-    }
-    let resume = if resumable { "--resume to go on, " } else { "" };
-    for held in ["runs.csv", JOURNAL] {
-        if out.join(held).exists() && !force {
-            return Err(Error::input(format!(
-                "{}: already holds results ({held}); use {resume}--force to overwrite, or another --out",
-                out.display()
-            )));
-        }
-    }
-    Ok(())
+    pub exec: ExecArgs,
 }
 
 pub(super) fn thread_count(threads: Option<usize>) -> Result<usize> {
-    let cores = || std::thread::available_parallelism().map_or(1, |n| n.get()).min(usar::limits::MAX_THREADS as usize);
+    let cores = || std::thread::available_parallelism().map_or(1, |n| n.get()).min(crate::limits::MAX_THREADS as usize);
     let threads = threads.unwrap_or_else(cores);
     if threads == 0 {
         return Err(Error::input("--threads must be at least 1"));
     }
-    usar::limits::at_most("--threads", threads as u64, usar::limits::MAX_THREADS)?;
+    crate::limits::at_most("--threads", threads as u64, crate::limits::MAX_THREADS)?;
     Ok(threads)
 }
 
-/// Runs what `plan` asks for with a progress display.
-fn execute(campaign: &Campaign, exec: Execution, plan: &RunPlan) -> Result<Results> {
-    let threads = thread_count(exec.threads)?;
-    let progress = Progress::new(campaign.planned(plan).len() as u64, exec.quiet);
-    campaign.run(threads, &progress, plan)
-}
-
-/// Runs (or resumes) a campaign into `args.out` and writes its outputs.
-fn run_into(args: &RunArgs) -> Result<(Campaign, Results)> {
-    let file = ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices()?)?;
-    run_file(file, args)
+impl ExecArgs {
+    /// The campaign library's execution of `shard`, resumed or not.
+    pub fn execution(self, shard: Option<Shard>, resume: bool) -> Result<Execution> {
+        let threads = thread_count(self.threads)?;
+        Ok(Execution { shard: shard.unwrap_or(Shard::WHOLE), resume, force: self.force, threads, quiet: self.quiet })
+    }
 }
 
 /// Runs (or resumes) the campaign of `file` (already loaded and picked; `args.scenario` and
 /// `args.readings` unused) into `args.out` and writes its outputs.
 pub(super) fn run_file(file: ScenarioFile, args: &RunArgs) -> Result<(Campaign, Results)> {
-    let campaign = Campaign::prepare(file)?;
-    let shard = args.shard.unwrap_or(Shard::WHOLE);
-    let header = campaign.header(shard);
-    let _lock = DirLock::acquire(&args.out)?;
-    let (journal, earlier) = if args.resume && args.out.join(JOURNAL).exists() {
-        let (journal, earlier) = Journal::resume(&args.out, &header)?;
-        campaign.check_entries(&args.out.join(JOURNAL), Some(shard), &earlier)?;
-        (journal, earlier)
-    } else {
-        check_out_dir(&args.out, args.exec.force, true)?;
-        (Journal::create(&args.out, &header)?, Vec::new())
-    };
-    let done: HashSet<RunKey> = earlier
-        .iter()
-        .map(|e| match e {
-            Entry::Run(r) => r.key,
-            Entry::Failed(f) => f.key,
-        })
-        .collect();
-    if args.resume && !args.exec.quiet {
-        crate::note!(
-            "resuming: {} runs done, {} to go",
-            done.len(),
-            campaign.planned(&RunPlan { shard, done: &done, journal: None }).len()
-        );
-    }
-    let mut results = execute(&campaign, args.exec, &RunPlan { shard, done: &done, journal: Some(&journal) })?;
-    results.add(earlier);
-    results.sort();
-    write_results(&campaign, &results, &args.out, &[shard])?;
-    Ok((campaign, results))
+    run_into(file, &args.out, args.exec.execution(args.shard, args.resume)?)
 }
 
 /// `usar run`.
 pub fn run(args: &RunArgs) -> Result<()> {
-    let (campaign, results) = run_into(args)?;
+    let file = ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices()?)?;
+    let (campaign, results) = run_file(file, args)?;
     print!("{}", campaign.summary_text(&results));
     println!("results in {}", args.out.display());
     Ok(())
-}
-
-/// The dissertation's experiments as one campaign: `scenes/thesis.ron`.
-#[derive(Debug, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Thesis {
-    name: String,
-    /// Scene files, relative to the list's folder.
-    scenes: Vec<PathBuf>,
-}
-
-impl Thesis {
-    /// A list `thesis` can run: at least one scene, and no two sharing a file stem (each scene
-    /// writes into `OUT/<stem>/`).
-    fn check(&self, path: &Path) -> Result<()> {
-        if self.scenes.is_empty() {
-            return Err(Error::input(format!("{}: scenes: at least one scene is needed", path.display())));
-        }
-        let mut stems = std::collections::HashMap::new();
-        for scene in &self.scenes {
-            let stem = Self::stem(scene);
-            if let Some(first) = stems.insert(stem.clone(), scene) {
-                return Err(Error::input(format!(
-                    "{}: scenes {} and {} would both write into {stem}/: rename one",
-                    path.display(),
-                    first.display(),
-                    scene.display()
-                )));
-            }
-        }
-        Ok(())
-    }
-
-    /// The directory a scene's results go into, under `--out`.
-    fn stem(scene: &Path) -> String {
-        scene.file_stem().map_or("scene".into(), |s| s.to_string_lossy().into_owned())
-    }
 }
 
 /// Options of `usar thesis`.
@@ -246,7 +145,7 @@ pub struct ThesisArgs {
     #[command(flatten)]
     pub readings: ReadingArgs,
     #[command(flatten)]
-    pub exec: Execution,
+    pub exec: ExecArgs,
 }
 
 impl ThesisArgs {
@@ -293,17 +192,16 @@ fn validate_scenario(path: &Path) -> Result<(String, usize)> {
 
 /// `usar validate`: a scenario, or a thesis list and every scene it names.
 pub fn validate(path: &Path) -> Result<()> {
-    let bytes = usar::error::read_input(path)?;
+    let bytes = crate::error::read_input(path)?;
     let text = String::from_utf8_lossy(&bytes);
-    let Ok(list) = ron::from_str::<Thesis>(&text) else {
+    let Some(list) = Thesis::parse(&text) else {
         println!("ok: {}", validate_scenario(path)?.0);
         return Ok(());
     };
     list.check(path)?;
-    let base = path.parent().unwrap_or(Path::new("."));
     let mut runs = 0;
-    for scene in &list.scenes {
-        let (line, n) = validate_scenario(&base.join(scene)).map_err(|e| e.context(path.display()))?;
+    for scene in list.scene_paths(path) {
+        let (line, n) = validate_scenario(&scene).map_err(|e| e.context(path.display()))?;
         println!("  {line}");
         runs += n;
     }
@@ -329,11 +227,7 @@ fn readings_summary(picks: &Choices) -> String {
 pub fn thesis(args: &ThesisArgs) -> Result<()> {
     use std::fmt::Write as _;
     args.check_scales()?;
-    let bytes = usar::error::read_input(&args.list)?;
-    let text = std::str::from_utf8(&bytes).map_err(|e| Error::input(format!("{}: not UTF-8 text: {e}", args.list.display())))?;
-    let list: Thesis = ron::from_str(text).map_err(|e| Error::input(format!("{}: {e}", args.list.display())))?;
-    list.check(&args.list)?;
-    let base = args.list.parent().unwrap_or(Path::new("."));
+    let list = Thesis::load(&args.list)?;
     let mut index = format!("# {}
 
 Every experiment of the dissertation that usar runs (SPEC §9), each at the dissertation's sample size. Each scene's own report has its figures, tables and tests.
@@ -348,12 +242,11 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
     let _ = writeln!(index, "| scene | runs | wall time (s) | ablation (s) | report |\n| --- | --- | --- | --- | --- |");
     let started = std::time::Instant::now();
     let mut total = 0.0;
-    for scene in &list.scenes {
-        let path = base.join(scene);
+    for (scene, path) in list.scenes.iter().zip(list.scene_paths(&args.list)) {
         let stem = Thesis::stem(&path);
         let out = args.out.join(&stem);
         if !args.exec.quiet {
-            crate::note!("{stem}: running");
+            note!("{stem}: running");
         }
         let t = std::time::Instant::now();
         let run = RunArgs {
@@ -386,9 +279,9 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
         let _lock = DirLock::acquire(&out)?;
         let seconds = if done_before { results.wall_seconds } else { t.elapsed().as_secs_f64() };
         total += seconds;
-        usar::report::write_report(&campaign, &results, &out)?;
+        crate::report::write_report(&campaign, &results, &out)?;
         let mut ablation_seconds = None;
-        if args.ablate && (usar::report::has_claims(&campaign.file.scenario.name) || super::ablate::listed(&campaign.file)) {
+        if args.ablate && (crate::report::has_claims(&campaign.file.scenario.name) || super::ablate::listed(&campaign.file)) {
             drop(_lock);
             let t = std::time::Instant::now();
             let (start, max, dir) = (args.ablate_scale, args.ablate_max_scale, out.join("ablation"));
@@ -398,14 +291,14 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
         // An ablation in DIR, run now or by `usar ablate` before, is linked as it is.
         if out.join("ablation/ablation.md").is_file() {
             ablations.push(format!("- [{stem}]({stem}/ablation/ablation.md)"));
-        } else if usar::report::has_claims(&campaign.file.scenario.name) {
+        } else if crate::report::has_claims(&campaign.file.scenario.name) {
             unablated.push(format!("`{stem}`"));
         }
         let ablated = ablation_seconds.map_or(String::new(), |a| format!("{a:.1}"));
         let _ =
             writeln!(index, "| `{}` | {} | {:.1} | {ablated} | [{stem}]({stem}/report.md) |", scene.display(), results.runs.len(), seconds);
         let _ = writeln!(timings, "{stem},{},{seconds:.1},{ablated}", results.runs.len());
-        for c in usar::report::claims(&campaign, &results) {
+        for c in crate::report::claims(&campaign, &results) {
             let _ = writeln!(claims, "| {stem} | {} | {} | {} | {} | {} |", c.what, c.dissertation, c.ours, c.difference, c.verdict);
             verdicts.push(c.verdict);
         }
@@ -444,99 +337,9 @@ Every experiment of the dissertation that usar runs (SPEC §9), each at the diss
 /// How the report names the scenes with claims that have no ablation in its directory.
 const NOT_ABLATED: &str = "Not ablated at this code:";
 
-/// Reads the journals of `dirs` (one campaign, or shards of it) and the scenario they ran:
-/// the campaign, its runs and the shards they came from. Refuses mixed scenarios, a scenario
-/// changed since, and runs present twice.
-fn load_runs(dirs: &[PathBuf], scenario: Option<&Path>, report_picks: &Choices) -> Result<(Campaign, Results, Vec<Shard>)> {
-    let mut parts = Vec::new();
-    let mut seen = Vec::new();
-    for dir in dirs {
-        let real = dir.canonicalize().unwrap_or_else(|_| dir.clone());
-        if let Some(first) = seen.iter().find(|(r, _)| *r == real).map(|(_, d): &(PathBuf, &PathBuf)| *d) {
-            return Err(Error::input(format!(
-                "{}: named twice (also as {}): each directory's runs are read once",
-                dir.display(),
-                first.display()
-            )));
-        }
-        seen.push((real, dir));
-        let journal = dir.join(JOURNAL);
-        if !journal.exists() {
-            return Err(Error::input(format!("{}: no campaign journal ({JOURNAL}) in it", dir.display())));
-        }
-        let (header, entries, _) = read_journal(&journal)?;
-        parts.push((dir, header, entries));
-    }
-    let first = parts[0].1.clone();
-    for (dir, h, _) in &parts[1..] {
-        if h.scenario_hash != first.scenario_hash {
-            return Err(Error::input(format!(
-                "{}: runs of scenario hash {}, not {} like {}",
-                dir.display(),
-                h.scenario_hash,
-                first.scenario_hash,
-                parts[0].0.display()
-            )));
-        }
-    }
-    let path = scenario.map_or_else(|| first.scenario_file.clone(), Path::to_path_buf);
-    let mut file = ScenarioFile::load(&path)?;
-    if file.hash != first.scenario_hash {
-        return Err(Error::input(format!(
-            "{}: hash {} differs from the runs' {}: the scenario changed since they ran{}",
-            path.display(),
-            file.hash,
-            first.scenario_hash,
-            if scenario.is_none() { " (--scenario gives its old copy)" } else { "" }
-        )));
-    }
-    // The runs' readings, where --reading picked others than the file's when they ran.
-    let picks = Choices::reaching(&file.scenario.spec, &first.readings).map_err(|e| e.context(parts[0].0.join(JOURNAL).display()))?;
-    file.pick(&picks);
-    file.pick(report_picks);
-    let campaign = Campaign::prepare(file)?;
-    for (dir, h, entries) in &parts {
-        let journal = dir.join(JOURNAL);
-        if let Some(why) = h.differs_from(&campaign.header(h.shard)) {
-            return Err(Error::input(format!("{}: {why}", journal.display())));
-        }
-        campaign.check_entries(&journal, Some(h.shard), entries)?;
-    }
-    let shards: Vec<Shard> = parts.iter().map(|p| p.1.shard).collect();
-    let mut results = Results { runs: Vec::new(), failed: Vec::new(), wall_seconds: 0.0, threads: 0 };
-    for (_, _, entries) in parts {
-        results.add(entries);
-    }
-    results.sort();
-    if let Some(key) = results.duplicates().first() {
-        return Err(Error::input(format!("run {key:?} is in more than one of the directories (a shard given twice?)")));
-    }
-    Ok((campaign, results, shards))
-}
-
 /// `usar merge`: the shards' journals joined into the outputs one unsharded run gives.
 pub fn merge(args: &MergeArgs) -> Result<()> {
-    refuse_results(&args.out, args.force, false)?;
-    let _locks = DirLock::acquire_all(args.dirs.iter().map(PathBuf::as_path).chain([args.out.as_path()]))?;
-    let (campaign, results, shards) = load_runs(&args.dirs, args.scenario.as_deref(), &Choices::default())?;
-    let missing = campaign.run_count().saturating_sub(results.runs.len() + results.failed.len());
-    if missing > 0 {
-        let listed: Vec<String> = shards.iter().map(Shard::to_string).collect();
-        return Err(Error::input(format!(
-            "{missing} of the campaign's {} runs are in none of the directories (shards given: {}); run the missing shards first",
-            campaign.run_count(),
-            listed.join(", ")
-        )));
-    }
-    check_out_dir(&args.out, args.force, false)?;
-    let journal = Journal::create(&args.out, &campaign.header(Shard::WHOLE))?;
-    for r in &results.runs {
-        journal.append(&Entry::Run(Box::new(r.clone())))?;
-    }
-    for f in &results.failed {
-        journal.append(&Entry::Failed(f.clone()))?;
-    }
-    write_results(&campaign, &results, &args.out, &shards)?;
+    let (campaign, results) = merge_into(&args.dirs, &args.out, args.scenario.as_deref(), args.force)?;
     print!("{}", campaign.summary_text(&results));
     println!("merged {} directories into {}", args.dirs.len(), args.out.display());
     Ok(())
@@ -559,7 +362,7 @@ pub struct ReportArgs {
 pub fn report(args: &ReportArgs) -> Result<()> {
     let _lock = DirLock::acquire(&args.dir)?;
     let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref(), &args.readings.choices()?)?;
-    let path = usar::report::write_report(&campaign, &results, &args.dir)?;
+    let path = crate::report::write_report(&campaign, &results, &args.dir)?;
     println!("wrote {} ({} runs)", path.display(), results.runs.len());
     Ok(())
 }
@@ -573,7 +376,7 @@ pub struct FitArgs {
     #[arg(long)]
     pub team: Option<String>,
     /// Ridge penalty on w1 (0: least squares, eq 4.15; finite, at least 0).
-    #[arg(long, default_value_t = 0.0, value_parser = crate::parse_non_negative)]
+    #[arg(long, default_value_t = 0.0, value_parser = super::parse_non_negative)]
     pub lambda: f64,
     /// The scenario file, if not at the path the runs recorded (its hash must match).
     #[arg(long)]
@@ -587,7 +390,7 @@ pub struct FitArgs {
 /// `usar fit-benchmark`: W of eq 4.13 re-estimated from the campaign's BRW runs, against the
 /// dissertation's W = (64, 42) on the same fields; writes benchmark.json into the directory.
 pub fn fit_benchmark(args: &FitArgs) -> Result<()> {
-    use usar::metrics::benchmark;
+    use crate::metrics::benchmark;
     let _lock = DirLock::acquire(&args.dir)?;
     let (campaign, results, _) = load_runs(std::slice::from_ref(&args.dir), args.scenario.as_deref(), &args.readings.choices()?)?;
     let fit = benchmark_fit(&campaign, &results, args.team.as_deref(), args.lambda)?;
@@ -616,21 +419,19 @@ pub fn fit_benchmark(args: &FitArgs) -> Result<()> {
 
 /// `usar estimate-params`.
 pub fn estimate(args: &EstimateArgs) -> Result<()> {
-    if let Some(out) = &args.out {
-        refuse_results(out, args.exec.force, false)?;
-    }
-    let campaign = Campaign::prepare(ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices()?)?)?;
-    let _lock = args.out.as_deref().map(DirLock::acquire).transpose()?;
-    if let Some(out) = &args.out {
-        check_out_dir(out, args.exec.force, false)?;
-    }
-    let done = HashSet::new();
-    let journal = args.out.as_ref().map(|out| Journal::create(out, &campaign.header(Shard::WHOLE))).transpose()?;
-    let results = execute(&campaign, args.exec, &RunPlan { shard: Shard::WHOLE, done: &done, journal: journal.as_ref() })?;
+    let file = ScenarioFile::load(&args.scenario)?.picking(&args.readings.choices()?)?;
+    let exec = args.exec.execution(None, false)?;
+    let (campaign, results) = match &args.out {
+        Some(out) => run_into(file, out, exec)?,
+        None => {
+            let campaign = Campaign::prepare(file)?;
+            let results = campaign.run_whole(exec.threads, exec.quiet)?;
+            (campaign, results)
+        }
+    };
     let estimates = estimate_params(&campaign, &results, args.n);
     let text = serde_json::to_string_pretty(&estimates).map_err(|e| Error::internal(format!("JSON: {e}")))?;
     if let Some(out) = &args.out {
-        write_results(&campaign, &results, out, &[Shard::WHOLE])?;
         write_atomically(&out.join("estimate.json"), (text.clone() + "\n").as_bytes())?;
     }
     if args.json {

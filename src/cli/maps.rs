@@ -2,9 +2,9 @@
 
 use std::path::PathBuf;
 
-use usar::error::{Error, Result};
-use usar::field::import::{ImportOptions, VictimSource};
-use usar::field::{FieldMap, files, stage};
+use crate::error::{Error, Result};
+use crate::field::import::{ImportOptions, VictimSource};
+use crate::field::{FieldMap, files, stage};
 
 /// Options of `usar import`.
 #[derive(clap::Args, Debug)]
@@ -15,10 +15,10 @@ pub struct ImportArgs {
     #[arg(long)]
     pub out: PathBuf,
     /// Side of a field cell in metres (robot-sized cells).
-    #[arg(long, default_value_t = 0.1, value_parser = crate::parse_positive)]
+    #[arg(long, default_value_t = 0.1, value_parser = super::parse_positive)]
     pub cell_size: f64,
     /// Side of a map cell in metres, for formats that do not say (.map, PNG); ROS maps carry theirs.
-    #[arg(long, value_parser = crate::parse_positive)]
+    #[arg(long, value_parser = super::parse_positive)]
     pub resolution: Option<f64>,
     /// Crop the map first: X,Y,W,H in map cells, Y from the south edge.
     #[arg(long, value_parser = parse_ints::<4>)]
@@ -76,7 +76,7 @@ pub struct ExportArgs {
     pub out: PathBuf,
     /// Stage: robots to place at the entrance, queued for the mother's release (1 to 1024,
     /// a team's limit).
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=usar::limits::MAX_AGENTS as i64))]
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=crate::limits::MAX_AGENTS as i64))]
     pub agents: u32,
 }
 

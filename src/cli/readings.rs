@@ -1,9 +1,9 @@
 //! `usar readings` and the `--reading NAME=VALUE` option of the commands that run or report
 //! (SPEC §8a).
 
+use crate::error::Result;
+use crate::scenario::readings::{Choice, Choices, READINGS};
 use serde_json::json;
-use usar::error::Result;
-use usar::scenario::readings::{Choice, Choices, READINGS};
 
 /// `--reading NAME=VALUE`, repeatable.
 #[derive(clap::Args, Debug, Clone, Default)]
@@ -20,14 +20,14 @@ impl ReadingArgs {
     pub fn choices(&self) -> Result<Choices> {
         let picks = Choices(self.readings.clone());
         if let Some((a, b)) = picks.conflict() {
-            return Err(usar::error::Error::input(format!("--reading {a} and --reading {b}: one reading, two values")));
+            return Err(crate::error::Error::input(format!("--reading {a} and --reading {b}: one reading, two values")));
         }
         Ok(picks)
     }
 }
 
 fn parse_choice(s: &str) -> std::result::Result<Choice, String> {
-    s.parse().map_err(|e: usar::error::Error| e.to_string())
+    s.parse().map_err(|e: crate::error::Error| e.to_string())
 }
 
 /// Options of `usar readings`.

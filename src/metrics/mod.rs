@@ -3,11 +3,13 @@
 //! and earned reward (eq 5.1), scored in the same pass over the agents.
 
 pub mod benchmark;
+mod columns;
 mod outcome;
 mod rules;
 
 use bevy::prelude::*;
 
+pub use columns::{COLUMNS, Cell, Column, Json, MEASURES, Measure, csv_headers, measure, strategy_columns};
 pub use outcome::{COVERAGE_MILESTONES, RunOutcome};
 
 use crate::agent::{Agent, AgentState, Arrived, BelievedPose, Pose, StepsTaken};

@@ -10,6 +10,7 @@ use crate::memory::{ErrorModels, KidnapLog};
 use crate::mother::{GlobalMap, Mother, team_reports};
 use crate::performance::Performance;
 use crate::schedule::{RunClock, StopReason};
+use crate::strategy::Team;
 use crate::strategy::edaea::Edaea;
 
 /// Coverage fractions whose first step is reported (SPEC §8).
@@ -72,6 +73,9 @@ pub struct RunOutcome {
     /// agent's belief was its pose again (none if it never was).
     #[serde(default)]
     pub kidnap: Option<(u64, Option<u64>)>,
+    /// The strategies' own columns (`Strategy::columns`): each one's name and this run's value.
+    #[serde(default)]
+    pub columns: Vec<(String, Option<f64>)>,
 }
 
 impl RunOutcome {
@@ -127,6 +131,8 @@ impl RunOutcome {
             let log = world.get_resource::<KidnapLog>()?;
             log.agent.map(|_| (log.step, log.recovered_after))
         });
+        let team = world.get_resource::<Team>().map(|t| t.0.clone()).unwrap_or_default();
+        let columns = super::strategy_columns(team).into_iter().map(|c| (c.name.to_string(), (c.value)(world))).collect();
         let covered = metrics.covered;
         let total_steps: u64 = agent_steps.iter().map(|&s| s as u64).sum();
         let percent = |num: usize, den: u64| if den == 0 { 0.0 } else { 100.0 * num as f64 / den as f64 };
@@ -160,6 +166,7 @@ impl RunOutcome {
             performance_trace,
             mother_map,
             kidnap,
+            columns,
         }
     }
 }
@@ -186,6 +193,13 @@ fn mean(xs: impl ExactSizeIterator<Item = f64>) -> Option<f64> {
 }
 
 impl RunOutcome {
+    /// The first step at which the run covered `fraction` of its reachable cells, one of
+    /// [`COVERAGE_MILESTONES`].
+    pub fn reached(&self, fraction: f64) -> Option<u64> {
+        let i = COVERAGE_MILESTONES.iter().position(|&m| m == fraction);
+        self.coverage_steps[i.unwrap_or_else(|| panic!("{fraction} is no coverage milestone"))]
+    }
+
     /// The reward an agent earned in the run, averaged over the team (Fig 5.2).
     pub fn mean_reward(&self) -> Option<f64> {
         mean(self.reward.iter().copied())

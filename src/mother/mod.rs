@@ -14,7 +14,7 @@ use bevy::prelude::*;
 
 pub use global::{GlobalMap, Report, bayes_update};
 pub use reports::{Delivery, Dispatching, Orders, Reporter, TeamCoverage, team_map, team_reports};
-pub use topology::Topology;
+pub use topology::{Route, Topology};
 
 use crate::agent::{Agent, AgentRng, AgentState, Arrived, Battery, BelievedPose, Pose};
 use crate::field::Field;

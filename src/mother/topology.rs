@@ -21,6 +21,11 @@ use crate::field::{NEIGHBOURS_4, NEIGHBOURS_8, Pos};
 /// [TB96]), and the least distance between two critical points.
 const NEIGHBOURHOOD: usize = 4;
 
+/// An agent sent in again: the doors of the mother's topological route still to pass, the
+/// next last (§6.2.5).
+#[derive(Component, Debug, Clone, Default, PartialEq, Eq)]
+pub struct Route(pub Vec<Pos>);
+
 /// A region of free space between critical lines.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Region {

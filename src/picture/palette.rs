@@ -4,7 +4,7 @@
 
 use crate::agent::Led;
 
-pub type Rgba = [u8; 4];
+pub use crate::canvas::Rgba;
 
 pub const OBSTACLE: Rgba = [48, 48, 52, 255];
 pub const UNEXPLORED: Rgba = [255, 255, 255, 255];
@@ -15,15 +15,6 @@ pub const VICTIM_FOUND: Rgba = [120, 10, 10, 255];
 pub const BELIEVED_RUBBLE: Rgba = [90, 110, 230, 255];
 /// The mother, beside the entrance.
 pub const MOTHER: Rgba = [166, 51, 191, 255];
-/// A link of a chain, from a member to the one it follows.
-pub const CHAIN_LINK: Rgba = [255, 0, 200, 255];
-/// The ring round a chain's Head.
-pub const HEAD_RING: Rgba = [150, 0, 0, 255];
-/// The border of a Filler's local frame (§6.2.3).
-pub const FILLER_FRAME: Rgba = [0, 160, 160, 255];
-/// The ring round a Pebble (§6.3.2).
-pub const PEBBLE_RING: Rgba = [0, 0, 0, 255];
-
 /// The mother's topological map: its skeleton, critical lines and a re-dispatched agent's
 /// route (§6.2.5, Fig 6.12).
 pub const SKELETON: Rgba = [20, 120, 40, 255];

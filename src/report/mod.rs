@@ -167,6 +167,7 @@ pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Resul
         );
     }
     md.push('\n');
+    own_columns(campaign, results, &mut md);
     if campaign.fields.len() >= 2 {
         let mut series = discovery_by_fdp(campaign, results);
         // Beside a BRW team, the benchmark's prediction for each field (Alg 5, Fig 4.4).
@@ -279,6 +280,27 @@ pub fn write_report(campaign: &Campaign, results: &Results, dir: &Path) -> Resul
     let path = dir.join("report.md");
     write_atomically(&path, md.as_bytes())?;
     Ok(path)
+}
+
+/// The strategies' own columns (`Strategy::columns`), per team: the mean, its standard
+/// deviation and the runs that have a value.
+fn own_columns(campaign: &Campaign, results: &Results, md: &mut String) {
+    let columns = campaign.own_columns();
+    if columns.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        md,
+        "## The strategies' own columns\n\n| column | what it measures | team | runs with it | mean (sd) |\n| --- | --- | --- | --- | --- |"
+    );
+    for c in columns {
+        per_team(campaign, |(t, team)| {
+            let xs: Vec<f64> = team_runs(results, t).filter_map(|r| r.outcome.column(c.name)).collect();
+            let mean = Summary::of(&xs).map_or("–".into(), |d| format!("{:.3} ({:.3})", d.mean, d.std));
+            let _ = writeln!(md, "| `{}` | {} | {} | {} | {mean} |", c.name, c.doc, team.label(), xs.len());
+        });
+    }
+    md.push('\n');
 }
 
 /// A field group as the report names it: its index and, for generated fields, their FDP band.

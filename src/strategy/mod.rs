@@ -12,17 +12,20 @@ pub mod frontier;
 mod home;
 pub mod oracle;
 mod params;
+mod parts;
 pub mod registry;
 pub mod teslisma;
 pub mod tree;
 
 use bevy::prelude::*;
 
+pub use params::Sections;
 pub use params::{
     BmLoopDetection, BmMarking, BrwSegment, BrwTurn, DaeaSecondMode, EdaeaFallback, EdaeaHorizon, EdaeaObservation, EdaeaRewardGate,
     EdaeaSequenceEnd, FrontierGoal, HybridFallback, StrategyParams, TieBreak,
 };
 pub use params::{EantScatter, EantWeights, TreeRandomStep};
+pub use parts::{OutcomeColumn, ParamsSection, Section, SectionValue, StrategyOverlay};
 pub use registry::{Algorithm, Strategy, add_once, register};
 
 use rand::RngExt;

@@ -2,7 +2,11 @@
 //! want to vary; each default is the reading recorded in `docs/interpretations.md`.
 
 use rand::RngExt;
+use serde::de::value::MapAccessDeserializer;
+use serde::de::{DeserializeSeed, IntoDeserializer, MapAccess, Visitor};
 use serde::{Deserialize, Serialize};
+
+use super::parts::SectionValue;
 
 use crate::agent::Moves;
 use crate::brownian::{DELTA_T, Walk};
@@ -281,9 +285,10 @@ pub enum HybridFallback {
     WhenDone,
 }
 
-/// Strategy parameters of a run.
+/// Strategy parameters of a run: the built-in strategies' (a scenario's `params`, key by key),
+/// and the sections of strategies from outside the crate (`params: (their_key: (…))`).
 #[derive(bevy::prelude::Resource, Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(remote = "Self", default, deny_unknown_fields)]
 pub struct StrategyParams {
     /// 8 (default, §3.3 ANT) or 4: the moves of ANT, Oracle, Frontier, Hybrid B&M's ANT
     /// fallback and the walk home. TREE and Brick & Mortar always move in 4, EANT in 8.
@@ -357,6 +362,9 @@ pub struct StrategyParams {
     pub edaea_observation: EdaeaObservation,
     /// TeSLiSMA's chain, Fillers and mother (Ch 6).
     pub teslisma: super::teslisma::TeslismaParams,
+    /// The sections of the registered strategies that own one ([`super::ParamsSection`]).
+    #[serde(skip)]
+    pub sections: Sections,
 }
 
 impl Default for StrategyParams {
@@ -394,11 +402,17 @@ impl Default for StrategyParams {
             edaea_horizon: EdaeaHorizon::Unbounded,
             edaea_observation: EdaeaObservation::Perfect,
             teslisma: Default::default(),
+            sections: Sections::default(),
         }
     }
 }
 
 impl StrategyParams {
+    /// The section `key` of a strategy from outside the crate, if the scenario gave one.
+    pub fn section<T: 'static>(&self, key: &str) -> Option<&'static T> {
+        self.sections.0.iter().find(|(k, _)| *k == key).and_then(|(_, v)| v.as_any().downcast_ref())
+    }
+
     /// The effectiveness of coverage and reward of eq 4.9 and 5.1 with this run's n and P.
     pub fn effectiveness(&self) -> crate::performance::Effectiveness {
         crate::performance::Effectiveness { p: self.revisit_probability, n: self.revisit_limit as f64 }
@@ -459,5 +473,122 @@ impl StrategyParams {
             return Err(Error::input("params: frontier_timeout must be at least 1"));
         }
         self.teslisma.validate()
+    }
+}
+
+/// The sections of a run's `params` that strategies from outside the crate own, each kept
+/// once (`parts::intern`): a `Copy` handle.
+#[derive(Clone, Copy, Default)]
+pub struct Sections(&'static [(&'static str, &'static dyn SectionValue)]);
+
+impl Sections {
+    fn kept(mut sections: Vec<(&'static str, &'static dyn SectionValue)>) -> Self {
+        if sections.is_empty() {
+            return Self::default();
+        }
+        sections.sort_by_key(|s| s.0);
+        Self(Box::leak(sections.into_boxed_slice()))
+    }
+}
+
+impl PartialEq for Sections {
+    /// The same keys with the same values (each value is kept once, so by address).
+    fn eq(&self, other: &Self) -> bool {
+        self.0.len() == other.0.len()
+            && self.0.iter().zip(other.0).all(|(a, b)| a.0 == b.0 && std::ptr::addr_eq(a.1 as *const _, b.1 as *const _))
+    }
+}
+
+impl std::fmt::Debug for Sections {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_map().entries(self.0.iter().map(|(k, v)| (k, v.text()))).finish()
+    }
+}
+
+impl Serialize for StrategyParams {
+    /// The built-in keys (a strategy's own section is read, not written back).
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> std::result::Result<S::Ok, S::Error> {
+        StrategyParams::serialize(self, serializer)
+    }
+}
+
+impl<'de> Deserialize<'de> for StrategyParams {
+    /// The built-in keys as derived, with the sections of the registered strategies that own
+    /// one taken out on the way (`SectionFilter`): every value is read from the scenario's
+    /// own deserializer, so an error in a section has the line and column of its place.
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> std::result::Result<Self, D::Error> {
+        struct Params;
+        impl<'de> Visitor<'de> for Params {
+            type Value = StrategyParams;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("the strategies' parameters, `(key: value, …)`")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> std::result::Result<StrategyParams, A::Error> {
+                let mut sections = Vec::new();
+                let mut params = StrategyParams::deserialize(MapAccessDeserializer::new(SectionFilter { map, sections: &mut sections }))?;
+                params.sections = Sections::kept(sections);
+                Ok(params)
+            }
+        }
+        deserializer.deserialize_struct("StrategyParams", &[], Params)
+    }
+}
+
+/// The keys of `params` as they come, with the registered strategies' sections read and kept
+/// aside, and every other key handed on to the derived reader.
+struct SectionFilter<'s, A> {
+    map: A,
+    sections: &'s mut Vec<(&'static str, &'static dyn SectionValue)>,
+}
+
+impl<'de, A: MapAccess<'de>> MapAccess<'de> for SectionFilter<'_, A> {
+    type Error = A::Error;
+
+    fn next_key_seed<K: DeserializeSeed<'de>>(&mut self, seed: K) -> std::result::Result<Option<K::Value>, A::Error> {
+        loop {
+            let Some(key) = self.map.next_key_seed(KeyName)? else { return Ok(None) };
+            let Some(section) = super::Algorithm::all().into_iter().find_map(|a| a.strategy().params().filter(|p| p.key == key)) else {
+                return seed.deserialize(key.into_deserializer()).map(Some);
+            };
+            if self.sections.iter().any(|s| s.0 == section.key) {
+                return Err(serde::de::Error::custom(format!("duplicate section `{key}`")));
+            }
+            let value = self.map.next_value_seed(SectionSeed(section))?;
+            self.sections.push((section.key, value));
+        }
+    }
+
+    fn next_value_seed<V: DeserializeSeed<'de>>(&mut self, seed: V) -> std::result::Result<V::Value, A::Error> {
+        self.map.next_value_seed(seed)
+    }
+}
+
+/// A key of `params`, as the identifier RON writes it.
+struct KeyName;
+
+impl<'de> DeserializeSeed<'de> for KeyName {
+    type Value = String;
+    fn deserialize<D: serde::Deserializer<'de>>(self, deserializer: D) -> std::result::Result<String, D::Error> {
+        struct Name;
+        impl Visitor<'_> for Name {
+            type Value = String;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a parameter's name")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> std::result::Result<String, E> {
+                Ok(v.to_string())
+            }
+        }
+        deserializer.deserialize_identifier(Name)
+    }
+}
+
+/// A registered strategy's section, read by its own type.
+struct SectionSeed(super::ParamsSection);
+
+impl<'de> DeserializeSeed<'de> for SectionSeed {
+    type Value = &'static dyn SectionValue;
+    fn deserialize<D: serde::Deserializer<'de>>(self, deserializer: D) -> std::result::Result<Self::Value, D::Error> {
+        self.0.read(deserializer)
     }
 }

@@ -15,6 +15,7 @@ use bevy::prelude::*;
 use serde::de::{self, EnumAccess, VariantAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+use super::parts::{OutcomeColumn, ParamsSection, StrategyOverlay};
 use super::{ant, brick_mortar, brw, daea, eant, edaea, frontier, oracle, teslisma, tree};
 use crate::error::{Error, Result};
 
@@ -42,6 +43,18 @@ pub trait Strategy: Send + Sync + 'static {
     /// Gives a newly boarded agent of id `id` its components (the memory slot and error
     /// models of a memory-based agent are given after).
     fn equip(&self, id: u16, agent: &mut EntityCommands);
+    /// The overlays it draws over the field, in drawing order.
+    fn overlays(&self) -> &'static [StrategyOverlay] {
+        &[]
+    }
+    /// The outcome columns it measures of each run it takes part in.
+    fn columns(&self) -> &'static [OutcomeColumn] {
+        &[]
+    }
+    /// Its own section of a scenario's `params`, if it takes one.
+    fn params(&self) -> Option<ParamsSection> {
+        None
+    }
 }
 
 /// Adds `plugin` unless the app has it: for plugins several strategies share.
@@ -60,6 +73,7 @@ struct Builtin {
     reports: bool,
     build: fn(&mut App),
     equip: fn(u16, &mut EntityCommands),
+    overlays: &'static [StrategyOverlay],
 }
 
 impl Strategy for Builtin {
@@ -84,6 +98,9 @@ impl Strategy for Builtin {
     fn equip(&self, id: u16, agent: &mut EntityCommands) {
         (self.equip)(id, agent)
     }
+    fn overlays(&self) -> &'static [StrategyOverlay] {
+        self.overlays
+    }
 }
 
 const fn builtin(
@@ -93,7 +110,7 @@ const fn builtin(
     build: fn(&mut App),
     equip: fn(u16, &mut EntityCommands),
 ) -> Builtin {
-    Builtin { name, cli_name, memory, own_memory: false, reports: false, build, equip }
+    Builtin { name, cli_name, memory, own_memory: false, reports: false, build, equip, overlays: &[] }
 }
 
 /// The built-in strategies, in [`Algorithm`] order.
@@ -151,6 +168,7 @@ static BUILTINS: [Builtin; 11] = [
     Builtin {
         own_memory: true,
         reports: true,
+        overlays: &teslisma::overlays::OVERLAYS,
         ..builtin(
             "Teslisma",
             "teslisma",

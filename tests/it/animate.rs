@@ -10,9 +10,10 @@ use std::sync::Arc;
 use crate::support::usar;
 use usar::agent::Pose;
 use usar::field::{CellKind, Field, FieldMap, GeneratorParams, Pos, generate};
-use usar::picture::palette::{self, CHAIN_LINK, FILLER_FRAME, HEAD_RING};
+use usar::picture::palette;
 use usar::picture::{Overlays, paint};
 use usar::strategy::Algorithm;
+use usar::strategy::teslisma::overlays::{CHAIN_LINK, FILLER_FRAME, HEAD_RING};
 use usar::strategy::teslisma::{FillerState, Role, Teslisma};
 use usar::{RunConfig, Sim, StopRule};
 
@@ -222,7 +223,7 @@ fn the_mothers_topological_map_is_drawn_once_she_has_one() {
 /// A Pebble (§6.3.2) left by the chain beside the wall is ringed with the overlay, not without.
 #[test]
 fn a_pebble_is_ringed() {
-    use usar::picture::palette::PEBBLE_RING;
+    use usar::strategy::teslisma::overlays::PEBBLE_RING;
     let map = Arc::new(generate(&GeneratorParams { generators: 2, ..GeneratorParams::new(40, 40) }, 7).unwrap().field);
     // Fig 6.16's share of Pebbles (§6.3.2: 20 % of the team).
     let mut config = RunConfig { stop: StopRule::TeamDone, max_steps: 20_000, ..RunConfig::new(vec![Algorithm::Teslisma; 10]) };

@@ -70,7 +70,8 @@ fn the_app_draws_the_field_an_agent_and_the_side_panel() {
 /// every overlay at its exact pixels, through the same drawing.)
 #[test]
 fn each_overlay_shows_in_the_window_only_when_it_is_on() {
-    use usar::picture::palette::{CHAIN_LINK, FILLER_FRAME, HEAD_RING, UNEXPLORED, dim};
+    use usar::picture::palette::{UNEXPLORED, dim};
+    use usar::strategy::teslisma::overlays::{CHAIN_LINK, FILLER_FRAME, HEAD_RING};
     let dir = std::env::temp_dir().join(format!("usar-gui-overlays-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let scene = dir.join("teslisma.ron");

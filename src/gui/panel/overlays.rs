@@ -12,19 +12,18 @@ use crate::strategy::teslisma::Role;
 
 pub(super) fn overlay_section(ui: &mut Ui, live: &mut Live) {
     egui::CollapsingHeader::new("Overlays").default_open(false).show(ui, |ui| {
-        for (overlay, label) in [
-            (Overlay::Chain, "TeSLiSMA's chains (links, the Head ringed)"),
-            (Overlay::Frames, "Fillers' local frames"),
-            (Overlay::Pebbles, "Pebbles"),
-            (Overlay::Mother, "the mother's map (eq 6.6)"),
-            (Overlay::Visits, "visit heat map"),
-            (Overlay::Topology, "the mother's topological map and routes"),
-        ] {
+        for overlay in Overlay::all() {
             let mut on = live.overlays.has(overlay);
-            if ui.checkbox(&mut on, label).changed() {
+            if ui.checkbox(&mut on, overlay.label()).changed() {
                 live.overlays.0.retain(|&o| o != overlay);
                 if on {
                     live.overlays.0.push(overlay);
+                }
+            }
+            // The colours of a strategy's overlay, while it is on.
+            if let (true, Overlay::Strategy(o)) = (on, overlay) {
+                for &(what, colour) in o.colours {
+                    swatch(ui, colour, what);
                 }
             }
         }
@@ -34,14 +33,18 @@ pub(super) fn overlay_section(ui: &mut Ui, live: &mut Live) {
             reports_list(ui, live);
             ui.label("roles (Table 6.1 LEDs):");
             for role in [Role::Head, Role::Follower, Role::Tail, Role::Lost, Role::Idle, Role::Filler, Role::Pebble] {
-                ui.horizontal(|ui| {
-                    let [r, g, b, _] = palette::led_colour(role.led());
-                    let (rect, _) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
-                    ui.painter().rect_filled(rect, 0.0, egui::Color32::from_rgb(r, g, b));
-                    ui.label(role_name(role));
-                });
+                swatch(ui, palette::led_colour(role.led()), role_name(role));
             }
         }
+    });
+}
+
+/// A square of `colour` and what it marks.
+fn swatch(ui: &mut Ui, [r, g, b, _]: palette::Rgba, what: &str) {
+    ui.horizontal(|ui| {
+        let (rect, _) = ui.allocate_exact_size(egui::vec2(12.0, 12.0), egui::Sense::hover());
+        ui.painter().rect_filled(rect, 0.0, egui::Color32::from_rgb(r, g, b));
+        ui.label(what);
     });
 }
 

@@ -27,8 +27,8 @@ impl Metric {
     pub(super) fn of(self, o: &RunOutcome) -> Option<f64> {
         match self {
             Self::Discovery => o.first_discovery_step.map(|s| s as f64),
-            Self::FullCoverage => o.coverage_steps[4].map(|s| s as f64),
-            Self::SixtyPercent => o.coverage_steps[1].map(|s| s as f64),
+            Self::FullCoverage => o.reached(1.0).map(|s| s as f64),
+            Self::SixtyPercent => o.reached(0.6).map(|s| s as f64),
             Self::Completed => Some((o.coverage >= 1.0) as u32 as f64),
             Self::FrontierReach => o.frontier_reach_share(),
             Self::Reward => o.reward_per_step(),

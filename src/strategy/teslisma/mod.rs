@@ -18,6 +18,7 @@
 mod behaviour;
 pub mod chain;
 pub mod filler;
+pub mod overlays;
 pub mod pebble;
 mod reports;
 pub mod rf;
@@ -34,6 +35,7 @@ use crate::agent::Led;
 use crate::error::{Error, Result};
 use crate::field::Pos;
 use crate::memory::KnowsWhenLost;
+pub use crate::mother::Route;
 use crate::mother::{Reporter, TeamCoverage};
 use crate::schedule::{DispatchSet, RecordSet, SimStep, StepSet};
 
@@ -165,11 +167,6 @@ pub struct Lead {
     /// Chains it has turned around since its chain last released.
     pub reversals: u32,
 }
-
-/// Sent in again: the doors of the mother's topological route still to pass, the next last
-/// (§6.2.5).
-#[derive(Component, Debug, Clone, Default, PartialEq, Eq)]
-pub struct Route(pub Vec<Pos>);
 
 /// A TeSLiSMA agent's hand-over to the mother (§6.2.4).
 #[derive(Component, Debug, Clone, Copy, Default, PartialEq, Eq)]

@@ -2,6 +2,8 @@
 //! refusal.
 
 #[cfg(feature = "gui")]
+pub mod app;
+#[cfg(feature = "gui")]
 pub mod x11;
 
 use std::path::{Path, PathBuf};

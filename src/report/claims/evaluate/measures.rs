@@ -152,7 +152,7 @@ impl View<'_> {
         };
         let measure = |x, name, f: fn(&crate::metrics::RunOutcome) -> Option<f64>| {
             // rt is the time to full coverage (Table 6.3): a run stopped short of it has no Q_EE.
-            let covered = |o: &crate::metrics::RunOutcome| o.coverage_steps[4].and(f(o)).map(|v| units.from_m2(v));
+            let covered = |o: &crate::metrics::RunOutcome| o.reached(1.0).and(f(o)).map(|v| units.from_m2(v));
             self.measure_team(team(x, name)?, format!("{name}-{agents}"), Fields::Group(group), "covered every cell", covered)
         };
         let (qa, qb) = (measure(a, a_name, |o| o.q_ee_m2_per_hour)?, measure(b, b_name, |o| o.q_ee_m2_per_hour)?);
