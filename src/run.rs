@@ -250,3 +250,6 @@ impl Sim {
         &mut self.world
     }
 }
+
+#[cfg(test)]
+pub(crate) mod behaviour;

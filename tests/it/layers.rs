@@ -1,17 +1,20 @@
 //! The library's modules are layers (README, Layout): each may name only modules below it.
-//! This reads every source file under `src/` (test modules apart: a test may drive a whole
-//! run) and fails on any `crate::` path that runs up the layers.
+//! This reads every line of every source file under `src/`, test code included, and fails on
+//! any `crate::` path that runs up the layers, and on a module the list does not place. It
+//! also reads the generic layers — those that run whatever strategies a run has — and fails
+//! where one names a particular strategy (a path into its module, or its `Algorithm`).
 
 use std::fs;
 use std::path::{Path, PathBuf};
 
-/// Bottom first. The binary (`main.rs`, `cli/`) stands above them all.
-const LAYERS: [&str; 19] = [
+/// Bottom first. The command line (`cli/`, which `main.rs` calls) stands above them all.
+const LAYERS: [&str; 21] = [
     "error",
     "limits",
     "rng",
     "stats",
     "brownian",
+    "canvas",
     "schedule",
     "field",
     "performance",
@@ -26,6 +29,7 @@ const LAYERS: [&str; 19] = [
     "campaign",
     "report",
     "gui",
+    "cli",
 ];
 
 /// What the crate root re-exports, by the module it comes from.
@@ -47,30 +51,6 @@ fn sources(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// The files declared as `#[cfg(test)] mod name;`, which are test code.
-fn test_files(files: &[PathBuf]) -> Vec<PathBuf> {
-    let mut tests = Vec::new();
-    for file in files {
-        let text = fs::read_to_string(file).expect("a source file");
-        let lines: Vec<&str> = text.lines().map(str::trim).collect();
-        for pair in lines.windows(2) {
-            if pair[0] == "#[cfg(test)]"
-                && let Some(name) = pair[1].strip_prefix("mod ").and_then(|r| r.strip_suffix(';'))
-            {
-                let dir = file.parent().expect("a folder");
-                let dir = if file.file_name().is_some_and(|n| n == "mod.rs" || n == "lib.rs") {
-                    dir.to_path_buf()
-                } else {
-                    dir.join(file.file_stem().expect("a name"))
-                };
-                tests.push(dir.join(format!("{name}.rs")));
-                tests.push(dir.join(name).join("mod.rs"));
-            }
-        }
-    }
-    tests
-}
-
 /// The module a `crate::` path names, from the text after `crate::`.
 fn target(rest: &str) -> Option<&'static str> {
     let name: String = rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
@@ -87,10 +67,6 @@ fn upward(module: &str, text: &str) -> Vec<(usize, String)> {
     let mut in_use_group = false;
     for (n, line) in text.lines().enumerate() {
         let code = line.trim();
-        // The unit tests at the end of a file drive whole runs.
-        if code == "#[cfg(test)]" {
-            break;
-        }
         if code.starts_with("//") {
             continue;
         }
@@ -126,21 +102,21 @@ fn every_module_imports_only_from_the_layers_below_it() {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let mut files = Vec::new();
     sources(&src, &mut files);
-    let tests = test_files(&files);
     let mut upward_paths = Vec::new();
     let mut checked = 0;
     for file in &files {
         let Some(module) = module_of(&src, file) else { continue };
-        if rank(&module).is_none() || tests.contains(file) {
-            continue; // lib.rs, the binary, test code
+        if module == "lib" || module == "main" {
+            continue; // the crate's root and the binary's, which only declare and call
         }
+        assert!(rank(&module).is_some(), "{}: the module `{module}` is in no layer of LAYERS", file.display());
         checked += 1;
         let text = fs::read_to_string(file).expect("a source file");
         for (line, what) in upward(&module, &text) {
             upward_paths.push(format!("{}:{line}: {what}", file.strip_prefix(&src).unwrap().display()));
         }
     }
-    assert!(checked >= 60, "only {checked} files checked: is src/ laid out as LAYERS says?");
+    assert!(checked >= 100, "only {checked} files checked: is src/ laid out as LAYERS says?");
     assert!(upward_paths.is_empty(), "imports running up the layers:\n{}", upward_paths.join("\n"));
 }
 
@@ -153,5 +129,133 @@ fn the_check_sees_an_upward_import() {
     assert_eq!(upward("memory", "use crate::{field::Pos, mother::Mother};\n").len(), 1);
     assert!(upward("run", "use crate::strategy::Algorithm;\n").is_empty());
     assert!(upward("memory", "/// See [`crate::strategy::Explorer`].\n").is_empty(), "doc links are no imports");
-    assert!(upward("agent", "#[cfg(test)]\nmod tests {\n    use crate::Sim;\n}\n").is_empty());
+    assert_eq!(upward("agent", "#[cfg(test)]\nmod tests {\n    use crate::Sim;\n}\n").len(), 1, "test code is checked too");
+}
+
+/// The layers that run whatever strategies a run has: none may name a particular one.
+/// (`strategy` owns them; `scenario`'s readings and `report`'s claims are the dissertation's
+/// readings and claims about particular strategies, and name them as data.)
+const GENERIC: [&str; 14] = [
+    "canvas",
+    "schedule",
+    "field",
+    "performance",
+    "agent",
+    "memory",
+    "mother",
+    "metrics",
+    "run",
+    "picture",
+    "campaign",
+    "gui",
+    "cli",
+    "stats",
+];
+
+/// The built-in strategies' modules under `strategy/`, and their `Algorithm` constants.
+const STRATEGY_MODULES: [&str; 10] = ["ant", "brick_mortar", "brw", "daea", "eant", "edaea", "frontier", "oracle", "teslisma", "tree"];
+const ALGORITHMS: [&str; 11] =
+    ["Brw", "Ant", "Tree", "Oracle", "BrickMortar", "HybridBrickMortar", "Frontier", "Daea", "Edaea", "Eant", "Teslisma"];
+
+/// Where a generic layer still names a strategy, each file with why; the check fails on any
+/// other, and on a file listed here that no longer does (the list only shrinks).
+const NAMES_A_STRATEGY: [(&str, &str); 7] = [
+    ("campaign/estimate.rs", "the BRW benchmark of Alg 5 is fitted to BRW's runs by definition"),
+    ("gui/draw.rs", "the selected EDAEA agent's belief overlay: to become an agent overlay of EDAEA's"),
+    ("gui/live.rs", "the app's default team (BRW) names one"),
+    ("gui/panel/inspector.rs", "the inspector's TeSLiSMA, EDAEA and DAEA rows: to become rows each strategy contributes"),
+    ("gui/panel/mod.rs", "the side-by-side team's default (Hybrid B&M) names one"),
+    ("gui/panel/overlays.rs", "TeSLiSMA's roles legend: to become its overlays' legend"),
+    ("metrics/outcome.rs", "EDAEA's frontier reach (§5.4.2): its columns stay where runs.csv has them"),
+];
+
+/// Whether `file` is test code: a module declared `#[cfg(test)] mod name;` (its file, or
+/// anything in its folder), found among `files`.
+fn is_test_file(file: &Path, files: &[PathBuf]) -> bool {
+    files.iter().any(|declaring| {
+        let text = fs::read_to_string(declaring).expect("a source file");
+        let lines: Vec<&str> = text.lines().map(str::trim).collect();
+        let dir = declaring.parent().expect("a folder");
+        let dir = match declaring.file_name().is_some_and(|n| n == "mod.rs" || n == "lib.rs") {
+            true => dir.to_path_buf(),
+            false => dir.join(declaring.file_stem().expect("a name")),
+        };
+        lines.windows(2).filter(|pair| pair[0] == "#[cfg(test)]").any(|pair| {
+            let declared = pair[1].trim_start_matches("pub(crate) ").strip_prefix("mod ").and_then(|r| r.strip_suffix(';'));
+            declared.is_some_and(|name| file == dir.join(format!("{name}.rs")) || file.starts_with(dir.join(name)))
+        })
+    })
+}
+
+/// Every line of `text` that names a particular strategy, outside comments and test code
+/// (a test sets up teams of particular strategies).
+fn strategy_names(text: &str) -> Vec<String> {
+    let mut found = Vec::new();
+    let lines: Vec<&str> = text.lines().map(str::trim).collect();
+    for (n, &code) in lines.iter().enumerate() {
+        // The test module a file ends with (one declared in a file of its own is skipped whole).
+        if code == "#[cfg(test)]" && lines.get(n + 1).is_some_and(|next| next.ends_with('{')) {
+            break;
+        }
+        if code.starts_with("//") {
+            continue;
+        }
+        // `strategy::edaea::…`, or `strategy::{…, teslisma::Role}`.
+        let module = code.match_indices("strategy::").any(|(i, _)| {
+            let rest = &code[i + 10..];
+            let named = match rest.strip_prefix('{') {
+                Some(group) => group.split('}').next().unwrap_or(""),
+                None => rest,
+            };
+            let idents = |s: &'_ str| s.split(|c: char| !(c.is_alphanumeric() || c == '_')).map(str::to_string).collect::<Vec<_>>();
+            let names = if rest.starts_with('{') { idents(named) } else { idents(named).into_iter().take(1).collect() };
+            names.iter().any(|n| STRATEGY_MODULES.contains(&n.as_str()))
+        });
+        let constant = ALGORITHMS.iter().any(|a| {
+            code.match_indices("Algorithm::").any(|(i, _)| {
+                let name: String = code[i + 11..].chars().take_while(|c| c.is_alphanumeric()).collect();
+                name == *a
+            })
+        });
+        if module || constant {
+            found.push(code.to_string());
+        }
+    }
+    found
+}
+
+#[test]
+fn no_generic_layer_names_a_strategy() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    sources(&src, &mut files);
+    let mut naming = Vec::new();
+    let mut still = Vec::new();
+    for file in &files {
+        let Some(module) = module_of(&src, file) else { continue };
+        if !GENERIC.contains(&module.as_str()) || is_test_file(file, &files) {
+            continue;
+        }
+        let rel = file.strip_prefix(&src).unwrap().display().to_string();
+        let lines = strategy_names(&fs::read_to_string(file).expect("a source file"));
+        match (NAMES_A_STRATEGY.iter().any(|(f, _)| *f == rel), lines.is_empty()) {
+            (true, false) => still.push(rel),
+            (false, false) => naming.push(format!("{rel}: {}", lines.join(" | "))),
+            _ => {}
+        }
+    }
+    assert!(naming.is_empty(), "generic layers naming a strategy:\n{}", naming.join("\n"));
+    let fixed: Vec<_> = NAMES_A_STRATEGY.iter().filter(|(f, _)| !still.iter().any(|s| s == f)).collect();
+    assert!(fixed.is_empty(), "listed as naming a strategy, but no longer do (take them off the list): {fixed:?}");
+}
+
+#[test]
+fn the_naming_check_sees_a_strategy_named() {
+    assert_eq!(strategy_names("use crate::strategy::edaea::Edaea;\n").len(), 1);
+    assert_eq!(strategy_names("use crate::strategy::{Algorithm, teslisma::Role};\n").len(), 1);
+    assert_eq!(strategy_names("if a == Algorithm::Teslisma {\n").len(), 1);
+    assert!(strategy_names("use crate::strategy::{Algorithm, StrategyParams};\n").is_empty());
+    assert!(strategy_names("for a in Algorithm::all() {\n").is_empty());
+    assert!(strategy_names("/// TeSLiSMA's [`crate::strategy::teslisma`] chain\n").is_empty(), "comments may name one");
+    assert!(strategy_names("#[cfg(test)]\nmod tests {\n    use crate::strategy::teslisma::Role;\n}\n").is_empty(), "tests may");
 }

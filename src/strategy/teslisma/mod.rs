@@ -14,8 +14,6 @@
 //!   one or at a teammate ([`pebble`], §6.3.2); agents in radio range merge grids and
 //!   meeting Fillers negotiate Links ([`rf`], §6.3.1).
 
-#[cfg(test)]
-mod behaviour;
 pub mod chain;
 pub mod filler;
 pub mod overlays;

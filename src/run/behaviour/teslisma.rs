@@ -1,19 +1,19 @@
-//! The chain's behaviours on small hand-built fields (Fig 6.3–6.9, Alg 11–17, §6.2.6).
+//! TeSLiSMA's chain's behaviours on small hand-built fields (Fig 6.3–6.9, Alg 11–17, §6.2.6).
 
 use std::sync::Arc;
 
 use bevy::prelude::*;
 
-use super::filler::Phase;
-use super::{Docking, FillerDone, FillerState, Role, Teslisma, TeslismaParams};
 use crate::agent::{Agent, AgentState, Led, Pose};
 use crate::field::{Field, Pos, files};
 use crate::memory::{Memories, MemorySlot};
 use crate::mother::{GlobalMap, TeamCoverage};
 use crate::strategy::Algorithm;
+use crate::strategy::teslisma::filler::Phase;
+use crate::strategy::teslisma::{Docking, FillerDone, FillerState, Role, Teslisma, TeslismaParams};
 use crate::{RunConfig, Sim, StopRule};
 
-fn sim(rows: &[&str], team: Vec<Algorithm>, tune: impl FnOnce(&mut TeslismaParams)) -> Sim {
+pub(crate) fn sim(rows: &[&str], team: Vec<Algorithm>, tune: impl FnOnce(&mut TeslismaParams)) -> Sim {
     let mut config = RunConfig::new(team);
     config.stop = StopRule::TeamDone;
     config.max_steps = 20_000;
@@ -23,10 +23,10 @@ fn sim(rows: &[&str], team: Vec<Algorithm>, tune: impl FnOnce(&mut TeslismaParam
 
 /// A TeSLiSMA agent as a test sees it: id, pose, state, its chain state, Filler task and
 /// hand-over to the mother.
-type Seen = (u16, Pos, AgentState, Teslisma, FillerState, Docking);
+pub(crate) type Seen = (u16, Pos, AgentState, Teslisma, FillerState, Docking);
 
 /// Every TeSLiSMA agent, by id.
-fn team(sim: &mut Sim) -> Vec<Seen> {
+pub(crate) fn team(sim: &mut Sim) -> Vec<Seen> {
     let world = sim.world_mut();
     let mut q = world.query::<(&Agent, &Pose, &AgentState, &Teslisma, &FillerState, &Docking)>();
     let mut all: Vec<_> = q.iter(world).map(|(a, p, s, t, f, d)| (a.id, p.0, *s, t.clone(), *f, *d)).collect();
@@ -121,7 +121,7 @@ fn a_stuck_head_hands_over_and_follows_again_as_tail() {
 fn chain_of_five(reconnect_steps: u32) -> Sim {
     let rows = ["..................................................", ".................................................."];
     let mut sim = sim(&rows, vec![Algorithm::Teslisma; 5], |p| {
-        p.spreading = super::Spreading::Technique2;
+        p.spreading = crate::strategy::teslisma::Spreading::Technique2;
         p.reconnect_steps = reconnect_steps;
     });
     for _ in 0..16 {
@@ -345,7 +345,10 @@ fn the_chain_leaves_pebbles_by_the_wall_that_stay_put_and_come_home_last() {
                     Some(&(_, at)) => assert_eq!(at, pose, "a Pebble stays where it was left"),
                     None => {
                         let window = *sim.world().get::<crate::agent::Window>(entity(&sim, id)).unwrap();
-                        assert!(super::pebble::can_rest(&window), "field {seed}: Pebble {id} at {pose} blocks a way or is off the wall");
+                        assert!(
+                            crate::strategy::teslisma::pebble::can_rest(&window),
+                            "field {seed}: Pebble {id} at {pose} blocks a way or is off the wall"
+                        );
                         seen.push((id, pose));
                     }
                 }
@@ -427,22 +430,15 @@ fn a_kidnapped_filler_stops_mapping_follows_the_wall_and_relocalises_at_a_pebble
     assert!(helped * 2 >= recovered, "{helped} of {recovered} re-localised by a Pebble or teammate in sight");
 }
 
-/// TeSLiSMA's parameters as `tune` leaves them, then under the reading `choice`
-/// (`name=value`), picked by name as a scene's `readings:` or `--reading` picks it.
-fn reading(choice: &'static str, tune: impl FnOnce(&mut TeslismaParams)) -> impl FnOnce(&mut TeslismaParams) {
-    move |p| {
-        tune(p);
-        let mut spec = crate::scenario::RunSpec::default();
-        spec.params.teslisma = *p;
-        crate::scenario::readings::Choices(vec![choice.parse().unwrap()]).apply("fig6_13_tech1_50", &mut spec);
-        *p = spec.params.teslisma;
-    }
-}
-
 /// Where Fillers started filling, in the order they did, on a corridor two rows high along
 /// which a team of `agents` walks east: the merging point, the Heads of the team then, and
 /// the frame it was given.
-fn drops(agents: usize, length: usize, steps: usize, tune: impl FnOnce(&mut TeslismaParams)) -> (Vec<Pos>, Vec<usize>, Vec<(Pos, Pos)>) {
+pub(crate) fn drops(
+    agents: usize,
+    length: usize,
+    steps: usize,
+    tune: impl FnOnce(&mut TeslismaParams),
+) -> (Vec<Pos>, Vec<usize>, Vec<(Pos, Pos)>) {
     let row = ".".repeat(length);
     let mut sim = sim(&[row.as_str(), row.as_str()], vec![Algorithm::Teslisma; agents], tune);
     let (mut at, mut heads, mut frames) = (Vec::new(), Vec::new(), Vec::new());
@@ -460,38 +456,6 @@ fn drops(agents: usize, length: usize, steps: usize, tune: impl FnOnce(&mut Tesl
         }
     }
     (at, heads, frames)
-}
-
-#[test]
-fn technique_1_dispatches_a_filler_and_a_head_every_nns_steps() {
-    // Six agents: nns = 50·33/36 = 55, lowered to eq 6.4's 33. At the first release two
-    // leave (l.1852, `technique1-agents=pair-two`): the Tail fills and the member before it
-    // heads alone.
-    let technique1 = |p: &mut TeslismaParams| p.spreading = super::Spreading::Technique1;
-    let (at, heads, _) = drops(6, 60, 40, reading("technique1-agents=pair-two", technique1));
-    assert_eq!(heads.first(), Some(&2), "a Filler and a second Head: {at:?} {heads:?}");
-    // Under `pair-rear-half` the front of the rear three (eq 6.5) heads a chain of its own.
-    let (at, heads, _) = drops(6, 60, 40, reading("technique1-agents=pair-rear-half", technique1));
-    assert_eq!((at.len(), heads.first()), (1, Some(&2)), "one Filler and a second Head: {at:?} {heads:?}");
-    // With the reading of one agent per release only the Tail leaves.
-    let (at, heads, _) = drops(6, 60, 40, reading("technique1-agents=one", technique1));
-    assert_eq!((at.len(), heads.first()), (1, Some(&1)), "{at:?} {heads:?}");
-}
-
-#[test]
-fn the_frame_anchor_puts_the_merging_point_at_6_6_of_the_frame_or_at_its_centre() {
-    // §6.2.3, Fig 6.8: (x0, y0) = (6, 6) of the 33×33 frame (`offset-6`), or its centre, 16
-    // (`centred`). A corridor 150 cells long: a frame sticks out of it only in height, where
-    // it is moved inside, and along it only for a drop within 16 cells of an end.
-    for (choice, x0) in [("filler-frame-anchor=offset-6", 6), ("filler-frame-anchor=centred", 16)] {
-        let (at, _, frames) = drops(6, 150, 120, reading(choice, |_| ()));
-        let inside: Vec<_> = at.iter().zip(&frames).filter(|(p, _)| p.x >= 16 && p.x + 17 <= 150).collect();
-        assert!(inside.len() >= 2, "{choice}: {at:?}");
-        for (p, &(lo, end)) in inside {
-            assert_eq!((p.x - lo.x, end.x - lo.x), (x0, 33), "{choice}: merging point {p}, frame {lo}..{end}");
-            assert_eq!((lo.y, end.y), (0, 2), "{choice}: moved into the corridor's two rows");
-        }
-    }
 }
 
 #[test]
@@ -866,34 +830,4 @@ fn a_corridor_blocked_by_a_lost_filler_clears() {
             team(&mut sim).iter().map(|a| (a.0, a.1, a.2)).collect::<Vec<_>>()
         );
     }
-}
-
-#[test]
-fn redispatch_off_sends_no_one_in_again_and_on_sends_returned_fillers_back() {
-    // Teams of ten on generated 50×50 fields: under `redispatch=off` (l.1895–1913: the Ch 6
-    // experiments ran the chain and its Fillers once) an agent that has docked stays docked
-    // and the run ends when the team is done; under `on` the mother sends some back in.
-    use crate::field::{GeneratorParams, generate};
-    let mut again = [0u32; 2];
-    for seed in 0..4 {
-        let field = Arc::new(generate(&GeneratorParams { victims: 1, generators: 2, ..GeneratorParams::new(50, 50) }, seed).unwrap().field);
-        for (i, choice) in ["redispatch=off", "redispatch=on"].into_iter().enumerate() {
-            let mut config = RunConfig::new(vec![Algorithm::Teslisma; 10]);
-            config.stop = StopRule::TeamDone;
-            config.max_steps = 20_000;
-            reading(choice, |_| ())(&mut config.params.teslisma);
-            let mut sim = Sim::new(field.clone(), config, seed).unwrap();
-            let mut docked = [false; 10];
-            while sim.stopped().is_none() {
-                sim.step();
-                for (id, _, state, ..) in team(&mut sim) {
-                    let was = std::mem::replace(&mut docked[id as usize], state == AgentState::Docked);
-                    again[i] += u32::from(was && state != AgentState::Docked);
-                }
-            }
-            assert_eq!(sim.stopped(), Some(crate::schedule::StopReason::TeamDone), "field {seed}, {choice}");
-        }
-    }
-    assert_eq!(again[0], 0, "redispatch=off: nobody left the mother twice");
-    assert!(again[1] > 0, "redispatch=on: {} agents sent in again", again[1]);
 }
