@@ -12,7 +12,7 @@ use crate::error::{Error, Result};
 use crate::field::{FieldMap, spawn_field};
 use crate::memory::{ErrorModels, MemoryMode};
 use crate::metrics::{RunOutcome, RunRules, StopRule};
-use crate::mother::{Boarding, Dispatching};
+use crate::mother::Boarding;
 use crate::schedule::{RunClock, RunSeed, SimReset, SimStep, StopReason};
 use crate::strategy::{Algorithm, StrategyParams, Team};
 
@@ -126,13 +126,12 @@ impl RunConfig {
         world.insert_resource(Boarding { agents: self.team.len(), battery: self.battery });
         world.insert_resource(self.memory);
         world.insert_resource(self.errors);
-        let t = self.params.teslisma;
-        world.insert_resource(Dispatching {
-            merge_confidence: t.merge_confidence,
-            redispatch: t.redispatch,
-            frame: t.frame_shape(),
-            coverage: t.coverage,
-        });
+        let mut strategies = self.team.clone();
+        strategies.sort_unstable();
+        strategies.dedup();
+        for a in strategies {
+            a.strategy().configure(&self.params, world);
+        }
         world.insert_resource(self.params);
         world.insert_resource(Team(self.team));
     }

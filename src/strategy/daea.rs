@@ -171,6 +171,11 @@ fn decide(
     }
 }
 
+/// The inspector's row of a DAEA agent: its mode.
+pub(super) fn inspect(world: &World, agent: Entity) -> Vec<(&'static str, String)> {
+    world.get::<Daea>(agent).map(|d| vec![("DAEA mode", format!("{:?}", d.mode))]).unwrap_or_default()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -15,8 +15,10 @@ use bevy::prelude::*;
 use serde::de::{self, EnumAccess, VariantAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+use super::StrategyParams;
 use super::parts::{OutcomeColumn, ParamsSection, StrategyOverlay};
 use super::{ant, brick_mortar, brw, daea, eant, edaea, frontier, oracle, teslisma, tree};
+use crate::agent::Led;
 use crate::error::{Error, Result};
 
 /// A strategy: its names, what it needs of the run, its systems and its agents' components.
@@ -55,6 +57,22 @@ pub trait Strategy: Send + Sync + 'static {
     fn params(&self) -> Option<ParamsSection> {
         None
     }
+    /// What the app's inspector shows of its agent `agent` beyond what every agent has:
+    /// (label, value) rows.
+    fn inspect(&self, world: &World, agent: Entity) -> Vec<(&'static str, String)> {
+        let _ = (world, agent);
+        Vec::new()
+    }
+    /// What its agents' LED colours mean (Table 6.1), for the app's legend.
+    fn legend(&self) -> &'static [(&'static str, Led)] {
+        &[]
+    }
+    /// Its part of a run's set-up beyond its systems, from the run's parameters: once per
+    /// run whose team has it, before the first step (TeSLiSMA sets up how its mother merges
+    /// and dispatches).
+    fn configure(&self, params: &StrategyParams, world: &mut World) {
+        let _ = (params, world);
+    }
 }
 
 /// Adds `plugin` unless the app has it: for plugins several strategies share.
@@ -74,6 +92,9 @@ struct Builtin {
     build: fn(&mut App),
     equip: fn(u16, &mut EntityCommands),
     overlays: &'static [StrategyOverlay],
+    configure: fn(&StrategyParams, &mut World),
+    inspect: fn(&World, Entity) -> Vec<(&'static str, String)>,
+    legend: &'static [(&'static str, Led)],
 }
 
 impl Strategy for Builtin {
@@ -101,6 +122,15 @@ impl Strategy for Builtin {
     fn overlays(&self) -> &'static [StrategyOverlay] {
         self.overlays
     }
+    fn configure(&self, params: &StrategyParams, world: &mut World) {
+        (self.configure)(params, world)
+    }
+    fn inspect(&self, world: &World, agent: Entity) -> Vec<(&'static str, String)> {
+        (self.inspect)(world, agent)
+    }
+    fn legend(&self) -> &'static [(&'static str, Led)] {
+        self.legend
+    }
 }
 
 const fn builtin(
@@ -110,7 +140,19 @@ const fn builtin(
     build: fn(&mut App),
     equip: fn(u16, &mut EntityCommands),
 ) -> Builtin {
-    Builtin { name, cli_name, memory, own_memory: false, reports: false, build, equip, overlays: &[] }
+    Builtin {
+        name,
+        cli_name,
+        memory,
+        own_memory: false,
+        reports: false,
+        build,
+        equip,
+        overlays: &[],
+        configure: |_, _| {},
+        inspect: |_, _| Vec::new(),
+        legend: &[],
+    }
 }
 
 /// The built-in strategies, in [`Algorithm`] order.
@@ -148,18 +190,24 @@ static BUILTINS: [Builtin; 11] = [
     builtin("Frontier", "frontier", true, frontier::plugin, |_, a| {
         a.insert(frontier::Frontier::default());
     }),
-    builtin("Daea", "daea", true, daea::plugin, |_, a| {
-        a.insert(daea::Daea::default());
-    }),
-    builtin(
-        "Edaea",
-        "edaea",
-        true,
-        |app| add_once(app, edaea::plugin),
-        |_, a| {
-            a.insert(edaea::Edaea::default());
-        },
-    ),
+    Builtin {
+        inspect: daea::inspect,
+        ..builtin("Daea", "daea", true, daea::plugin, |_, a| {
+            a.insert(daea::Daea::default());
+        })
+    },
+    Builtin {
+        inspect: edaea::inspect,
+        ..builtin(
+            "Edaea",
+            "edaea",
+            true,
+            |app| add_once(app, edaea::plugin),
+            |_, a| {
+                a.insert(edaea::Edaea::default());
+            },
+        )
+    },
     builtin("Eant", "eant", true, eant::plugin, |id, a| {
         a.insert(eant::Eant::new(id));
     }),
@@ -169,6 +217,9 @@ static BUILTINS: [Builtin; 11] = [
         own_memory: true,
         reports: true,
         overlays: &teslisma::overlays::OVERLAYS,
+        configure: teslisma::configure,
+        inspect: teslisma::inspect,
+        legend: &teslisma::LEGEND,
         ..builtin(
             "Teslisma",
             "teslisma",

@@ -159,13 +159,11 @@ const ALGORITHMS: [&str; 11] =
 
 /// Where a generic layer still names a strategy, each file with why; the check fails on any
 /// other, and on a file listed here that no longer does (the list only shrinks).
-const NAMES_A_STRATEGY: [(&str, &str); 7] = [
+const NAMES_A_STRATEGY: [(&str, &str); 5] = [
     ("campaign/estimate.rs", "the BRW benchmark of Alg 5 is fitted to BRW's runs by definition"),
     ("gui/draw.rs", "the selected EDAEA agent's belief overlay: to become an agent overlay of EDAEA's"),
     ("gui/live.rs", "the app's default team (BRW) names one"),
-    ("gui/panel/inspector.rs", "the inspector's TeSLiSMA, EDAEA and DAEA rows: to become rows each strategy contributes"),
     ("gui/panel/mod.rs", "the side-by-side team's default (Hybrid B&M) names one"),
-    ("gui/panel/overlays.rs", "TeSLiSMA's roles legend: to become its overlays' legend"),
     ("metrics/outcome.rs", "EDAEA's frontier reach (§5.4.2): its columns stay where runs.csv has them"),
 ];
 

@@ -8,9 +8,6 @@ use super::super::live::Live;
 use crate::agent::{AgentState, BelievedPose, Led, Pose, StepsTaken};
 use crate::field::Field;
 use crate::performance::Performance;
-use crate::strategy::daea::Daea;
-use crate::strategy::edaea::Edaea;
-use crate::strategy::teslisma::{FillerState, Role, Teslisma};
 
 pub(super) fn inspector(ui: &mut Ui, live: &mut Live) {
     egui::CollapsingHeader::new("Inspector").default_open(true).show(ui, |ui| {
@@ -44,27 +41,9 @@ pub(super) fn inspector(ui: &mut Ui, live: &mut Live) {
             rows.push(("U (eq 4.9)", format!("{:.4}", p.coverage)));
             rows.push(("reward (eq 5.1)", format!("{:.2}", p.earned)));
         }
-        if let Some(t) = world.get::<Teslisma>(e) {
-            rows.push(("TeSLiSMA role", super::overlays::role_name(t.role).to_string()));
-            if let Some(ahead) = t.ahead {
-                rows.push(("follows", format!("agent {ahead}")));
-            }
-            if let Some(f) = world.get::<FillerState>(e).filter(|_| t.role == Role::Filler) {
-                rows.push(("Filler", format!("{:?}", f.phase)));
-                if let Some((a, b)) = f.frame {
-                    rows.push(("frame", format!("({}, {}) – ({}, {})", a.x, a.y, b.x - 1, b.y - 1)));
-                }
-            }
-        }
-        if let Some(d) = world.get::<Daea>(e) {
-            rows.push(("DAEA mode", format!("{:?}", d.mode)));
-        }
-        if let Some(x) = world.get::<Edaea>(e) {
-            rows.push(("EDAEA mode", format!("{:?}", x.mode)));
-            rows.push(("belief of pose", format!("{:.3}", x.belief.at(believed.0))));
-            rows.push(("pose corrections", x.corrections.to_string()));
-            rows.push(("fractional Nr", format!("{:.1}", x.unique)));
-        }
+        // What the agent's own strategy shows of it.
+        let own = world.get_resource::<crate::strategy::Team>().and_then(|t| t.0.get(id as usize).copied()).unwrap_or(strategy);
+        rows.extend(own.strategy().inspect(world, e));
         egui::Grid::new("inspector").num_columns(2).show(ui, |ui| {
             for (k, v) in rows {
                 ui.label(k);

@@ -7,8 +7,6 @@ use bevy_egui::egui::{self, Ui};
 use super::super::live::Live;
 use crate::mother::GlobalMap;
 use crate::picture::{Overlay, palette};
-use crate::strategy::Algorithm;
-use crate::strategy::teslisma::Role;
 
 pub(super) fn overlay_section(ui: &mut Ui, live: &mut Live) {
     egui::CollapsingHeader::new("Overlays").default_open(false).show(ui, |ui| {
@@ -29,11 +27,15 @@ pub(super) fn overlay_section(ui: &mut Ui, live: &mut Live) {
         }
         ui.checkbox(&mut live.memory_overlay, "selected agent's memory");
         ui.checkbox(&mut live.belief_overlay, "selected EDAEA agent's belief over its pose");
-        if live.running.team.algorithm == Algorithm::Teslisma {
+        let strategy = live.running.team.algorithm;
+        if strategy.reports_to_mother() {
             reports_list(ui, live);
+        }
+        let legend = strategy.strategy().legend();
+        if !legend.is_empty() {
             ui.label("roles (Table 6.1 LEDs):");
-            for role in [Role::Head, Role::Follower, Role::Tail, Role::Lost, Role::Idle, Role::Filler, Role::Pebble] {
-                swatch(ui, palette::led_colour(role.led()), role_name(role));
+            for &(what, led) in legend {
+                swatch(ui, palette::led_colour(led), what);
             }
         }
     });
@@ -59,18 +61,4 @@ pub(super) fn reports_list(ui: &mut Ui, live: &Live) {
             ui.label(format!("step {}: agent {}, frame ({x0}, {y0}) – ({x1}, {y1})", r.step, r.agent));
         }
     });
-}
-
-pub(super) fn role_name(role: Role) -> &'static str {
-    match role {
-        Role::Head => "Head",
-        Role::Follower => "Follower",
-        Role::Tail => "Tail (and joining)",
-        Role::Lost => "Lost (and reversing)",
-        Role::Idle => "Idle",
-        Role::Filler => "Filler",
-        Role::Pebble => "Pebble",
-        Role::Joining => "Joining",
-        Role::Reversing => "Reversing",
-    }
 }

@@ -2,7 +2,6 @@
 
 use bevy_egui::egui::{Event, Modifiers, PointerButton, Pos2, RawInput, Rect, Shape, vec2};
 
-use super::overlays::role_name;
 use super::*;
 use crate::agent::{Pose, StepsTaken};
 use crate::field::Field;
@@ -145,7 +144,7 @@ fn the_inspector_shows_a_teslisma_agents_role() {
     live.selected = Some(id);
     frame(&ctx, &mut live, Vec::new());
     let texts = frame(&ctx, &mut live, Vec::new());
-    assert!(shows(&texts, "TeSLiSMA role") && shows(&texts, role_name(role)), "{role:?}: {texts:?}");
+    assert!(shows(&texts, "TeSLiSMA role") && shows(&texts, role.name()), "{role:?}: {texts:?}");
     assert!(shows(&texts, &format!("agent {}", ahead.unwrap())), "{texts:?}");
 }
 

@@ -330,6 +330,18 @@ fn decide(
     }
 }
 
+/// The inspector's rows of an EDAEA agent (a TeSLiSMA Filler's too): its mode, its belief in
+/// the pose it believes, its corrections and its fractional Nr (§5.4).
+pub(crate) fn inspect(world: &World, agent: Entity) -> Vec<(&'static str, String)> {
+    let (Some(x), Some(believed)) = (world.get::<Edaea>(agent), world.get::<BelievedPose>(agent)) else { return Vec::new() };
+    vec![
+        ("EDAEA mode", format!("{:?}", x.mode)),
+        ("belief of pose", format!("{:.3}", x.belief.at(believed.0))),
+        ("pose corrections", x.corrections.to_string()),
+        ("fractional Nr", format!("{:.1}", x.unique)),
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -34,8 +34,20 @@ use crate::error::{Error, Result};
 use crate::field::Pos;
 use crate::memory::KnowsWhenLost;
 pub use crate::mother::Route;
-use crate::mother::{Reporter, TeamCoverage};
+use crate::mother::{Dispatching, Reporter, TeamCoverage};
 use crate::schedule::{DispatchSet, RecordSet, SimStep, StepSet};
+
+/// The mother's merging and dispatching as the run's TeSLiSMA parameters set them
+/// (§6.2.4–6.2.5, §6.6).
+pub(super) fn configure(params: &super::StrategyParams, world: &mut World) {
+    let t = params.teslisma;
+    world.insert_resource(Dispatching {
+        merge_confidence: t.merge_confidence,
+        redispatch: t.redispatch,
+        frame: t.frame_shape(),
+        coverage: t.coverage,
+    });
+}
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(SimStep, (rf::negotiate, chain::act, filler::act, pebble::relocalise, show_leds).chain().in_set(Decider::Teslisma));
@@ -59,6 +71,35 @@ pub(super) fn equip(agent: &mut EntityCommands) {
         KnowsWhenLost,
         Reporter::default(),
     ));
+}
+
+/// The roles' LED colours (Table 6.1), for the app's legend.
+pub(crate) const LEGEND: [(&str, Led); 7] = [
+    (Role::Head.name(), Led::Red),
+    (Role::Follower.name(), Led::Green),
+    ("Tail (and joining)", Led::Yellow),
+    ("Lost (and reversing)", Led::Blue),
+    (Role::Idle.name(), Led::Purple),
+    (Role::Filler.name(), Led::Off),
+    (Role::Pebble.name(), Led::White),
+];
+
+/// The inspector's rows of a TeSLiSMA agent: its role, the one it follows, a Filler's phase
+/// and frame, and, a Filler exploring with EDAEA, EDAEA's rows.
+pub(super) fn inspect(world: &World, agent: Entity) -> Vec<(&'static str, String)> {
+    let Some(t) = world.get::<Teslisma>(agent) else { return Vec::new() };
+    let mut rows = vec![("TeSLiSMA role", t.role.name().to_string())];
+    if let Some(ahead) = t.ahead {
+        rows.push(("follows", format!("agent {ahead}")));
+    }
+    if let Some(f) = world.get::<FillerState>(agent).filter(|_| t.role == Role::Filler) {
+        rows.push(("Filler", format!("{:?}", f.phase)));
+        if let Some((a, b)) = f.frame {
+            rows.push(("frame", format!("({}, {}) – ({}, {})", a.x, a.y, b.x - 1, b.y - 1)));
+        }
+    }
+    rows.extend(edaea::inspect(world, agent));
+    rows
 }
 
 /// A team member's state (Table 6.1, Alg 10).
@@ -87,6 +128,20 @@ pub enum Role {
 }
 
 impl Role {
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Head => "Head",
+            Self::Follower => "Follower",
+            Self::Tail => "Tail",
+            Self::Lost => "Lost",
+            Self::Idle => "Idle",
+            Self::Filler => "Filler",
+            Self::Pebble => "Pebble",
+            Self::Joining => "Joining",
+            Self::Reversing => "Reversing",
+        }
+    }
+
     /// A member of a chain (a Reversing or Lost one included).
     pub fn in_chain(self) -> bool {
         matches!(self, Self::Head | Self::Follower | Self::Tail | Self::Lost | Self::Reversing)
