@@ -132,25 +132,11 @@ fn the_check_sees_an_upward_import() {
     assert_eq!(upward("agent", "#[cfg(test)]\nmod tests {\n    use crate::Sim;\n}\n").len(), 1, "test code is checked too");
 }
 
-/// The layers that run whatever strategies a run has: none may name a particular one.
-/// (`strategy` owns them; `scenario`'s readings and `report`'s claims are the dissertation's
-/// readings and claims about particular strategies, and name them as data.)
-const GENERIC: [&str; 14] = [
-    "canvas",
-    "schedule",
-    "field",
-    "performance",
-    "agent",
-    "memory",
-    "mother",
-    "metrics",
-    "run",
-    "picture",
-    "campaign",
-    "gui",
-    "cli",
-    "stats",
-];
+/// The layers that may name particular strategies: `strategy` owns them, and `scenario`'s
+/// readings and `report`'s claims are the dissertation's readings of and claims about
+/// particular strategies, which name them as data. Every other layer is generic: it runs
+/// whatever strategies a run has, and names none.
+const NAMING: [&str; 3] = ["strategy", "scenario", "report"];
 
 /// The built-in strategies' modules under `strategy/`, and their `Algorithm` constants.
 const STRATEGY_MODULES: [&str; 10] = ["ant", "brick_mortar", "brw", "daea", "eant", "edaea", "frontier", "oracle", "teslisma", "tree"];
@@ -231,7 +217,7 @@ fn no_generic_layer_names_a_strategy() {
     let mut still = Vec::new();
     for file in &files {
         let Some(module) = module_of(&src, file) else { continue };
-        if !GENERIC.contains(&module.as_str()) || is_test_file(file, &files) {
+        if NAMING.contains(&module.as_str()) || rank(&module).is_none() || is_test_file(file, &files) {
             continue;
         }
         let rel = file.strip_prefix(&src).unwrap().display().to_string();
