@@ -506,9 +506,105 @@ impl std::fmt::Debug for Sections {
 }
 
 impl Serialize for StrategyParams {
-    /// The built-in keys (a strategy's own section is read, not written back).
+    /// The built-in keys as derived, then each strategy's own section under its key (the
+    /// app's Save writes a scenario back so).
     fn serialize<S: serde::Serializer>(&self, serializer: S) -> std::result::Result<S::Ok, S::Error> {
-        StrategyParams::serialize(self, serializer)
+        StrategyParams::serialize(self, AppendSections(serializer, self.sections))
+    }
+}
+
+/// The serializer the derived code writes `StrategyParams` to: a struct, with the sections
+/// added as fields before it ends. The derived code writes nothing but that struct.
+struct AppendSections<S>(S, Sections);
+
+/// The struct being written, and the sections to add to it.
+struct WithSections<T>(T, Sections);
+
+impl<T: serde::ser::SerializeStruct> serde::ser::SerializeStruct for WithSections<T> {
+    type Ok = T::Ok;
+    type Error = T::Error;
+    fn serialize_field<V: Serialize + ?Sized>(&mut self, key: &'static str, value: &V) -> std::result::Result<(), T::Error> {
+        self.0.serialize_field(key, value)
+    }
+    fn end(mut self) -> std::result::Result<T::Ok, T::Error> {
+        for &(key, value) in self.1.0 {
+            self.0.serialize_field(key, value as &dyn erased_serde::Serialize)?;
+        }
+        self.0.end()
+    }
+}
+
+/// Every other form the derived code never asks for.
+macro_rules! not_a_struct {
+    ($($name:ident($($arg:ident: $ty:ty),*) -> $ret:ty;)*) => {
+        $(fn $name(self, $($arg: $ty),*) -> std::result::Result<$ret, S::Error> {
+            $(let _ = $arg;)*
+            Err(serde::ser::Error::custom("StrategyParams is written as a struct"))
+        })*
+    };
+}
+
+impl<S: serde::Serializer> serde::Serializer for AppendSections<S> {
+    type Ok = S::Ok;
+    type Error = S::Error;
+    type SerializeStruct = WithSections<S::SerializeStruct>;
+    type SerializeSeq = serde::ser::Impossible<S::Ok, S::Error>;
+    type SerializeTuple = serde::ser::Impossible<S::Ok, S::Error>;
+    type SerializeTupleStruct = serde::ser::Impossible<S::Ok, S::Error>;
+    type SerializeTupleVariant = serde::ser::Impossible<S::Ok, S::Error>;
+    type SerializeMap = serde::ser::Impossible<S::Ok, S::Error>;
+    type SerializeStructVariant = serde::ser::Impossible<S::Ok, S::Error>;
+
+    fn serialize_struct(self, name: &'static str, len: usize) -> std::result::Result<Self::SerializeStruct, S::Error> {
+        Ok(WithSections(self.0.serialize_struct(name, len + self.1.0.len())?, self.1))
+    }
+
+    fn serialize_some<T: Serialize + ?Sized>(self, value: &T) -> std::result::Result<S::Ok, S::Error> {
+        let _ = value;
+        Err(serde::ser::Error::custom("StrategyParams is written as a struct"))
+    }
+
+    fn serialize_newtype_struct<T: Serialize + ?Sized>(self, name: &'static str, value: &T) -> std::result::Result<S::Ok, S::Error> {
+        let _ = (name, value);
+        Err(serde::ser::Error::custom("StrategyParams is written as a struct"))
+    }
+
+    fn serialize_newtype_variant<T: Serialize + ?Sized>(
+        self,
+        name: &'static str,
+        index: u32,
+        variant: &'static str,
+        value: &T,
+    ) -> std::result::Result<S::Ok, S::Error> {
+        let _ = (name, index, variant, value);
+        Err(serde::ser::Error::custom("StrategyParams is written as a struct"))
+    }
+
+    not_a_struct! {
+        serialize_bool(v: bool) -> S::Ok;
+        serialize_i8(v: i8) -> S::Ok;
+        serialize_i16(v: i16) -> S::Ok;
+        serialize_i32(v: i32) -> S::Ok;
+        serialize_i64(v: i64) -> S::Ok;
+        serialize_u8(v: u8) -> S::Ok;
+        serialize_u16(v: u16) -> S::Ok;
+        serialize_u32(v: u32) -> S::Ok;
+        serialize_u64(v: u64) -> S::Ok;
+        serialize_f32(v: f32) -> S::Ok;
+        serialize_f64(v: f64) -> S::Ok;
+        serialize_char(v: char) -> S::Ok;
+        serialize_str(v: &str) -> S::Ok;
+        serialize_bytes(v: &[u8]) -> S::Ok;
+        serialize_none() -> S::Ok;
+        serialize_unit() -> S::Ok;
+        serialize_unit_struct(name: &'static str) -> S::Ok;
+        serialize_unit_variant(name: &'static str, index: u32, variant: &'static str) -> S::Ok;
+        serialize_seq(len: Option<usize>) -> Self::SerializeSeq;
+        serialize_tuple(len: usize) -> Self::SerializeTuple;
+        serialize_tuple_struct(name: &'static str, len: usize) -> Self::SerializeTupleStruct;
+        serialize_tuple_variant(name: &'static str, index: u32, variant: &'static str, len: usize) -> Self::SerializeTupleVariant;
+        serialize_map(len: Option<usize>) -> Self::SerializeMap;
+        serialize_struct_variant(name: &'static str, index: u32, variant: &'static str, len: usize) -> Self::SerializeStructVariant;
     }
 }
 

@@ -79,7 +79,7 @@ pub trait Section: DeserializeOwned + Serialize + fmt::Debug + PartialEq + Send 
 impl<T: DeserializeOwned + Serialize + fmt::Debug + PartialEq + Send + Sync + 'static> Section for T {}
 
 /// A section's value, whatever its type.
-pub trait SectionValue: Any + fmt::Debug + Send + Sync {
+pub trait SectionValue: Any + fmt::Debug + Send + Sync + erased_serde::Serialize {
     fn as_any(&self) -> &dyn Any;
     /// The value written as RON: two values are the same section when their texts are.
     fn text(&self) -> String;

@@ -84,6 +84,22 @@ fn scene_with_reach(dir: &Path, reach: u32) -> PathBuf {
     path
 }
 
+/// A scenario with the strategy's section, written back as the app's Save writes it, reads
+/// back the same section.
+#[test]
+fn a_strategys_section_is_written_back_with_the_scenario() {
+    register(nearest::NearestUnvisitedStrategy);
+    let dir = crate::support::scratch("section-written-back");
+    let file = ScenarioFile::load(&scene_with_reach(&dir, 3)).unwrap();
+    let reach = |f: &ScenarioFile| f.scenario.spec.params.section::<nearest::NearestParams>("nearest_unvisited").map(|p| p.reach);
+    assert_eq!(reach(&file), Some(3));
+    let text = ron::ser::to_string_pretty(&file.scenario, ron::ser::PrettyConfig::new().struct_names(true)).unwrap();
+    assert!(text.contains("nearest_unvisited: NearestParams(\n            reach: 3,"), "{text}");
+    let again = ScenarioFile::parse(text.as_bytes(), &dir.join("saved.ron")).unwrap();
+    assert_eq!(reach(&again), Some(3));
+    assert_eq!(again.scenario.spec.params, file.scenario.spec.params, "the same parameters, section and all");
+}
+
 #[test]
 fn a_users_own_usar_runs_every_command_with_its_strategy() {
     let dir = crate::support::scratch("own-usar");
