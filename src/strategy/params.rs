@@ -476,8 +476,9 @@ impl StrategyParams {
     }
 }
 
-/// The sections of a run's `params` that strategies from outside the crate own, each kept
-/// once (`parts::intern`): a `Copy` handle.
+/// The sections of a run's `params` that strategies from outside the crate own: a `Copy`
+/// handle. Each value is kept once (`parts::intern`); the list of a `params` that has any is
+/// kept for the process's life (a few words each time a scenario with sections is read).
 #[derive(Clone, Copy, Default)]
 pub struct Sections(&'static [(&'static str, &'static dyn SectionValue)]);
 
