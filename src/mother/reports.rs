@@ -63,8 +63,8 @@ pub enum TeamCoverage {
     /// (§1.3, l.303).
     #[default]
     MotherMap,
-    /// The reachable cells some agent has stood on (SPEC §8, eq 4.1's visited cells): usar's
-    /// former count for every team.
+    /// The reachable cells some agent has stood on (SPEC §8, eq 4.1's visited cells), the
+    /// count of every team without a mother.
     StoodOn,
 }
 

@@ -6,11 +6,11 @@
 //! complete.
 //!
 //! Two readings. [`EantScatter`]: the letter scatters for NP steps along the default angle,
-//! a random free step of the four at each obstacle (Alg 9 lines 36–38 with Alg 4); usar's
-//! former scatter gets round obstacles by Brownian segments of eq 3.1. [`EantWeights`]: the letter ranks free segments by weight alone (Alg 9,
+//! a random free step of the four at each obstacle (Alg 9 lines 36–38 with Alg 4); `brownian`
+//! gets round obstacles by Brownian segments of eq 3.1. [`EantWeights`]: the letter ranks free segments by weight alone (Alg 9,
 //! "selects among the free segments the one with minimum weight"), a memoryless walk that
 //! may rock back and forth in a dead end and never complete its memory, the run then ending
-//! at its step budget; usar's former EANT is ANT — the least-visited free neighbour of its
+//! at its step budget; `visits-then-weights` is ANT — the least-visited free neighbour of its
 //! memory — with the weight deciding among equally visited segments ("differs from the ANT
 //! algorithm by using a weight factor for each vision segment").
 

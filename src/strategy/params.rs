@@ -79,7 +79,7 @@ pub enum TreeRandomStep {
     /// empties, so the agent is done when its memory is complete.
     #[default]
     RandomStep,
-    /// usar's former TREE: a strict depth-first search, backing along the stack until it is
+    /// A strict depth-first search, backing along the stack until it is
     /// empty, the agent back at the start (Gabriely & Rimon's spanning tree).
     Strict,
 }
@@ -95,7 +95,7 @@ pub enum EantWeights {
     /// would leave an agent whose only way out weighs more than 1 standing for ever.
     #[default]
     WeightsAlone,
-    /// usar's former EANT: ANT's least-visited free neighbour first, the weight ordering
+    /// ANT's least-visited free neighbour first, the weight ordering
     /// equally visited segments ("differs from the ANT algorithm by using a weight factor").
     VisitsThenWeights,
 }
@@ -114,7 +114,7 @@ pub enum EantScatter {
     /// does not allow for.
     #[default]
     DefaultAngle,
-    /// usar's former scatter: NP steps, the default angle whenever open and Brownian
+    /// NP steps, the default angle whenever open and Brownian
     /// segments of eq 3.1 round obstacles (§7.1: "it tries to avoid it by using the BRW
     /// algorithm").
     Brownian,
@@ -143,7 +143,7 @@ pub enum DaeaSecondMode {
     /// else"); otherwise the best reward, a visited cell too.
     #[default]
     Penalised,
-    /// SPEC §6's former rule: also when no neighbour would improve U (none is unvisited);
+    /// Also when no neighbour would improve U (none is unvisited);
     /// back to reward mode as soon as an unvisited neighbour appears.
     NoGain,
     /// eq 5.2's scalar condition, "a* = max E[R(s)] if R ≠ −1; a* = max Nr otherwise", with R
@@ -185,7 +185,7 @@ pub enum EdaeaRewardGate {
     /// TeSLiSMA teams on 50×50 fields were still going at 50 000 steps.)
     #[default]
     Lambda,
-    /// usar's former gate: Λ ≤ n′ and the action leads onto a new cell (it improves U, as in
+    /// Λ ≤ n′ and the action leads onto a new cell (it improves U, as in
     /// DAEA's reward mode, §5.2) — the stand-in for the unbounded horizon's pull to new
     /// ground while usar's V had two steps.
     LambdaAndNewGround,
@@ -200,7 +200,7 @@ pub enum EdaeaHorizon {
     /// (`strategy::edaea::value`).
     #[default]
     Unbounded,
-    /// usar's former V: the reward on landing plus γ times the best reward one move further.
+    /// The reward on landing plus γ times the best reward one move further.
     TwoStep,
 }
 
@@ -215,7 +215,7 @@ pub enum EdaeaObservation {
     /// and Nr carry the transition's uncertainty (§5.4).
     #[default]
     Perfect,
-    /// usar's former model: the belief carries over from step to step, and the sensed
+    /// The belief carries over from step to step, and the sensed
     /// window is compared with memory around every candidate cell, each disagreement a
     /// factor `edaea_mismatch`; the pose moves where the window contradicts memory, and a
     /// slipping agent books only the visits its belief confirms.
@@ -235,7 +235,7 @@ pub enum EdaeaSequenceEnd {
     /// its sequences steps outward on each move.
     #[default]
     FixedEndpoints,
-    /// usar's former end: on the first new cell a sequence reaches, or unsuccessfully after
+    /// On the first new cell a sequence reaches, or unsuccessfully after
     /// `edaea_actions` moves.
     FirstNewCell,
 }

@@ -92,7 +92,7 @@ fn the_run_buttons_step_play_pause_and_reset_the_run() {
 }
 
 /// The Readings section switches a reading for the next run: EANT's weights from Alg 9's
-/// (the default) to usar's former ANT-with-weights.
+/// (the default) to `visits-then-weights`, ANT with the weights deciding ties.
 #[test]
 fn a_reading_is_switched_in_the_panel() {
     let (ctx, mut live) = (egui::Context::default(), small_run());

@@ -110,7 +110,7 @@ fn rewarded_revisits(gate: EdaeaRewardGate) -> (usize, usize) {
 }
 
 /// eq 5.9 read at its word takes the reward mode on valid evidence (Λ ≤ n′) alone, so in
-/// ground it has covered it still maximises V; the former gate never rewards a step onto
+/// ground it has covered it still maximises V; `lambda-and-new-ground` never rewards a step onto
 /// a visited cell.
 #[test]
 fn the_reward_mode_steps_onto_old_ground_only_under_the_lambda_gate() {

@@ -784,7 +784,7 @@ fn a_lost_agent_giving_way_in_a_pocket_does_not_step_back_and_forth() {
 /// A lost Filler — no way home in its memory, its wall walk spent — rests in the one-cell
 /// corridor by the entrance; three teammates walking home come down the corridor behind it.
 /// Giving way (`give_way`), it steps on ahead of them, out of the corridor, and they pass;
-/// with the former reading it rests where it is for good and seals their way home.
+/// without (`give_way = false`) it rests where it is for good and seals their way home.
 #[test]
 fn a_corridor_blocked_by_a_lost_filler_clears() {
     use crate::memory::{Memories, MemorySlot};

@@ -5,8 +5,8 @@
 //!
 //! after every move. Under the text's perfect sensing (§5.4, l.1445: O = 1; Alg 8 line 2:
 //! b0 = 1, `EdaeaObservation::Perfect`) the filter restarts certain at the pose the move left
-//! ([`Belief::restart`]) and only predicts: Bel(s′) = T(s′, a, s) (§5.4.3). Under usar's
-//! former `WindowAgainstMemory` the belief carries over, and the agent compares what it
+//! ([`Belief::restart`]) and only predicts: Bel(s′) = T(s′, a, s) (§5.4.3). Under
+//! `WindowAgainstMemory` the belief carries over, and the agent compares what it
 //! senses, z, with what its memory says around each candidate cell s′: a known cell that
 //! disagrees with z makes s′ a worse explanation by the factor ε (`edaea_mismatch`), and the
 //! most probable cell is the corrected pose ([`Belief::observe`]).

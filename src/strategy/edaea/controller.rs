@@ -554,7 +554,7 @@ mod tests {
     /// §5.4.2: "All the cells with values of Λ ≤ n′ are categorised as a valid evidence", and
     /// eq 5.9 takes argmax V on valid evidence. In a room stood on once all over (Λ = 1 ≤
     /// n′ = 7 × 0.7 = 4.9) with new ground only two cells away, the letter stays in reward
-    /// mode; the former gate, wanting a new neighbour, seeks information. Where Λ > n′ (every
+    /// mode; `lambda-and-new-ground`, wanting a new neighbour, seeks information. Where Λ > n′ (every
     /// cell stood on six times) both seek information.
     #[test]
     fn the_reward_mode_is_gated_by_lambda_alone() {

@@ -7,7 +7,7 @@
 //!   [`belief`]) follows eq 5.5. Under the text's perfect sensing (`EdaeaObservation::Perfect`,
 //!   l.1445, Alg 8 line 2: O = 1, b0 = 1) it restarts certain where the move began and is
 //!   carried by T alone, Bel(s′) = T(s′, a, s) (§5.4.3), so the believed pose is dead
-//!   reckoning's. Under `WindowAgainstMemory`, usar's former filter, it carries over and is
+//!   reckoning's. Under `WindowAgainstMemory` it carries over and is
 //!   corrected by comparing what the agent senses with its memory; the most probable cell
 //!   becomes the believed pose before the step's sensing is written to memory.
 //! - Its visit counts Cr and unique cells Nr are fractional: each arrival adds to every cell
@@ -23,7 +23,7 @@
 //!   TeSLiSMA Filler, by `filler-done` (by default every reachable cell of its frame sensed,
 //!   [`Edaea::ends_when_known`]) — or, moving without slip, when its frontier mode has nothing left to reach
 //!   but what it gave up (DAEA's end). A slipping agent never ends merely because what is
-//!   left was given up; under the former filter its visits count once its belief confirmed
+//!   left was given up; under `WindowAgainstMemory` its visits count once its belief confirmed
 //!   them (`confirm_visit`).
 
 mod belief;
@@ -147,7 +147,7 @@ fn localise(field: Res<Field>, params: Res<StrategyParams>, mut memories: ResMut
             _ if e.last != Some(believed.0) => e.belief = Belief::certain(params.edaea_radius(), believed.0),
             _ => {}
         }
-        // Under usar's former observation model the pose moves only when the window
+        // Under `WindowAgainstMemory` the pose moves only when the window
         // contradicts memory at the dead-reckoned pose and another cell explains it better:
         // in ambiguous open ground the belief spreads by T, and a mode drifting there is no
         // evidence. With O = 1 nothing contradicts: the pose is dead reckoning's.

@@ -267,7 +267,7 @@ pub enum FillerDone {
     /// so it belongs with `TeamCoverage::MotherMap`, the default (the two are set apart).
     #[default]
     Known,
-    /// usar's former end: every known free cell of the frame stood on as well, the
+    /// Every known free cell of the frame stood on as well, the
     /// completeness a lone EDAEA agent keeps (Ch 5's coverage: "all the free passable cells
     /// … visited at least once", l.1338).
     StoodOn,
