@@ -91,6 +91,14 @@ fn upward(module: &str, text: &str) -> Vec<(usize, String)> {
     found
 }
 
+/// `src/` and every source file under it.
+fn source_files() -> (PathBuf, Vec<PathBuf>) {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut files = Vec::new();
+    sources(&src, &mut files);
+    (src, files)
+}
+
 fn module_of(src: &Path, file: &Path) -> Option<String> {
     let rel = file.strip_prefix(src).ok()?;
     let first = rel.components().next()?.as_os_str().to_str()?;
@@ -99,9 +107,7 @@ fn module_of(src: &Path, file: &Path) -> Option<String> {
 
 #[test]
 fn every_module_imports_only_from_the_layers_below_it() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let mut files = Vec::new();
-    sources(&src, &mut files);
+    let (src, files) = source_files();
     let mut upward_paths = Vec::new();
     let mut checked = 0;
     for file in &files {
@@ -153,10 +159,11 @@ const NAMES_A_STRATEGY: [(&str, &str); 5] = [
     ("metrics/outcome.rs", "EDAEA's frontier reach (§5.4.2): its columns stay where runs.csv has them"),
 ];
 
-/// Whether `file` is test code: a module declared `#[cfg(test)] mod name;` (its file, or
-/// anything in its folder), found among `files`.
-fn is_test_file(file: &Path, files: &[PathBuf]) -> bool {
-    files.iter().any(|declaring| {
+/// The test modules declared in a file of their own (`#[cfg(test)] mod name;`), each as the
+/// paths of its code: `name.rs`, and the folder `name/`.
+fn test_modules(files: &[PathBuf]) -> Vec<PathBuf> {
+    let mut roots = Vec::new();
+    for declaring in files {
         let text = fs::read_to_string(declaring).expect("a source file");
         let lines: Vec<&str> = text.lines().map(str::trim).collect();
         let dir = declaring.parent().expect("a folder");
@@ -164,11 +171,14 @@ fn is_test_file(file: &Path, files: &[PathBuf]) -> bool {
             true => dir.to_path_buf(),
             false => dir.join(declaring.file_stem().expect("a name")),
         };
-        lines.windows(2).filter(|pair| pair[0] == "#[cfg(test)]").any(|pair| {
+        for pair in lines.windows(2).filter(|pair| pair[0] == "#[cfg(test)]") {
             let declared = pair[1].trim_start_matches("pub(crate) ").strip_prefix("mod ").and_then(|r| r.strip_suffix(';'));
-            declared.is_some_and(|name| file == dir.join(format!("{name}.rs")) || file.starts_with(dir.join(name)))
-        })
-    })
+            if let Some(name) = declared {
+                roots.extend([dir.join(format!("{name}.rs")), dir.join(name)]);
+            }
+        }
+    }
+    roots
 }
 
 /// Every line of `text` that names a particular strategy, outside comments and test code
@@ -210,14 +220,13 @@ fn strategy_names(text: &str) -> Vec<String> {
 
 #[test]
 fn no_generic_layer_names_a_strategy() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let mut files = Vec::new();
-    sources(&src, &mut files);
+    let (src, files) = source_files();
+    let tests = test_modules(&files);
     let mut naming = Vec::new();
     let mut still = Vec::new();
     for file in &files {
         let Some(module) = module_of(&src, file) else { continue };
-        if NAMING.contains(&module.as_str()) || rank(&module).is_none() || is_test_file(file, &files) {
+        if NAMING.contains(&module.as_str()) || rank(&module).is_none() || tests.iter().any(|t| file.starts_with(t)) {
             continue;
         }
         let rel = file.strip_prefix(&src).unwrap().display().to_string();
